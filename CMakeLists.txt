@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.16)
+project(FlexBeam VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLEXBEAM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FLEXBEAM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(FlexBeamCompilerSettings)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Simbody 3.7 REQUIRED)
+
+# Layer 1: the beam mathematics, free of Simbody (docs/theory.md).
+add_library(flexbeam_model
+  plugin/model/BeamSection.cpp
+  plugin/model/FiniteElementMesh.cpp
+  plugin/model/ModalAnalysis.cpp
+  plugin/model/CraigBampton.cpp
+  plugin/model/SecondOrderField.cpp
+  plugin/model/InertiaInvariants.cpp
+  plugin/model/InertiaEvaluation.cpp
+  plugin/model/TipPoseMap.cpp
+  plugin/model/ReducedBeam.cpp)
+target_include_directories(flexbeam_model
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plugin/model)
+target_link_libraries(flexbeam_model PUBLIC Eigen3::Eigen)
+set_target_properties(flexbeam_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+flexbeam_set_warnings(flexbeam_model)
+
+if(FLEXBEAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,89 @@
+#ifndef FLEXBEAM_BEAM_SECTION_H_
+#define FLEXBEAM_BEAM_SECTION_H_
+
+/** @file
+Cross-section and beam data of the reduced beam (docs/theory.md §1).
+
+The beam axis is the material x axis b1 of the beam frame; b2 and b3 (y and z) are the principal
+axes of the cross-section. The mass centroid and the shear centre of every section lie on the
+axis, so that ∫ρ y dA = ∫ρ z dA = ∫ρ yz dA = 0. Shear deformation is not modelled (Euler-Bernoulli
+kinematics, paper §2). */
+
+#include <string>
+#include <vector>
+
+#include "flexbeam/BuildCheck.h"
+
+namespace flexbeam {
+
+/** Stiffness and inertia of a cross-section, all per unit length, in SI units. */
+struct BeamSection {
+    double axialStiffness = 0;      ///< EA [N]
+    double torsionalStiffness = 0;  ///< GJ [N m^2]
+    double bendingStiffness2 = 0;   ///< EI2, bending about b2 (deflection w along b3) [N m^2]
+    double bendingStiffness3 = 0;   ///< EI3, bending about b3 (deflection v along b2) [N m^2]
+    double massPerLength = 0;       ///< rho A [kg/m]
+    double rotaryInertia2 = 0;      ///< ∫rho z^2 dA, section inertia about b2 [kg m]; may be 0
+    double rotaryInertia3 = 0;      ///< ∫rho y^2 dA, section inertia about b3 [kg m]; may be 0
+
+    /** Homogeneous solid rectangle: `width` along b2 (y), `height` along b3 (z). The torsion
+    constant is Saint-Venant's series for a rectangle. */
+    static BeamSection rectangle(double youngsModulus, double shearModulus, double density,
+                                 double width, double height);
+
+    /** Torsional mass moment per unit length, ∫rho (y^2 + z^2) dA. */
+    double getPolarRotaryInertia() const { return rotaryInertia2 + rotaryInertia3; }
+
+    /** Throws std::invalid_argument naming the offending member and its allowed range:
+    stiffnesses and mass must be finite and > 0, rotary inertias finite and >= 0. `context`
+    prefixes the message (e.g. "segment 2"). */
+    void validate(const std::string& context = "BeamSection") const;
+};
+
+/** A length of beam with uniform section; a beam is a list of them (a tapered blade is a
+staircase of segments). */
+struct BeamSegment {
+    double length = 0;  ///< [m], finite and > 0
+    BeamSection section;
+};
+
+/** Structural damping of the elastic coordinates (docs/theory.md §6). */
+struct BeamDamping {
+    /** beta in D = beta K (stiffness proportional) [s], >= 0. */
+    double stiffnessProportional = 0;
+    /** zeta: each fixed-interface normal mode i gets 2 zeta omega_i (mass normalized), >= 0. */
+    double modalDampingRatio = 0;
+    void validate() const;
+};
+
+/** Which generalized deformations the beam has. */
+enum class BeamVariant {
+    Spatial,  ///< u, v, w, phi: 6 tip boundary coordinates
+    Planar    ///< u, v in the b1-b2 plane: 3 tip boundary coordinates (axial, transverse, rotation)
+};
+
+/** How the beam is discretized and reduced. */
+struct ReductionOptions {
+    int elements = 8;      ///< finite elements along the whole beam, >= 1 (>= 1 per segment)
+    int normalModes = 2;   ///< fixed-interface normal modes kept, >= 0
+    BeamVariant variant = BeamVariant::Spatial;
+    /** true: the paper's second-order field (eq. 14); false: the classical linear FFR model,
+    the same equations with every second-order term of the field set to zero. */
+    bool secondOrder = true;
+};
+
+/** Everything that defines a beam before reduction. */
+struct BeamDefinition {
+    std::vector<BeamSegment> segments;
+    BeamDamping damping;
+
+    /** A uniform beam of one segment. */
+    static BeamDefinition uniform(double length, const BeamSection& section,
+                                  const BeamDamping& damping = BeamDamping());
+    double getLength() const;
+    void validate() const;
+};
+
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_BEAM_SECTION_H_

@@ -1,0 +1,115 @@
+#ifndef FLEXBEAM_REDUCED_BEAM_H_
+#define FLEXBEAM_REDUCED_BEAM_H_
+
+/** @file
+The reduced geometrically nonlinear beam, free of Simbody (docs/theory.md).
+
+A beam of length L is described in its frame B: origin at the root section's centroid, b1 along
+the undeformed axis, b2 and b3 the section's principal axes. Its elastic coordinates are
+qbar = (qbar_b, qbar_n): the tip node's boundary coordinates (Spatial: u, v, w, phi, theta2,
+theta3 = translation and small-rotation vector of the tip section; Planar: u, v, theta3) and k
+fixed-interface normal modes. The root is clamped to B.
+
+The only approximation beyond the finite-element/Craig-Bampton discretization is the field's:
+the displacement of every material point is the paper's second-order expansion (eq. 14),
+r = r0 + S qbar + G(qbar) qbar. The energies are exact functionals of that field:
+  T = 1/2 ∫rho |pdot|^2 dV = 1/2 w^T M(qbar) w,   V = 1/2 qbar^T K qbar - g . (m c(qbar))
+with generalized velocities w = (omega, v, qbardot) (frame angular velocity and frame-origin
+velocity, both resolved in B, then the elastic rates). M(qbar) is a Gram matrix, positive
+semi-definite for every qbar. The equations of motion, for frame acceleration alpha (angular) and
+a (absolute acceleration of the frame origin), both resolved in B, are
+  M(qbar) [alpha; a; qbarddot] = f(qbar, qbardot, omega, g) + Q_applied
+with f from calcDynamics(); T + V is an exact integral of them when Q_applied = 0 and there is
+no damping. Run-time cost depends only on the number of coordinates, never on the mesh used to
+build the model. Copies share one immutable model. */
+
+#include <Eigen/Dense>
+#include <memory>
+
+#include "flexbeam/BeamSection.h"
+
+namespace flexbeam {
+
+/** Rigid motion of the beam frame, resolved in the beam frame B. */
+struct FrameMotion {
+    Eigen::Vector3d angularVelocity = Eigen::Vector3d::Zero();  ///< omega_GB in B
+    Eigen::Vector3d linearVelocity = Eigen::Vector3d::Zero();   ///< velocity of B's origin in B
+    Eigen::Vector3d gravity = Eigen::Vector3d::Zero();          ///< gravity acceleration in B
+};
+
+/** M and f of the beam's equations at one instant; coordinates ordered (omega, v, qbar). */
+struct BeamDynamics {
+    Eigen::MatrixXd massMatrix;  ///< (6+n) x (6+n), symmetric
+    Eigen::VectorXd force;       ///< 6+n: minus velocity, elastic and damping terms, plus gravity
+    double kineticEnergy = 0;
+    double strainEnergy = 0;
+    /** -g . (m c): gravity potential relative to the frame origin (add -m g . p_GB). */
+    double gravityEnergy = 0;
+};
+
+/** Deformed section at a station x along the beam, in the beam frame. */
+struct SectionPose {
+    Eigen::Vector3d position;        ///< deformed axis point, from the frame origin
+    Eigen::Vector3d rotationVector;  ///< vartheta of the section (exact rotation exp(vartheta~))
+    Eigen::Matrix3d directionCosines;  ///< second-order R = I + vartheta~ + theta~theta~/2
+};
+
+class ReducedBeam {
+public:
+    /** Discretizes `beam` with `options.elements` elements, reduces it by Craig-Bampton with
+    `options.normalModes` fixed-interface modes and computes every invariant. Throws
+    std::invalid_argument naming the parameter for invalid input. */
+    ReducedBeam(const BeamDefinition& beam, const ReductionOptions& options);
+    /** A uniform beam. */
+    ReducedBeam(double length, const BeamSection& section, const ReductionOptions& options,
+                const BeamDamping& damping = BeamDamping());
+
+    const ReductionOptions& getOptions() const;
+    double getLength() const;
+    double getMass() const;
+    int getNumCoordinates() const;          ///< n = boundary + normal modes
+    int getNumBoundaryCoordinates() const;  ///< 6 (Spatial) or 3 (Planar)
+    int getNumNormalModes() const;
+
+    /** Reduced elastic stiffness K, modal mass M_e = ∫rho S^T S and damping D (n x n). */
+    const Eigen::MatrixXd& getStiffnessMatrix() const;
+    const Eigen::MatrixXd& getModalMassMatrix() const;
+    const Eigen::MatrixXd& getDampingMatrix() const;
+    /** Circular frequencies of the fixed-interface normal modes kept [rad/s]. */
+    const Eigen::VectorXd& getNormalModeFrequencies() const;
+    /** Lowest `count` clamped-free circular frequencies of the reduced model [rad/s]. */
+    Eigen::VectorXd calcClampedFrequencies(int count) const;
+
+    /** Deformed section at x in [0, L]. */
+    SectionPose calcSectionPose(double x, const Eigen::VectorXd& q) const;
+    /** Place of material point (x, y, z) in the beam frame, field of eq. 14. */
+    Eigen::Vector3d calcMaterialPoint(double x, double y, double z, const Eigen::VectorXd& q) const;
+
+    /** Physical tip pose P(qbar) = qbar_b + h(qbar) (theory §4.3): Spatial (translation of the
+    tip section centroid, rotation vector vartheta(L)); Planar (t_x, t_y, vartheta_3). */
+    Eigen::VectorXd calcTipPose(const Eigen::VectorXd& q) const;
+    /** dP/dqbar (nb x n). */
+    Eigen::MatrixXd calcTipPoseJacobian(const Eigen::VectorXd& q) const;
+    /** d^2 P_j / dqbar^2 (n x n, constant: P is quadratic). */
+    Eigen::MatrixXd getTipPoseHessian(int j) const;
+    /** Solves P(qbar_b, qbar_n) = tipPose for qbar_b by Newton's method to round-off. Throws
+    std::runtime_error if the deformation is too large for the map to be inverted. */
+    Eigen::VectorXd solveBoundaryCoordinates(const Eigen::VectorXd& tipPose,
+                                             const Eigen::VectorXd& normalModes) const;
+
+    /** M(q) only (cheaper than calcDynamics). */
+    Eigen::MatrixXd calcMassMatrix(const Eigen::VectorXd& q) const;
+    /** M and f (see file comment) with energies. */
+    BeamDynamics calcDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                              const FrameMotion& frame) const;
+
+    class Impl;
+    const Impl& getImpl() const { return *impl_; }
+
+private:
+    std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_REDUCED_BEAM_H_

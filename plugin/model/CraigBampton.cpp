@@ -1,0 +1,50 @@
+#include "CraigBampton.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ModalAnalysis.h"
+
+namespace flexbeam {
+namespace model {
+
+CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalModes) {
+    const int N = mesh.getNumFreeDofs();
+    const std::vector<int> boundary = mesh.getTipDofs();
+    const int nb = int(boundary.size()), ni = N - nb;
+    if (normalModes < 0 || normalModes > ni)
+        throw std::invalid_argument(
+            "ReductionOptions.normalModes must be in [0, " + std::to_string(ni) +
+            "] (interior coordinates of a " + std::to_string(mesh.getNumElements()) +
+            "-element mesh); got " + std::to_string(normalModes) +
+            ". Use more elements or fewer modes.");
+
+    // The tip node is the last block of the free coordinates: interior = [0, ni).
+    const Eigen::MatrixXd& M = mesh.getMassMatrix();
+    const Eigen::MatrixXd& K = mesh.getStiffnessMatrix();
+    const Eigen::MatrixXd Kii = K.topLeftCorner(ni, ni), Kib = K.topRightCorner(ni, nb);
+
+    CraigBamptonBasis basis;
+    basis.numBoundary = nb;
+    const int n = nb + normalModes;
+    basis.transformation.setZero(N, n);
+    basis.transformation.bottomLeftCorner(nb, nb).setIdentity();
+    if (ni > 0) {
+        basis.transformation.topLeftCorner(ni, nb) = -Kii.llt().solve(Kib);  // constraint modes
+        const Modes fixedInterface =
+            lowestModes(M.topLeftCorner(ni, ni), Kii, normalModes, "ReductionOptions.normalModes");
+        basis.transformation.topRightCorner(ni, normalModes) = fixedInterface.shapes;
+        basis.normalModeFrequencies = fixedInterface.frequencies;
+    }
+    const Eigen::MatrixXd& T = basis.transformation;
+    basis.mass = T.transpose() * M * T;
+    basis.stiffness = T.transpose() * K * T;
+    // Symmetrize away round-off so downstream Cholesky and eigen solvers see exact symmetry.
+    basis.mass = 0.5 * (basis.mass + basis.mass.transpose()).eval();
+    basis.stiffness = 0.5 * (basis.stiffness + basis.stiffness.transpose()).eval();
+    return basis;
+}
+
+}  // namespace model
+}  // namespace flexbeam

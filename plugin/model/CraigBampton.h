@@ -1,0 +1,30 @@
+#ifndef FLEXBEAM_MODEL_CRAIG_BAMPTON_H_
+#define FLEXBEAM_MODEL_CRAIG_BAMPTON_H_
+
+/** @file
+Craig-Bampton reduction of the root-clamped mesh (docs/theory.md §4): the boundary is the tip
+node, whose coordinates are kept as they are (constraint modes = static response to a unit tip
+coordinate with the others held), plus k fixed-interface normal modes (tip also clamped),
+mass-normalized. Reduced coordinates qbar = (qbar_b, qbar_n), boundary first. */
+
+#include <Eigen/Dense>
+
+#include "FiniteElementMesh.h"
+
+namespace flexbeam {
+namespace model {
+
+struct CraigBamptonBasis {
+    int numBoundary = 0;
+    /** N x n: FE free coordinates = transformation * qbar. */
+    Eigen::MatrixXd transformation;
+    Eigen::MatrixXd mass, stiffness;         ///< reduced, n x n
+    Eigen::VectorXd normalModeFrequencies;   ///< fixed-interface modes [rad/s]
+};
+
+CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalModes);
+
+}  // namespace model
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_MODEL_CRAIG_BAMPTON_H_

@@ -1,0 +1,193 @@
+#include "FiniteElementMesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "GaussQuadrature.h"
+
+namespace flexbeam {
+namespace model {
+namespace {
+
+/** Elements per segment: proportional to segment length, at least one each, summing to total
+(largest-remainder rounding). */
+std::vector<int> distributeElements(const BeamDefinition& beam, int total) {
+    const int segments = int(beam.segments.size());
+    if (total < segments)
+        throw std::invalid_argument("ReductionOptions.elements must be >= the number of beam "
+                                    "segments (" + std::to_string(segments) + "); got " +
+                                    std::to_string(total));
+    const double length = beam.getLength();
+    std::vector<int> count(segments);
+    std::vector<double> remainder(segments);
+    for (int s = 0; s < segments; ++s) {
+        const double ideal = total * beam.segments[s].length / length;
+        count[s] = std::max(1, int(std::floor(ideal)));
+        remainder[s] = ideal - count[s];
+    }
+    int assigned = std::accumulate(count.begin(), count.end(), 0);
+    while (assigned < total) {
+        const int s = int(std::max_element(remainder.begin(), remainder.end()) - remainder.begin());
+        ++count[s], remainder[s] -= 1, ++assigned;
+    }
+    while (assigned > total) {  // only when the at-least-one rule overshot
+        int s = -1;
+        for (int i = 0; i < segments; ++i)
+            if (count[i] > 1 && (s < 0 || remainder[i] < remainder[s])) s = i;
+        --count[s], remainder[s] += 1, --assigned;
+    }
+    return count;
+}
+
+// Hermite cubics on xi in [0,1] and their xi-derivatives: H1, H2 (slope at a), H3, H4 (slope at b).
+struct Hermite {
+    double h[4], d1[4], d2[4];
+    explicit Hermite(double xi) {
+        const double x2 = xi * xi, x3 = x2 * xi;
+        h[0] = 1 - 3 * x2 + 2 * x3;  h[1] = xi - 2 * x2 + x3;
+        h[2] = 3 * x2 - 2 * x3;      h[3] = -x2 + x3;
+        d1[0] = -6 * xi + 6 * x2;    d1[1] = 1 - 4 * xi + 3 * x2;
+        d1[2] = 6 * xi - 6 * x2;     d1[3] = -2 * xi + 3 * x2;
+        d2[0] = -6 + 12 * xi;        d2[1] = -4 + 6 * xi;
+        d2[2] = 6 - 12 * xi;         d2[3] = -2 + 6 * xi;
+    }
+};
+
+// Local nodal dof of each field (node a; node b adds dofsPerNode).
+struct NodalLayout {
+    int u, v, w, phi, theta2, theta3;  // -1: field absent in this variant
+};
+
+NodalLayout layoutOf(BeamVariant variant) {
+    if (variant == BeamVariant::Spatial) return {0, 1, 2, 3, 4, 5};
+    return {0, 1, -1, -1, -1, 2};
+}
+
+}  // namespace
+
+DeformationRows::DeformationRows(int size) {
+    for (Eigen::RowVectorXd* r : {&u, &du, &v, &dv, &ddv, &w, &dw, &ddw, &phi, &dphi})
+        r->setZero(size);
+}
+
+DeformationRows DeformationRows::transformed(const Eigen::MatrixXd& T) const {
+    DeformationRows out(0);
+    out.u = u * T, out.du = du * T, out.v = v * T, out.dv = dv * T, out.ddv = ddv * T;
+    out.w = w * T, out.dw = dw * T, out.ddw = ddw * T, out.phi = phi * T, out.dphi = dphi * T;
+    return out;
+}
+
+FiniteElementMesh::FiniteElementMesh(const BeamDefinition& beam, int elements,
+                                     BeamVariant variant)
+    : variant_(variant), dofsPerNode_(variant == BeamVariant::Spatial ? 6 : 3) {
+    beam.validate();
+    if (elements < 1)
+        throw std::invalid_argument("ReductionOptions.elements must be >= 1; got " +
+                                    std::to_string(elements));
+    const std::vector<int> perSegment = distributeElements(beam, elements);
+    double x = 0;
+    for (std::size_t s = 0; s < beam.segments.size(); ++s) {
+        const double h = beam.segments[s].length / perSegment[s];
+        for (int i = 0; i < perSegment[s]; ++i) {
+            elementStart_.push_back(x + i * h);
+            elementLength_.push_back(h);
+            elementSection_.push_back(beam.segments[s].section);
+        }
+        x += beam.segments[s].length;
+    }
+    length_ = x;
+    assemble();
+}
+
+int FiniteElementMesh::findElement(double x) const {
+    const auto it = std::upper_bound(elementStart_.begin(), elementStart_.end(), x);
+    return std::max(0, int(it - elementStart_.begin()) - 1);
+}
+
+int FiniteElementMesh::getGlobalDof(int e, int localDof) const {
+    const int node = e + localDof / dofsPerNode_;  // node e (a) or e+1 (b)
+    if (node == 0) return -1;                       // clamped root
+    return (node - 1) * dofsPerNode_ + localDof % dofsPerNode_;
+}
+
+std::vector<int> FiniteElementMesh::getTipDofs() const {
+    std::vector<int> tip(dofsPerNode_);
+    for (int i = 0; i < dofsPerNode_; ++i) tip[i] = (getNumElements() - 1) * dofsPerNode_ + i;
+    return tip;
+}
+
+DeformationRows FiniteElementMesh::evaluateLocal(int e, double x) const {
+    const int n = 2 * dofsPerNode_, b = dofsPerNode_;
+    const double h = elementLength_[e];
+    const double xi = (x - elementStart_[e]) / h;
+    const NodalLayout L = layoutOf(variant_);
+    DeformationRows r(n);
+
+    r.u(L.u) = 1 - xi, r.u(b + L.u) = xi;
+    r.du(L.u) = -1 / h, r.du(b + L.u) = 1 / h;
+
+    const Hermite H(xi);
+    // v = H1 v_a + h H2 v'_a + H3 v_b + h H4 v'_b, with v' = theta3.
+    const double slopeScale[4] = {1, h, 1, h};
+    const int vDof[4] = {L.v, L.theta3, b + L.v, b + L.theta3};
+    for (int i = 0; i < 4; ++i) {
+        r.v(vDof[i]) = slopeScale[i] * H.h[i];
+        r.dv(vDof[i]) = slopeScale[i] * H.d1[i] / h;
+        r.ddv(vDof[i]) = slopeScale[i] * H.d2[i] / (h * h);
+    }
+    if (variant_ == BeamVariant::Spatial) {
+        // w likewise, with w' = -theta2.
+        const double sign[4] = {1, -1, 1, -1};
+        const int wDof[4] = {L.w, L.theta2, b + L.w, b + L.theta2};
+        for (int i = 0; i < 4; ++i) {
+            r.w(wDof[i]) = sign[i] * slopeScale[i] * H.h[i];
+            r.dw(wDof[i]) = sign[i] * slopeScale[i] * H.d1[i] / h;
+            r.ddw(wDof[i]) = sign[i] * slopeScale[i] * H.d2[i] / (h * h);
+        }
+        r.phi(L.phi) = 1 - xi, r.phi(b + L.phi) = xi;
+        r.dphi(L.phi) = -1 / h, r.dphi(b + L.phi) = 1 / h;
+    }
+    return r;
+}
+
+void FiniteElementMesh::assemble() {
+    const int N = getNumFreeDofs(), n = 2 * dofsPerNode_;
+    mass_.setZero(N, N);
+    stiffness_.setZero(N, N);
+    for (int e = 0; e < getNumElements(); ++e) {
+        const BeamSection& s = elementSection_[e];
+        const double h = elementLength_[e];
+        Eigen::MatrixXd Me = Eigen::MatrixXd::Zero(n, n), Ke = Eigen::MatrixXd::Zero(n, n);
+        for (const GaussPoint& g : gaussLegendre5()) {
+            const DeformationRows r = evaluateLocal(e, elementStart_[e] + g.xi * h);
+            const double w = g.weight * h;
+            // Strain energy eq. 26: EA u'^2 + GJ phi'^2 + EI2 w''^2 + EI3 v''^2.
+            Ke += w * (s.axialStiffness * r.du.transpose() * r.du +
+                       s.torsionalStiffness * r.dphi.transpose() * r.dphi +
+                       s.bendingStiffness2 * r.ddw.transpose() * r.ddw +
+                       s.bendingStiffness3 * r.ddv.transpose() * r.ddv);
+            // ∫rho |S q|^2 dA of the linear field S1 = u - y v' - z w', S2 = v - z phi,
+            // S3 = w + y phi (theory §3).
+            Me += w * (s.massPerLength * (r.u.transpose() * r.u + r.v.transpose() * r.v +
+                                          r.w.transpose() * r.w) +
+                       s.rotaryInertia3 * (r.dv.transpose() * r.dv + r.phi.transpose() * r.phi) +
+                       s.rotaryInertia2 * (r.dw.transpose() * r.dw + r.phi.transpose() * r.phi));
+        }
+        for (int i = 0; i < n; ++i) {
+            const int gi = getGlobalDof(e, i);
+            if (gi < 0) continue;
+            for (int j = 0; j < n; ++j) {
+                const int gj = getGlobalDof(e, j);
+                if (gj < 0) continue;
+                mass_(gi, gj) += Me(i, j);
+                stiffness_(gi, gj) += Ke(i, j);
+            }
+        }
+    }
+}
+
+}  // namespace model
+}  // namespace flexbeam

@@ -1,0 +1,94 @@
+#include "InertiaInvariants.h"
+
+#include "GaussQuadrature.h"
+
+namespace flexbeam {
+namespace model {
+
+MonomialBasis::MonomialBasis(int n, bool quadratic)
+    : n_(n), size_(1 + n + (quadratic ? n * (n + 1) / 2 : 0)), quadratic_(quadratic) {}
+
+int MonomialBasis::quadraticIndex(int k, int l) const {
+    if (k > l) std::swap(k, l);
+    return 1 + n_ + k * n_ - k * (k - 1) / 2 + (l - k);
+}
+
+Eigen::VectorXd MonomialBasis::value(const Eigen::VectorXd& q) const {
+    Eigen::VectorXd s(size_);
+    s(0) = 1;
+    s.segment(1, n_) = q;
+    if (quadratic_)
+        for (int k = 0; k < n_; ++k)
+            for (int l = k; l < n_; ++l) s(quadraticIndex(k, l)) = q(k) * q(l);
+    return s;
+}
+
+Eigen::MatrixXd MonomialBasis::jacobian(const Eigen::VectorXd& q) const {
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(size_, n_);
+    S.middleRows(1, n_).setIdentity();
+    if (quadratic_)
+        for (int k = 0; k < n_; ++k)
+            for (int l = k; l < n_; ++l) {  // d(q_k q_l) = q_l dq_k + q_k dq_l
+                S(quadraticIndex(k, l), k) += q(l);
+                S(quadraticIndex(k, l), l) += q(k);
+            }
+    return S;
+}
+
+Eigen::VectorXd MonomialBasis::velocityProduct(const Eigen::VectorXd& qdot) const {
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(size_);
+    if (quadratic_)
+        for (int k = 0; k < n_; ++k)
+            for (int l = k; l < n_; ++l) a(quadraticIndex(k, l)) = 2 * qdot(k) * qdot(l);
+    return a;
+}
+
+Eigen::Matrix<double, 3, Eigen::Dynamic> MonomialBasis::coefficients(
+    const QuadraticVector3& p) const {
+    Eigen::Matrix<double, 3, Eigen::Dynamic> Phi = Eigen::MatrixXd::Zero(3, size_);
+    Phi.col(0) = p.constant;
+    Phi.middleCols(1, n_) = p.linear;
+    if (quadratic_)
+        for (int k = 0; k < n_; ++k)
+            for (int l = k; l < n_; ++l)  // q^T Q q = sum_k Q_kk q_k^2 + 2 sum_{k<l} Q_kl q_k q_l
+                Phi.col(quadraticIndex(k, l)) = (k == l ? 1.0 : 2.0) * p.quadraticColumn(k, l);
+    return Phi;
+}
+
+InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
+                                           const SecondOrderField& field,
+                                           const MonomialBasis& basis) {
+    const int Ns = basis.size();
+    InertiaInvariants inv;
+    inv.firstMoment.setZero(3, Ns);
+    for (auto& row : inv.secondMoment)
+        for (Eigen::MatrixXd& P : row) P.setZero(Ns, Ns);
+
+    const auto addSecondMoment = [&](const Eigen::Matrix<double, 3, Eigen::Dynamic>& Phi,
+                                     double weight) {
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                inv.secondMoment[i][j] += weight * Phi.row(i).transpose() * Phi.row(j);
+    };
+    for (int e = 0; e < mesh.getNumElements(); ++e) {
+        const BeamSection& s = mesh.getElementSection(e);
+        const double h = mesh.getElementLength(e);
+        for (const GaussPoint& g : gaussLegendre5()) {
+            const double dx = g.weight * h;
+            const SectionKinematics k = field.evaluate(mesh.getElementStart(e) + g.xi * h);
+            // r = a + y b + z c: axis a, b = R b2, c = R b3 (theory §5.1).
+            const auto axis = basis.coefficients(k.axis);
+            inv.mass += dx * s.massPerLength;
+            inv.firstMoment += dx * s.massPerLength * axis;
+            addSecondMoment(axis, dx * s.massPerLength);
+            if (s.rotaryInertia3 > 0)
+                addSecondMoment(basis.coefficients(k.sectionAxis(1)), dx * s.rotaryInertia3);
+            if (s.rotaryInertia2 > 0)
+                addSecondMoment(basis.coefficients(k.sectionAxis(2)), dx * s.rotaryInertia2);
+        }
+    }
+    return inv;
+}
+
+}  // namespace model
+}  // namespace flexbeam

@@ -1,0 +1,68 @@
+#ifndef FLEXBEAM_MODEL_INERTIA_INVARIANTS_H_
+#define FLEXBEAM_MODEL_INERTIA_INVARIANTS_H_
+
+/** @file
+The inertia invariants (docs/theory.md §5): volume integrals of the second-order field computed
+once, from which the exact kinetic energy of that field and its equations of motion follow at
+run time with no loop over the mesh.
+
+The field is quadratic in qbar, so it is linear in the monomial vector
+  s(q) = (1, q_1 .. q_n, q_k q_l for k <= l)          (N_s = 1 + n + n(n+1)/2 entries)
+as r(x, y, z; q) = Phi(x, y, z) s(q), Phi being 3 x N_s. Then every volume integral the
+dynamics needs is a bilinear form in monomial vectors with the constant matrices
+  f    = ∫rho Phi dV                      (3 x N_s)       first moment:  m c = f s
+  P_ij = ∫rho Phi_i^T Phi_j dV            (N_s x N_s, i, j = 1..3; P_ji = P_ij^T)
+e.g. ∫rho r_i r_j dV = s^T P_ij s. Because the kinetic energy is kept exact for the field (the
+only truncation of the model is the field's, eq. 14), the mass matrix ∫rho L^T L dV is a Gram
+matrix: positive semi-definite for every q. The linear floating-frame option uses
+s = (1, q) only.
+
+The section integrals are exact with the section moments since r is affine in (y, z):
+r = a(x) + y b(x) + z c(x) and ∫rho y dA = ∫rho z dA = ∫rho y z dA = 0. */
+
+#include <Eigen/Dense>
+#include <array>
+
+#include "FiniteElementMesh.h"
+#include "SecondOrderField.h"
+
+namespace flexbeam {
+namespace model {
+
+/** The monomial vector s(q) and its time derivatives (theory §5.2). */
+class MonomialBasis {
+public:
+    MonomialBasis(int n, bool quadratic);
+    int size() const { return size_; }
+    int numCoordinates() const { return n_; }
+    bool isQuadratic() const { return quadratic_; }
+    /** Index in s of q_k q_l (k, l in any order). */
+    int quadraticIndex(int k, int l) const;
+
+    Eigen::VectorXd value(const Eigen::VectorXd& q) const;
+    /** ds/dq (N_s x n): ds/dt = (ds/dq) qdot. */
+    Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const;
+    /** The velocity part of d^2 s/dt^2 = (ds/dq) qddot + this: entries 2 qdot_k qdot_l. */
+    Eigen::VectorXd velocityProduct(const Eigen::VectorXd& qdot) const;
+    /** Column of Phi that a polynomial's coefficients map to: Phi s = p(q). */
+    Eigen::Matrix<double, 3, Eigen::Dynamic> coefficients(const QuadraticVector3& p) const;
+
+private:
+    int n_, size_;
+    bool quadratic_;
+};
+
+struct InertiaInvariants {
+    double mass = 0;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> firstMoment;  ///< f (3 x N_s)
+    std::array<std::array<Eigen::MatrixXd, 3>, 3> secondMoment;  ///< P_ij (N_s x N_s)
+};
+
+InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
+                                           const SecondOrderField& field,
+                                           const MonomialBasis& basis);
+
+}  // namespace model
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_MODEL_INERTIA_INVARIANTS_H_

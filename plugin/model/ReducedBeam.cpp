@@ -1,0 +1,161 @@
+#include "flexbeam/ReducedBeam.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "InertiaEvaluation.h"
+#include "ModalAnalysis.h"
+#include "ReducedBeamImpl.h"
+
+namespace flexbeam {
+namespace {
+
+const ReductionOptions& validated(const ReductionOptions& options) {
+    if (options.elements < 1)
+        throw std::invalid_argument("ReductionOptions.elements must be >= 1; got " +
+                                    std::to_string(options.elements));
+    if (options.normalModes < 0)
+        throw std::invalid_argument("ReductionOptions.normalModes must be >= 0; got " +
+                                    std::to_string(options.normalModes));
+    if (options.variant != BeamVariant::Spatial && options.variant != BeamVariant::Planar)
+        throw std::invalid_argument("ReductionOptions.variant must be Spatial or Planar");
+    return options;
+}
+
+void requireSize(const Eigen::VectorXd& x, int n, const char* name) {
+    if (x.size() != n)
+        throw std::invalid_argument(std::string(name) + " must have " + std::to_string(n) +
+                                    " entries; got " + std::to_string(x.size()));
+    if (!x.allFinite()) throw std::invalid_argument(std::string(name) + " must be finite");
+}
+
+}  // namespace
+
+ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts)
+    : options(validated(opts)),
+      definition(beam),
+      mesh(beam, opts.elements, opts.variant),
+      basis(model::reduceCraigBampton(mesh, opts.normalModes)),
+      field(mesh, basis.transformation, opts.secondOrder),
+      monomials(int(basis.mass.rows()), opts.secondOrder),
+      invariants(model::computeInertiaInvariants(mesh, field, monomials)),
+      tipPose(field, mesh.getLength(), opts.variant) {
+    const int n = int(basis.mass.rows());
+    modalMass = model::InertiaEvaluation(invariants, monomials, Eigen::VectorXd::Zero(n),
+                                         Eigen::VectorXd::Zero(n))
+                    .massMatrix()
+                    .bottomRightCorner(n, n);
+    // D = beta K + 2 zeta omega_i on each (mass-normalized) normal mode (theory §6).
+    damping = beam.damping.stiffnessProportional * basis.stiffness;
+    for (int i = 0; i < opts.normalModes; ++i)
+        damping(basis.numBoundary + i, basis.numBoundary + i) +=
+            2 * beam.damping.modalDampingRatio * basis.normalModeFrequencies(i);
+}
+
+ReducedBeam::ReducedBeam(const BeamDefinition& beam, const ReductionOptions& options)
+    : impl_(std::make_shared<const Impl>(beam, options)) {}
+
+ReducedBeam::ReducedBeam(double length, const BeamSection& section,
+                         const ReductionOptions& options, const BeamDamping& damping)
+    : ReducedBeam(BeamDefinition::uniform(length, section, damping), options) {}
+
+const ReductionOptions& ReducedBeam::getOptions() const { return impl_->options; }
+double ReducedBeam::getLength() const { return impl_->mesh.getLength(); }
+double ReducedBeam::getMass() const { return impl_->invariants.mass; }
+int ReducedBeam::getNumCoordinates() const { return int(impl_->basis.mass.rows()); }
+int ReducedBeam::getNumBoundaryCoordinates() const { return impl_->basis.numBoundary; }
+int ReducedBeam::getNumNormalModes() const {
+    return getNumCoordinates() - getNumBoundaryCoordinates();
+}
+const Eigen::MatrixXd& ReducedBeam::getStiffnessMatrix() const { return impl_->basis.stiffness; }
+const Eigen::MatrixXd& ReducedBeam::getModalMassMatrix() const {
+    return impl_->modalMass;
+}
+const Eigen::MatrixXd& ReducedBeam::getDampingMatrix() const { return impl_->damping; }
+const Eigen::VectorXd& ReducedBeam::getNormalModeFrequencies() const {
+    return impl_->basis.normalModeFrequencies;
+}
+
+Eigen::VectorXd ReducedBeam::calcClampedFrequencies(int count) const {
+    return model::lowestModes(getModalMassMatrix(), getStiffnessMatrix(), count,
+                              "calcClampedFrequencies count")
+        .frequencies;
+}
+
+SectionPose ReducedBeam::calcSectionPose(double x, const Eigen::VectorXd& q) const {
+    if (!(x >= 0 && x <= getLength()))
+        throw std::invalid_argument("calcSectionPose: x must be in [0, " +
+                                    std::to_string(getLength()) + "]; got " + std::to_string(x));
+    requireSize(q, getNumCoordinates(), "calcSectionPose: q");
+    const model::SectionKinematics k = impl_->field.evaluate(x);
+    return {k.axis.evaluate(q), k.rotation.evaluate(q), k.directionCosines(q)};
+}
+
+Eigen::Vector3d ReducedBeam::calcMaterialPoint(double x, double y, double z,
+                                               const Eigen::VectorXd& q) const {
+    if (!(x >= 0 && x <= getLength()))
+        throw std::invalid_argument("calcMaterialPoint: x must be in [0, L]; got " +
+                                    std::to_string(x));
+    requireSize(q, getNumCoordinates(), "calcMaterialPoint: q");
+    return impl_->field.evaluate(x).materialPoint(y, z).evaluate(q);
+}
+
+Eigen::VectorXd ReducedBeam::calcTipPose(const Eigen::VectorXd& q) const {
+    requireSize(q, getNumCoordinates(), "calcTipPose: q");
+    return impl_->tipPose.evaluate(q);
+}
+
+Eigen::MatrixXd ReducedBeam::calcTipPoseJacobian(const Eigen::VectorXd& q) const {
+    requireSize(q, getNumCoordinates(), "calcTipPoseJacobian: q");
+    return impl_->tipPose.jacobian(q);
+}
+
+Eigen::MatrixXd ReducedBeam::getTipPoseHessian(int j) const {
+    if (j < 0 || j >= getNumBoundaryCoordinates())
+        throw std::invalid_argument("getTipPoseHessian: j must be in [0, " +
+                                    std::to_string(getNumBoundaryCoordinates()) + ")");
+    return impl_->tipPose.hessian(j);
+}
+
+Eigen::VectorXd ReducedBeam::solveBoundaryCoordinates(const Eigen::VectorXd& tipPose,
+                                                      const Eigen::VectorXd& normalModes) const {
+    requireSize(tipPose, getNumBoundaryCoordinates(), "solveBoundaryCoordinates: tipPose");
+    requireSize(normalModes, getNumNormalModes(), "solveBoundaryCoordinates: normalModes");
+    return impl_->tipPose.solveBoundary(tipPose, normalModes);
+}
+
+Eigen::MatrixXd ReducedBeam::calcMassMatrix(const Eigen::VectorXd& q) const {
+    requireSize(q, getNumCoordinates(), "calcMassMatrix: q");
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
+    return model::InertiaEvaluation(impl_->invariants, impl_->monomials, q, zero).massMatrix();
+}
+
+BeamDynamics ReducedBeam::calcDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                                       const FrameMotion& frame) const {
+    const int n = getNumCoordinates();
+    requireSize(q, n, "calcDynamics: q");
+    requireSize(qdot, n, "calcDynamics: qdot");
+    if (!frame.angularVelocity.allFinite() || !frame.linearVelocity.allFinite() ||
+        !frame.gravity.allFinite())
+        throw std::invalid_argument("calcDynamics: frame motion must be finite");
+    const model::InertiaEvaluation inertia(impl_->invariants, impl_->monomials, q, qdot);
+
+    BeamDynamics out;
+    out.massMatrix = inertia.massMatrix();
+    const Eigen::MatrixXd& M = out.massMatrix;
+    // M [alpha; a; qddot] + velocity forces = gravity + elastic + damping (+ applied).
+    out.force = -inertia.velocityForces(frame.angularVelocity);
+    out.force.tail(n) -= getStiffnessMatrix() * q + getDampingMatrix() * qdot;
+    // Uniform gravity is an inertial field: ∫rho L^T g = M(:, v) g.
+    out.force += M.middleCols<3>(3) * frame.gravity;
+
+    Eigen::VectorXd w(6 + n);
+    w << frame.angularVelocity, frame.linearVelocity, qdot;
+    out.kineticEnergy = 0.5 * w.dot(M * w);
+    out.strainEnergy = 0.5 * q.dot(getStiffnessMatrix() * q);
+    out.gravityEnergy = -frame.gravity.dot(inertia.firstMoment());
+    return out;
+}
+
+}  // namespace flexbeam

@@ -1,0 +1,40 @@
+#ifndef FLEXBEAM_MODEL_REDUCED_BEAM_IMPL_H_
+#define FLEXBEAM_MODEL_REDUCED_BEAM_IMPL_H_
+
+/** @file
+What a ReducedBeam holds: the mesh it was built from, the Craig-Bampton basis, the second-order
+field, its invariants and the tip map. Only construction touches the mesh; run-time evaluation
+uses the invariants alone. */
+
+#include <memory>
+
+#include "CraigBampton.h"
+#include "FiniteElementMesh.h"
+#include "InertiaInvariants.h"
+#include "SecondOrderField.h"
+#include "TipPoseMap.h"
+#include "flexbeam/ReducedBeam.h"
+
+namespace flexbeam {
+
+class ReducedBeam::Impl {
+public:
+    Impl(const BeamDefinition& beam, const ReductionOptions& options);
+    Impl(const Impl&) = delete;
+    Impl& operator=(const Impl&) = delete;
+
+    ReductionOptions options;
+    BeamDefinition definition;
+    model::FiniteElementMesh mesh;
+    model::CraigBamptonBasis basis;
+    model::SecondOrderField field;  // refers to mesh
+    model::MonomialBasis monomials;
+    model::InertiaInvariants invariants;
+    model::TipPoseMap tipPose;
+    Eigen::MatrixXd modalMass;  // ∫rho S^T S: the elastic block of M at qbar = 0
+    Eigen::MatrixXd damping;
+};
+
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_MODEL_REDUCED_BEAM_IMPL_H_

@@ -1,0 +1,57 @@
+#include "TipPoseMap.h"
+
+#include <stdexcept>
+
+namespace flexbeam {
+namespace model {
+
+TipPoseMap::TipPoseMap(const SecondOrderField& field, double length, BeamVariant variant) {
+    const SectionKinematics tip = field.evaluate(length);
+    // Components of P: Spatial (t1, t2, t3, vartheta1, vartheta2, vartheta3); Planar (t1, t2,
+    // vartheta3). t = axis - (L, 0, 0).
+    struct Component { const QuadraticVector3* source; int index; };
+    const Component spatial[] = {{&tip.axis, 0},     {&tip.axis, 1},     {&tip.axis, 2},
+                                 {&tip.rotation, 0}, {&tip.rotation, 1}, {&tip.rotation, 2}};
+    const Component planar[] = {{&tip.axis, 0}, {&tip.axis, 1}, {&tip.rotation, 2}};
+    const bool isSpatial = variant == BeamVariant::Spatial;
+    const Component* components = isSpatial ? spatial : planar;
+    const int nb = isSpatial ? 6 : 3, n = field.size();
+    linear_.resize(nb, n);
+    quadratic_.resize(nb);
+    for (int j = 0; j < nb; ++j) {
+        linear_.row(j) = components[j].source->linear.row(components[j].index);
+        quadratic_[j] = components[j].source->quadratic[components[j].index];
+    }
+}
+
+Eigen::VectorXd TipPoseMap::evaluate(const Eigen::VectorXd& q) const {
+    Eigen::VectorXd p = linear_ * q;
+    for (int j = 0; j < getNumBoundary(); ++j) p(j) += q.dot(quadratic_[j] * q);
+    return p;
+}
+
+Eigen::MatrixXd TipPoseMap::jacobian(const Eigen::VectorXd& q) const {
+    Eigen::MatrixXd J = linear_;
+    for (int j = 0; j < getNumBoundary(); ++j) J.row(j) += 2 * (quadratic_[j] * q).transpose();
+    return J;
+}
+
+Eigen::VectorXd TipPoseMap::solveBoundary(const Eigen::VectorXd& pose,
+                                          const Eigen::VectorXd& modes) const {
+    const int nb = getNumBoundary();
+    Eigen::VectorXd q(nb + modes.size());
+    q << pose, modes;  // P = qbar_b + h: qbar_b = pose is the first-order guess
+    for (int iteration = 0; iteration < 50; ++iteration) {
+        const Eigen::VectorXd residual = evaluate(q) - pose;
+        if (residual.norm() <= 1e-15 * (1 + pose.norm())) return q.head(nb);
+        q.head(nb) -= jacobian(q).leftCols(nb).partialPivLu().solve(residual);
+    }
+    const Eigen::VectorXd residual = evaluate(q) - pose;
+    if (residual.norm() <= 1e-12 * (1 + pose.norm())) return q.head(nb);
+    throw std::runtime_error(
+        "TipPoseMap: the tip pose cannot be mapped back to boundary coordinates (deformation far "
+        "outside the second-order model's range); put more beams in series");
+}
+
+}  // namespace model
+}  // namespace flexbeam

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests of the beam mathematics may use the model's internal headers (plugin/model).
+function(flexbeam_model_test name)
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/plugin/model
+                                             ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE flexbeam_model GTest::gtest_main)
+  flexbeam_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+flexbeam_model_test(test_beam_section)
+flexbeam_model_test(test_finite_elements)
+flexbeam_model_test(test_craig_bampton)
+flexbeam_model_test(test_linear_statics)
+flexbeam_model_test(test_centrifugal_stiffening)
+flexbeam_model_test(test_beam_dynamics)
+
+# The build must refuse -DNDEBUG (flexbeam/BuildCheck.h): compiling this object must fail.
+add_library(ndebug_must_not_compile OBJECT EXCLUDE_FROM_ALL ndebug_must_not_compile.cpp)
+target_link_libraries(ndebug_must_not_compile PRIVATE flexbeam_model)
+target_compile_definitions(ndebug_must_not_compile PRIVATE NDEBUG)
+add_test(NAME build_refuses_NDEBUG
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ndebug_must_not_compile)
+set_tests_properties(build_refuses_NDEBUG PROPERTIES WILL_FAIL TRUE)

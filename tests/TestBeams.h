@@ -1,0 +1,38 @@
+#ifndef FLEXBEAM_TESTS_TEST_BEAMS_H_
+#define FLEXBEAM_TESTS_TEST_BEAMS_H_
+
+// Beams shared by the tests. Property values are deliberately all different so that a swapped
+// stiffness or inertia shows up in some test.
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "flexbeam/BeamSection.h"
+
+namespace flexbeam {
+namespace test {
+
+inline BeamSection distinctSection(bool rotaryInertia = true) {
+    BeamSection s;
+    s.axialStiffness = 3.0e6;
+    s.torsionalStiffness = 2.0e2;
+    s.bendingStiffness2 = 1.5e3;
+    s.bendingStiffness3 = 4.0e3;
+    s.massPerLength = 2.5;
+    s.rotaryInertia2 = rotaryInertia ? 2.0e-4 : 0;
+    s.rotaryInertia3 = rotaryInertia ? 5.0e-4 : 0;
+    return s;
+}
+
+inline Eigen::VectorXd randomVector(int n, double scale, unsigned seed) {
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> dist(-1, 1);
+    Eigen::VectorXd v(n);
+    for (int i = 0; i < n; ++i) v(i) = scale * dist(gen);
+    return v;
+}
+
+}  // namespace test
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_TESTS_TEST_BEAMS_H_

@@ -15,6 +15,8 @@ flexbeam_model_test(test_beam_section)
 flexbeam_model_test(test_finite_elements)
 flexbeam_model_test(test_craig_bampton)
 flexbeam_model_test(test_linear_statics)
+flexbeam_model_test(test_invariants)
+flexbeam_model_test(test_second_order_kinematics)
 flexbeam_model_test(test_centrifugal_stiffening)
 flexbeam_model_test(test_beam_dynamics)
 

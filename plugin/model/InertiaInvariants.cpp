@@ -73,7 +73,7 @@ InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
     for (int e = 0; e < mesh.getNumElements(); ++e) {
         const BeamSection& s = mesh.getElementSection(e);
         const double h = mesh.getElementLength(e);
-        for (const GaussPoint& g : gaussLegendre5()) {
+        for (const GaussPoint& g : gaussLegendre6()) {  // degree 10 integrands
             const double dx = g.weight * h;
             const SectionKinematics k = field.evaluate(mesh.getElementStart(e) + g.xi * h);
             // r = a + y b + z c: axis a, b = R b2, c = R b3 (theory §5.1).

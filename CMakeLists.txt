@@ -35,6 +35,15 @@ target_link_libraries(flexbeam_model PUBLIC Eigen3::Eigen)
 set_target_properties(flexbeam_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
 flexbeam_set_warnings(flexbeam_model)
 
+# Layer 2: the Simbody element (docs/simbody.md).
+add_library(flexbeam
+  plugin/simbody/FlexibleBeamSubsystem.cpp)
+target_include_directories(flexbeam
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${Simbody_INCLUDE_DIR}
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plugin/simbody ${CMAKE_CURRENT_SOURCE_DIR}/plugin/model)
+target_link_libraries(flexbeam PUBLIC flexbeam_model SimTKsimbody SimTKmath SimTKcommon)
+flexbeam_set_warnings(flexbeam)
+
 if(FLEXBEAM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -27,3 +27,16 @@ target_compile_definitions(ndebug_must_not_compile PRIVATE NDEBUG)
 add_test(NAME build_refuses_NDEBUG
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target ndebug_must_not_compile)
 set_tests_properties(build_refuses_NDEBUG PROPERTIES WILL_FAIL TRUE)
+
+# Tests of the Simbody element.
+function(flexbeam_simbody_test name)
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/plugin/model
+                                             ${PROJECT_SOURCE_DIR}/plugin/simbody
+                                             ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE flexbeam GTest::gtest_main)
+  flexbeam_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+flexbeam_simbody_test(test_coupling_equivalence)

@@ -1,0 +1,62 @@
+#ifndef FLEXBEAM_FLEXIBLE_BEAM_SUBSYSTEM_H_
+#define FLEXBEAM_FLEXIBLE_BEAM_SUBSYSTEM_H_
+
+/** @file
+The force subsystem that owns the modal state of every flexible element in a MultibodySystem
+and couples it exactly to Simbody's equations (docs/simbody.md).
+
+Create it after every other force subsystem (it must see all other forces when it realizes
+Dynamics; realizeTopology() throws otherwise):
+@code
+  MultibodySystem system;  SimbodyMatterSubsystem matter(system);
+  GeneralForceSubsystem forces(system);
+  flexbeam::FlexibleBeamSubsystem beams(system);   // last
+@endcode
+MultibodySystem::calcKineticEnergy() reports Simbody's matter only; the elements' kinetic energy
+beyond it is calcKineticEnergy() here, and calcEnergy() gives the whole system's energy. */
+
+#include <Simbody.h>
+
+#include <memory>
+
+#include "flexbeam/BuildCheck.h"
+
+namespace flexbeam {
+
+namespace internal {
+class FlexibleElement;
+}
+
+class FlexibleBeamSubsystem : public SimTK::ForceSubsystem {
+public:
+    /** Adds itself to `system`, which takes ownership. */
+    explicit FlexibleBeamSubsystem(SimTK::MultibodySystem& system);
+
+    int getNumElements() const;
+
+    /** Kinetic energy of the elements beyond what Simbody's matter subsystem reports
+    (Velocity stage). */
+    SimTK::Real calcKineticEnergy(const SimTK::State& state) const;
+    /** Total energy of the whole system: Simbody's kinetic and potential energy (which includes
+    this subsystem's potential energy) plus calcKineticEnergy() (Dynamics stage). */
+    SimTK::Real calcEnergy(const SimTK::State& state) const;
+    /** Largest difference between the interface accelerations predicted by the coupling at
+    Dynamics stage and those Simbody computed at Acceleration stage: round-off when all is well
+    (Acceleration stage). */
+    SimTK::Real getCouplingResidual(const SimTK::State& state) const;
+
+    /** Internal: adds an element; returns its index. Topology changes until realizeTopology. */
+    int adoptElement(std::shared_ptr<internal::FlexibleElement> element);
+    /** Internal: first Z index of element `e` within this subsystem's Z (after Model). */
+    int getElementZStart(int e) const;
+    const SimTK::MultibodySystem& getMultibodySystem() const;
+
+    SimTK_PIMPL_DOWNCAST(FlexibleBeamSubsystem, SimTK::ForceSubsystem);
+    class Guts;
+    const Guts& getGuts() const;
+    Guts& updGuts();
+};
+
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_FLEXIBLE_BEAM_SUBSYSTEM_H_

@@ -1,0 +1,274 @@
+#include "flexbeam/FlexibleBeamSubsystem.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "FlexibleBeamSubsystemGuts.h"
+
+namespace flexbeam {
+
+using SimTK::SpatialVec;
+using SimTK::Stage;
+using SimTK::State;
+
+namespace {
+
+Eigen::VectorXd slice(const SimTK::Vector& z, int start, int size) {
+    Eigen::VectorXd out(size);
+    for (int i = 0; i < size; ++i) out(i) = z[start + i];
+    return out;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Guts
+// ---------------------------------------------------------------------------------------------
+
+FlexibleBeamSubsystem::Guts::Guts() : SimTK::ForceSubsystem::Guts("FlexibleBeamSubsystem", "0.1") {}
+
+int FlexibleBeamSubsystem::Guts::adoptElement(std::shared_ptr<internal::FlexibleElement> element) {
+    if (!element) throw std::invalid_argument("FlexibleBeamSubsystem::adoptElement: null element");
+    elements_.push_back(std::move(element));
+    invalidateSubsystemTopologyCache();
+    return int(elements_.size()) - 1;
+}
+
+Eigen::VectorXd FlexibleBeamSubsystem::Guts::getElementZ(const State& s, int e) const {
+    return slice(getZ(s), zStart_[e], elements_[e]->getNumZ());
+}
+
+internal::ElementContext FlexibleBeamSubsystem::Guts::makeContext(const State& s) const {
+    const SimTK::MultibodySystem& system = getMultibodySystem();
+    SimTK::Vec3 gravity(0);
+    // Gravity acts on the elements' own mass (not Simbody bodies): sum every enabled
+    // Force::Gravity of every GeneralForceSubsystem.
+    for (SimTK::SubsystemIndex i(0); i < system.getNumSubsystems(); ++i) {
+        const SimTK::Subsystem& sub = system.getSubsystem(i);
+        // Simbody 3.7's GeneralForceSubsystem::isInstanceOf() accepts any force subsystem, so
+        // its guts are recognized by name as well.
+        if (!SimTK::ForceSubsystem::isInstanceOf(sub) ||
+            std::string(sub.getName()) != "GeneralForceSubsystem")
+            continue;
+        const auto& forces =
+            SimTK::GeneralForceSubsystem::downcast(SimTK::ForceSubsystem::downcast(sub));
+        for (SimTK::ForceIndex f(0); f < forces.getNumForces(); ++f) {
+            const SimTK::Force& force = forces.getForce(f);
+            if (SimTK::Force::Gravity::isInstanceOf(force) && !forces.isForceDisabled(s, f))
+                gravity += SimTK::Force::Gravity::downcast(force).getGravityVector(s);
+        }
+    }
+    return {system, gravity};
+}
+
+int FlexibleBeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
+    // The pre-solve must see every other force: MultibodySystem realizes force subsystems in
+    // the order they were added, so nothing that applies forces may come after this one.
+    const SimTK::System& system = getSystem();
+    for (SimTK::SubsystemIndex i(getMySubsystemIndex() + 1); i < system.getNumSubsystems(); ++i)
+        if (SimTK::ForceSubsystem::isInstanceOf(system.getSubsystem(i)))
+            throw std::logic_error(
+                "FlexibleBeamSubsystem must be the last force subsystem of its MultibodySystem, "
+                "but force subsystem '" + std::string(system.getSubsystem(i).getName()) +
+                "' was added after it. Create the FlexibleBeamSubsystem after every other force "
+                "subsystem (e.g. after GeneralForceSubsystem).");
+
+    const SimTK::MultibodySystem& mbs = getMultibodySystem();
+    zStart_.assign(elements_.size(), 0);
+    interfaceStart_.assign(elements_.size(), 0);
+    int z = 0, interface = 0;
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        elements_[e]->checkTopology(mbs);
+        zStart_[e] = z, interfaceStart_[e] = interface;
+        z += elements_[e]->getNumZ();
+        interface += elements_[e]->getInterface().size();
+    }
+    interfaceSize_ = interface;
+    SimTK::Vector zInit(z, 0.0);
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        const Eigen::VectorXd d = elements_[e]->getDefaultZ();
+        for (int i = 0; i < d.size(); ++i) zInit[zStart_[e] + i] = d(i);
+    }
+    if (z > 0) allocateZ(s, zInit);
+    predictedIndex_ = allocateCacheEntry(s, Stage::Dynamics, new SimTK::Value<Eigen::VectorXd>());
+    residualIndex_ = allocateCacheEntry(s, Stage::Acceleration, new SimTK::Value<SimTK::Real>(0));
+    return 0;
+}
+
+Eigen::VectorXd FlexibleBeamSubsystem::Guts::gatherAccelerations(
+    const SimTK::Vector& udot, const SimTK::Vector_<SpatialVec>& A_GB) const {
+    Eigen::VectorXd acc(interfaceSize_);
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        const internal::ElementInterface& in = elements_[e]->getInterface();
+        int k = interfaceStart_[e];
+        for (SimTK::MobilizedBodyIndex b : in.bodies)
+            for (int part = 0; part < 2; ++part)
+                for (int i = 0; i < 3; ++i) acc(k++) = A_GB[b][part][i];
+        for (SimTK::UIndex u : in.mobilities) acc(k++) = udot[u];
+    }
+    return acc;
+}
+
+void FlexibleBeamSubsystem::Guts::scatterForces(const Eigen::VectorXd& forces,
+                                                SimTK::Vector& mobilityForces,
+                                                SimTK::Vector_<SpatialVec>& bodyForces) const {
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        const internal::ElementInterface& in = elements_[e]->getInterface();
+        int k = interfaceStart_[e];
+        for (SimTK::MobilizedBodyIndex b : in.bodies)
+            for (int part = 0; part < 2; ++part)
+                for (int i = 0; i < 3; ++i) bodyForces[b][part][i] += forces(k++);
+        for (SimTK::UIndex u : in.mobilities) mobilityForces[u] += forces(k++);
+    }
+}
+
+void FlexibleBeamSubsystem::Guts::writeZDot(const State& s, const Eigen::VectorXd& acc) const {
+    const internal::ElementContext context = makeContext(s);
+    SimTK::Vector& zdot = updZDot(s);
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        const int n = elements_[e]->getInterface().size();
+        const Eigen::VectorXd ze = elements_[e]->calcZDot(
+            s, context, getElementZ(s, int(e)), acc.segment(interfaceStart_[e], n));
+        for (int i = 0; i < ze.size(); ++i) zdot[zStart_[e] + i] = ze(i);
+    }
+}
+
+int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
+    if (elements_.empty()) return 0;
+    const SimTK::MultibodySystem& mbs = getMultibodySystem();
+    const SimTK::SimbodyMatterSubsystem& matter = mbs.getMatterSubsystem();
+    const int N = interfaceSize_;
+
+    // Simbody's response to forces is affine: acc = acc0 + Psi * forces (docs/simbody.md §2.2).
+    // acc0 includes every other applied force, constraints and prescribed motion.
+    const SimTK::Vector otherMobility = mbs.getMobilityForces(s, Stage::Dynamics);
+    const SimTK::Vector_<SpatialVec> otherBody = mbs.getRigidBodyForces(s, Stage::Dynamics);
+    SimTK::Vector udot;
+    SimTK::Vector_<SpatialVec> A_GB;
+    matter.calcAcceleration(s, otherMobility, otherBody, udot, A_GB);
+    const Eigen::VectorXd acc0 = gatherAccelerations(udot, A_GB);
+    Eigen::MatrixXd Psi(N, N);
+    for (int j = 0; j < N; ++j) {
+        SimTK::Vector mobility = otherMobility;
+        SimTK::Vector_<SpatialVec> body = otherBody;
+        scatterForces(Eigen::VectorXd::Unit(N, j), mobility, body);
+        matter.calcAcceleration(s, mobility, body, udot, A_GB);
+        Psi.col(j) = gatherAccelerations(udot, A_GB) - acc0;
+    }
+
+    // Every element: forces = rhs - inertia * acc. Jointly: (I + D Psi) F = rhs - D acc0.
+    const internal::ElementContext context = makeContext(s);
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(N, N);
+    Eigen::VectorXd rhs(N);
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
+        Eigen::MatrixXd inertia;
+        Eigen::VectorXd r;
+        elements_[e]->calcInterfaceForces(s, context, getElementZ(s, int(e)), inertia, r);
+        D.block(k, k, n, n) = inertia;
+        rhs.segment(k, n) = r;
+    }
+    const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(N, N) + D * Psi;
+    const Eigen::VectorXd forces = A.partialPivLu().solve(rhs - D * acc0);
+
+    scatterForces(forces, mbs.updMobilityForces(s, Stage::Dynamics),
+                  mbs.updRigidBodyForces(s, Stage::Dynamics));
+    const Eigen::VectorXd predicted = acc0 + Psi * forces;
+    SimTK::Value<Eigen::VectorXd>::updDowncast(updCacheEntry(s, predictedIndex_)) = predicted;
+    markCacheValueRealized(s, predictedIndex_);
+    writeZDot(s, predicted);  // zdot is valid from Dynamics; refreshed at Acceleration
+    return 0;
+}
+
+int FlexibleBeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s) const {
+    if (elements_.empty()) return 0;
+    const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
+    SimTK::Vector_<SpatialVec> A_GB(matter.getNumBodies(), SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+    for (const auto& element : elements_)
+        for (SimTK::MobilizedBodyIndex b : element->getInterface().bodies)
+            A_GB[b] = matter.getMobilizedBody(b).getBodyAcceleration(s);
+    const Eigen::VectorXd actual = gatherAccelerations(matter.getUDot(s), A_GB);
+    const Eigen::VectorXd& predicted =
+        SimTK::Value<Eigen::VectorXd>::downcast(getCacheEntry(s, predictedIndex_));
+    SimTK::Value<SimTK::Real>::updDowncast(updCacheEntry(s, residualIndex_)) =
+        (actual - predicted).lpNorm<Eigen::Infinity>();
+    markCacheValueRealized(s, residualIndex_);
+    writeZDot(s, actual);
+    return 0;
+}
+
+SimTK::Real FlexibleBeamSubsystem::Guts::getCouplingResidual(const State& s) const {
+    if (elements_.empty()) return 0;
+    return SimTK::Value<SimTK::Real>::downcast(getCacheEntry(s, residualIndex_));
+}
+
+SimTK::Real FlexibleBeamSubsystem::Guts::calcPotentialEnergy(const State& s) const {
+    const internal::ElementContext context = makeContext(s);
+    SimTK::Real energy = 0;
+    for (std::size_t e = 0; e < elements_.size(); ++e)
+        energy += elements_[e]->calcPotentialEnergy(s, context, getElementZ(s, int(e)));
+    return energy;
+}
+
+SimTK::Real FlexibleBeamSubsystem::Guts::calcElementKineticEnergy(const State& s) const {
+    SimTK::Real energy = 0;
+    for (std::size_t e = 0; e < elements_.size(); ++e)
+        energy += elements_[e]->calcKineticEnergy(s, getElementZ(s, int(e)));
+    return energy;
+}
+
+int FlexibleBeamSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
+    const State& s, Stage stage, SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const {
+    if (stage != Stage::Position) return 0;
+    for (std::size_t e = 0; e < elements_.size(); ++e)
+        elements_[e]->appendDecorations(s, getElementZ(s, int(e)), geometry);
+    return 0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Handle
+// ---------------------------------------------------------------------------------------------
+
+FlexibleBeamSubsystem::FlexibleBeamSubsystem(SimTK::MultibodySystem& system) {
+    adoptSubsystemGuts(new Guts());
+    system.addForceSubsystem(*this);  // the system takes ownership of the guts
+}
+
+bool FlexibleBeamSubsystem::isInstanceOf(const SimTK::ForceSubsystem& s) {
+    return dynamic_cast<const Guts*>(&s.getRep()) != nullptr;
+}
+const FlexibleBeamSubsystem& FlexibleBeamSubsystem::downcast(const SimTK::ForceSubsystem& s) {
+    if (!isInstanceOf(s)) throw std::invalid_argument("not a FlexibleBeamSubsystem");
+    return static_cast<const FlexibleBeamSubsystem&>(s);
+}
+FlexibleBeamSubsystem& FlexibleBeamSubsystem::updDowncast(SimTK::ForceSubsystem& s) {
+    if (!isInstanceOf(s)) throw std::invalid_argument("not a FlexibleBeamSubsystem");
+    return static_cast<FlexibleBeamSubsystem&>(s);
+}
+
+const FlexibleBeamSubsystem::Guts& FlexibleBeamSubsystem::getGuts() const {
+    return dynamic_cast<const Guts&>(getRep());
+}
+FlexibleBeamSubsystem::Guts& FlexibleBeamSubsystem::updGuts() {
+    return dynamic_cast<Guts&>(updRep());
+}
+
+int FlexibleBeamSubsystem::getNumElements() const { return getGuts().getNumElements(); }
+int FlexibleBeamSubsystem::adoptElement(std::shared_ptr<internal::FlexibleElement> element) {
+    return updGuts().adoptElement(std::move(element));
+}
+int FlexibleBeamSubsystem::getElementZStart(int e) const { return getGuts().getElementZStart(e); }
+const SimTK::MultibodySystem& FlexibleBeamSubsystem::getMultibodySystem() const {
+    return getGuts().getMultibodySystem();
+}
+SimTK::Real FlexibleBeamSubsystem::calcKineticEnergy(const State& s) const {
+    return getGuts().calcElementKineticEnergy(s);
+}
+SimTK::Real FlexibleBeamSubsystem::calcEnergy(const State& s) const {
+    return getMultibodySystem().calcEnergy(s) + calcKineticEnergy(s);
+}
+SimTK::Real FlexibleBeamSubsystem::getCouplingResidual(const State& s) const {
+    return getGuts().getCouplingResidual(s);
+}
+
+}  // namespace flexbeam

@@ -1,0 +1,61 @@
+#ifndef FLEXBEAM_SIMBODY_FLEXIBLE_BEAM_SUBSYSTEM_GUTS_H_
+#define FLEXBEAM_SIMBODY_FLEXIBLE_BEAM_SUBSYSTEM_GUTS_H_
+
+/** @file
+Implementation of FlexibleBeamSubsystem: Z state of all elements, the joint pre-solve at
+Dynamics stage and the zdot refresh at Acceleration stage (docs/simbody.md §2). */
+
+#include <simbody/internal/ForceSubsystemGuts.h>
+
+#include <memory>
+#include <vector>
+
+#include "FlexibleElement.h"
+#include "flexbeam/FlexibleBeamSubsystem.h"
+
+namespace flexbeam {
+
+class FlexibleBeamSubsystem::Guts : public SimTK::ForceSubsystem::Guts {
+public:
+    Guts();
+    Guts* cloneImpl() const override { return new Guts(*this); }
+
+    int adoptElement(std::shared_ptr<internal::FlexibleElement> element);
+    int getNumElements() const { return int(elements_.size()); }
+    const internal::FlexibleElement& getElement(int e) const { return *elements_[e]; }
+    int getElementZStart(int e) const { return zStart_[e]; }
+
+    /** The element's slice of this subsystem's Z. */
+    Eigen::VectorXd getElementZ(const SimTK::State& s, int e) const;
+    internal::ElementContext makeContext(const SimTK::State& s) const;
+
+    SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+    SimTK::Real calcElementKineticEnergy(const SimTK::State& s) const;
+    SimTK::Real getCouplingResidual(const SimTK::State& s) const;
+
+    int realizeSubsystemTopologyImpl(SimTK::State& s) const override;
+    int realizeSubsystemDynamicsImpl(const SimTK::State& s) const override;
+    int realizeSubsystemAccelerationImpl(const SimTK::State& s) const override;
+    int calcDecorativeGeometryAndAppendImpl(
+        const SimTK::State& s, SimTK::Stage stage,
+        SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const override;
+
+private:
+    /** Interface accelerations of every element, stacked, from Simbody's results. */
+    Eigen::VectorXd gatherAccelerations(const SimTK::Vector& udot,
+                                        const SimTK::Vector_<SimTK::SpatialVec>& A_GB) const;
+    /** Adds stacked interface forces into Simbody's force arrays. */
+    void scatterForces(const Eigen::VectorXd& forces, SimTK::Vector& mobilityForces,
+                       SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
+    void writeZDot(const SimTK::State& s, const Eigen::VectorXd& accelerations) const;
+
+    std::vector<std::shared_ptr<internal::FlexibleElement>> elements_;
+    // Topology-stage results.
+    mutable std::vector<int> zStart_, interfaceStart_;
+    mutable int interfaceSize_ = 0;
+    mutable SimTK::CacheEntryIndex predictedIndex_, residualIndex_;
+};
+
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_SIMBODY_FLEXIBLE_BEAM_SUBSYSTEM_GUTS_H_

@@ -1,0 +1,75 @@
+#ifndef FLEXBEAM_SIMBODY_FLEXIBLE_ELEMENT_H_
+#define FLEXBEAM_SIMBODY_FLEXIBLE_ELEMENT_H_
+
+/** @file
+The small internal interface through which FlexibleBeamSubsystem couples an element with extra
+(Z) state to Simbody exactly (docs/simbody.md §2). An element names its interface: Simbody
+bodies (spatial acceleration A_GB, spatial force at the body origin, both in Ground) and
+mobilities (udot, mobility force). At Dynamics stage it states the forces it applies to its
+interface as an affine function of the interface accelerations,
+    forces = rhs - inertia * accelerations,
+having eliminated its own internal accelerations (the Schur complement of its modes). The
+subsystem solves all elements and Simbody jointly; then each element computes its zdot from
+the interface accelerations. Elements simpler than a beam (a point mass sliding on a spring
+inside a body) test the coupling against native Simbody models. */
+
+#include <Eigen/Dense>
+#include <Simbody.h>
+
+#include <string>
+#include <vector>
+
+#include "flexbeam/BuildCheck.h"
+
+namespace flexbeam {
+namespace internal {
+
+struct ElementInterface {
+    std::vector<SimTK::MobilizedBodyIndex> bodies;
+    std::vector<SimTK::UIndex> mobilities;
+    int size() const { return 6 * int(bodies.size()) + int(mobilities.size()); }
+};
+
+/** What the subsystem tells an element at Dynamics stage. */
+struct ElementContext {
+    const SimTK::MultibodySystem& system;
+    SimTK::Vec3 gravity;  ///< sum of the enabled Force::Gravity vectors, in Ground
+};
+
+class FlexibleElement {
+public:
+    virtual ~FlexibleElement() = default;
+
+    virtual std::string getName() const = 0;
+    /** Throws if the element does not fit `system` (e.g. a body of another system). */
+    virtual void checkTopology(const SimTK::MultibodySystem& system) const = 0;
+    virtual const ElementInterface& getInterface() const = 0;
+    virtual int getNumZ() const = 0;
+    virtual Eigen::VectorXd getDefaultZ() const { return Eigen::VectorXd::Zero(getNumZ()); }
+
+    /** Forces on the interface = rhs - inertia * accelerations (state at Velocity stage). */
+    virtual void calcInterfaceForces(const SimTK::State& state, const ElementContext& context,
+                                     const Eigen::VectorXd& z, Eigen::MatrixXd& inertia,
+                                     Eigen::VectorXd& rhs) const = 0;
+    /** zdot given the interface accelerations (ordered as the interface: A_GB of each body as
+    (angular, linear), then each udot). */
+    virtual Eigen::VectorXd calcZDot(const SimTK::State& state, const ElementContext& context,
+                                     const Eigen::VectorXd& z,
+                                     const Eigen::VectorXd& accelerations) const = 0;
+
+    /** Kinetic energy the element adds to what Simbody's matter reports (Velocity stage). */
+    virtual SimTK::Real calcKineticEnergy(const SimTK::State& state,
+                                          const Eigen::VectorXd& z) const = 0;
+    /** Potential energy the element adds to what Simbody's other forces report. */
+    virtual SimTK::Real calcPotentialEnergy(const SimTK::State& state,
+                                            const ElementContext& context,
+                                            const Eigen::VectorXd& z) const = 0;
+
+    virtual void appendDecorations(const SimTK::State&, const Eigen::VectorXd& /*z*/,
+                                   SimTK::Array_<SimTK::DecorativeGeometry>&) const {}
+};
+
+}  // namespace internal
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_SIMBODY_FLEXIBLE_ELEMENT_H_

@@ -1,0 +1,102 @@
+#ifndef FLEXBEAM_TESTS_SLIDER_ELEMENT_H_
+#define FLEXBEAM_TESTS_SLIDER_ELEMENT_H_
+
+// The simplest flexible element: a point mass m sliding along a unit direction d fixed in body
+// B, through the point r0 of B, held by a spring k and damper c (s = 0 at r0). Its state
+// z = (s, sdot) is extra state of FlexibleBeamSubsystem; the same mechanics built natively in
+// Simbody is a Slider body with a MobilityLinearSpring and MobilityLinearDamper.
+//
+// With everything in Ground: r = R_GB (r0 + s d), d_G = R_GB d, and for B's spatial
+// acceleration (alpha, a) the point accelerates as
+//   pddot = a + alpha x r + kappa + sddot d_G,  kappa = w x (w x r) + 2 sdot w x d_G.
+// Along d_G:  m sddot = m d_G.g - k s - c sdot - m d_G.(a + alpha x r + kappa).
+// The point pushes on B with F = -m (pddot - g) at r; eliminating sddot,
+//   F = -m P (a - r~ alpha + kappa - g) + d_G (k s + c sdot),   P = I - d_G d_G^T,
+// and moment r x F about B's origin: affine in (alpha, a), as the interface requires.
+
+#include "FlexibleElement.h"
+
+namespace flexbeam {
+namespace test {
+
+class SliderElement : public internal::FlexibleElement {
+public:
+    SliderElement(const SimTK::MobilizedBody& body, const SimTK::Vec3& r0, const SimTK::UnitVec3& d,
+                  double mass, double stiffness, double damping, double s0, double sdot0)
+        : body_(body), r0_(r0), d_(d), m_(mass), k_(stiffness), c_(damping), s0_(s0), sdot0_(sdot0) {
+        interface_.bodies = {body.getMobilizedBodyIndex()};
+    }
+    std::string getName() const override { return "slider"; }
+    void checkTopology(const SimTK::MultibodySystem& system) const override {
+        if (&body_.getMatterSubsystem().getSystem() != &system)
+            throw std::invalid_argument("SliderElement: body belongs to another system");
+    }
+    const internal::ElementInterface& getInterface() const override { return interface_; }
+    int getNumZ() const override { return 2; }
+    Eigen::VectorXd getDefaultZ() const override { return Eigen::Vector2d(s0_, sdot0_); }
+
+    void calcInterfaceForces(const SimTK::State& state, const internal::ElementContext& context,
+                             const Eigen::VectorXd& z, Eigen::MatrixXd& inertia,
+                             Eigen::VectorXd& rhs) const override {
+        const Kinematics k = kinematics(state, z);
+        const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - k.d * k.d.transpose();
+        const Eigen::Vector3d g = toEigen(context.gravity);
+        const Eigen::Matrix3d rSkew = skew(k.r);
+        Eigen::Matrix<double, 3, 6> DF;
+        DF << -m_ * P * rSkew, m_ * P;
+        const Eigen::Vector3d F0 = -m_ * P * (k.kappa - g) + k.d * (k_ * z(0) + c_ * z(1));
+        inertia.resize(6, 6);
+        inertia << rSkew * DF, DF;
+        rhs.resize(6);
+        rhs << rSkew * F0, F0;
+    }
+    Eigen::VectorXd calcZDot(const SimTK::State& state, const internal::ElementContext& context,
+                             const Eigen::VectorXd& z, const Eigen::VectorXd& acc) const override {
+        const Kinematics k = kinematics(state, z);
+        const Eigen::Vector3d alpha = acc.head<3>(), a = acc.segment<3>(3);
+        const double sddot = k.d.dot(toEigen(context.gravity)) - (k_ * z(0) + c_ * z(1)) / m_ -
+                             k.d.dot(a + alpha.cross(k.r) + k.kappa);
+        return Eigen::Vector2d(z(1), sddot);
+    }
+    SimTK::Real calcKineticEnergy(const SimTK::State& state, const Eigen::VectorXd& z) const override {
+        const Kinematics k = kinematics(state, z);
+        return 0.5 * m_ * (k.v + k.w.cross(k.r) + z(1) * k.d).squaredNorm();
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State& state, const internal::ElementContext& context,
+                                    const Eigen::VectorXd& z) const override {
+        const Kinematics k = kinematics(state, z);
+        return 0.5 * k_ * z(0) * z(0) - m_ * toEigen(context.gravity).dot(k.origin + k.r);
+    }
+
+private:
+    struct Kinematics {
+        Eigen::Vector3d r, d, w, v, origin, kappa;
+    };
+    static Eigen::Vector3d toEigen(const SimTK::Vec3& x) { return {x[0], x[1], x[2]}; }
+    static Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+        Eigen::Matrix3d S;
+        S << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
+        return S;
+    }
+    Kinematics kinematics(const SimTK::State& state, const Eigen::VectorXd& z) const {
+        const SimTK::Transform& X = body_.getBodyTransform(state);
+        const SimTK::SpatialVec& V = body_.getBodyVelocity(state);
+        Kinematics k;
+        k.r = toEigen(X.R() * (r0_ + z(0) * SimTK::Vec3(d_)));
+        k.d = toEigen(X.R() * SimTK::Vec3(d_));
+        k.w = toEigen(V[0]), k.v = toEigen(V[1]), k.origin = toEigen(X.p());
+        k.kappa = k.w.cross(k.w.cross(k.r)) + 2 * z(1) * k.w.cross(k.d);
+        return k;
+    }
+
+    SimTK::MobilizedBody body_;
+    SimTK::Vec3 r0_;
+    SimTK::UnitVec3 d_;
+    double m_, k_, c_, s0_, sdot0_;
+    internal::ElementInterface interface_;
+};
+
+}  // namespace test
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_TESTS_SLIDER_ELEMENT_H_

@@ -40,3 +40,4 @@ function(flexbeam_simbody_test name)
 endfunction()
 
 flexbeam_simbody_test(test_coupling_equivalence)
+flexbeam_simbody_test(test_flexible_beam)

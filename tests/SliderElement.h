@@ -35,9 +35,9 @@ public:
     int getNumZ() const override { return 2; }
     Eigen::VectorXd getDefaultZ() const override { return Eigen::Vector2d(s0_, sdot0_); }
 
-    void calcInterfaceForces(const SimTK::State& state, const internal::ElementContext& context,
-                             const Eigen::VectorXd& z, Eigen::MatrixXd& inertia,
-                             Eigen::VectorXd& rhs) const override {
+    internal::InterfaceLinearization linearize(const SimTK::State& state,
+                                               const internal::ElementContext& context,
+                                               const Eigen::VectorXd& z) const override {
         const Kinematics k = kinematics(state, z);
         const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - k.d * k.d.transpose();
         const Eigen::Vector3d g = toEigen(context.gravity);
@@ -45,18 +45,18 @@ public:
         Eigen::Matrix<double, 3, 6> DF;
         DF << -m_ * P * rSkew, m_ * P;
         const Eigen::Vector3d F0 = -m_ * P * (k.kappa - g) + k.d * (k_ * z(0) + c_ * z(1));
-        inertia.resize(6, 6);
-        inertia << rSkew * DF, DF;
-        rhs.resize(6);
-        rhs << rSkew * F0, F0;
-    }
-    Eigen::VectorXd calcZDot(const SimTK::State& state, const internal::ElementContext& context,
-                             const Eigen::VectorXd& z, const Eigen::VectorXd& acc) const override {
-        const Kinematics k = kinematics(state, z);
-        const Eigen::Vector3d alpha = acc.head<3>(), a = acc.segment<3>(3);
-        const double sddot = k.d.dot(toEigen(context.gravity)) - (k_ * z(0) + c_ * z(1)) / m_ -
-                             k.d.dot(a + alpha.cross(k.r) + k.kappa);
-        return Eigen::Vector2d(z(1), sddot);
+        internal::InterfaceLinearization lin;
+        lin.inertia.resize(6, 6);
+        lin.inertia << rSkew * DF, DF;
+        lin.rhs.resize(6);
+        lin.rhs << rSkew * F0, F0;
+        // sddot = d.g - (k s + c sdot)/m - d.kappa - (r x d).alpha - d.a
+        lin.zdotBias = Eigen::Vector2d(z(1), k.d.dot(g) - (k_ * z(0) + c_ * z(1)) / m_ -
+                                                 k.d.dot(k.kappa));
+        lin.zdotGain = Eigen::MatrixXd::Zero(2, 6);
+        lin.zdotGain.block<1, 3>(1, 0) = -k.r.cross(k.d).transpose();
+        lin.zdotGain.block<1, 3>(1, 3) = -k.d.transpose();
+        return lin;
     }
     SimTK::Real calcKineticEnergy(const SimTK::State& state, const Eigen::VectorXd& z) const override {
         const Kinematics k = kinematics(state, z);

@@ -40,7 +40,8 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
       field(mesh, basis.transformation, opts.secondOrder),
       monomials(int(basis.mass.rows()), opts.secondOrder),
       invariants(model::computeInertiaInvariants(mesh, field, monomials)),
-      tipPose(field, mesh.getLength(), opts.variant) {
+      tipPose(field, mesh.getLength(), opts.variant),
+      mobilizerTipPose(tipPose.inMobilizerCoordinates(opts.variant)) {
     const int n = int(basis.mass.rows());
     modalMass = model::InertiaEvaluation(invariants, monomials, Eigen::VectorXd::Zero(n),
                                          Eigen::VectorXd::Zero(n))

@@ -31,6 +31,7 @@ public:
     model::MonomialBasis monomials;
     model::InertiaInvariants invariants;
     model::TipPoseMap tipPose;
+    model::TipPoseMap mobilizerTipPose;  // tipPose in the tip mobilizer's coordinates
     Eigen::MatrixXd modalMass;  // ∫rho S^T S: the elastic block of M at qbar = 0
     Eigen::MatrixXd damping;
 };

@@ -24,6 +24,31 @@ TipPoseMap::TipPoseMap(const SecondOrderField& field, double length, BeamVariant
     }
 }
 
+TipPoseMap TipPoseMap::inMobilizerCoordinates(BeamVariant variant) const {
+    TipPoseMap m;
+    const int nb = getNumBoundary();
+    m.linear_.resize(nb, linear_.cols());
+    m.quadratic_.resize(nb);
+    if (variant == BeamVariant::Planar) {  // MobilizedBody::Planar: (angle about z, x, y)
+        const int order[] = {2, 0, 1};
+        for (int j = 0; j < 3; ++j)
+            m.linear_.row(j) = linear_.row(order[j]), m.quadratic_[j] = quadratic_[order[j]];
+        return m;
+    }
+    // MobilizedBody::Bushing: body-fixed X-Y-Z angles (e1, e2, e3), then translation. Their
+    // rotation equals exp(vartheta~) to second order when (BCH formula, theory §4.4)
+    //   e = vartheta - 1/2 (theta2 theta3, -theta1 theta3, theta1 theta2),
+    // theta being the first-order part of vartheta (the boundary rotation coordinates).
+    const int order[] = {3, 4, 5, 0, 1, 2};
+    for (int j = 0; j < 6; ++j)
+        m.linear_.row(j) = linear_.row(order[j]), m.quadratic_[j] = quadratic_[order[j]];
+    const auto theta = [&](int i) { return Eigen::RowVectorXd(linear_.row(3 + i)); };
+    m.quadratic_[0] -= 0.5 * symmetricProduct(theta(1), theta(2));
+    m.quadratic_[1] += 0.5 * symmetricProduct(theta(0), theta(2));
+    m.quadratic_[2] -= 0.5 * symmetricProduct(theta(0), theta(1));
+    return m;
+}
+
 Eigen::VectorXd TipPoseMap::evaluate(const Eigen::VectorXd& q) const {
     Eigen::VectorXd p = linear_ * q;
     for (int j = 0; j < getNumBoundary(); ++j) p(j) += q.dot(quadratic_[j] * q);
@@ -40,7 +65,9 @@ Eigen::VectorXd TipPoseMap::solveBoundary(const Eigen::VectorXd& pose,
                                           const Eigen::VectorXd& modes) const {
     const int nb = getNumBoundary();
     Eigen::VectorXd q(nb + modes.size());
-    q << pose, modes;  // P = qbar_b + h: qbar_b = pose is the first-order guess
+    q << Eigen::VectorXd::Zero(nb), modes;
+    // First-order guess from the linear part (the identity, or a permutation of it).
+    q.head(nb) = linear_.leftCols(nb).partialPivLu().solve(pose - linear_ * q);
     for (int iteration = 0; iteration < 50; ++iteration) {
         const Eigen::VectorXd residual = evaluate(q) - pose;
         if (residual.norm() <= 1e-15 * (1 + pose.norm())) return q.head(nb);

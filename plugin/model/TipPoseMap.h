@@ -18,6 +18,12 @@ class TipPoseMap {
 public:
     TipPoseMap(const SecondOrderField& field, double length, BeamVariant variant);
 
+    /** The same pose in the coordinates of the Simbody mobilizer that carries the tip body
+    (theory §4.4): Planar (vartheta3, t1, t2) for MobilizedBody::Planar; Spatial body-fixed
+    X-Y-Z angles then translation for MobilizedBody::Bushing, whose rotation agrees with
+    exp(vartheta~) to second order. */
+    TipPoseMap inMobilizerCoordinates(BeamVariant variant) const;
+
     int getNumBoundary() const { return int(linear_.rows()); }
     Eigen::VectorXd evaluate(const Eigen::VectorXd& q) const;
     Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const;
@@ -27,6 +33,7 @@ public:
     Eigen::VectorXd solveBoundary(const Eigen::VectorXd& pose, const Eigen::VectorXd& modes) const;
 
 private:
+    TipPoseMap() = default;
     Eigen::MatrixXd linear_;                // nb x n
     std::vector<Eigen::MatrixXd> quadratic_;  // nb of n x n
 };

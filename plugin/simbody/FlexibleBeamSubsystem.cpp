@@ -75,23 +75,33 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
 
     const SimTK::MultibodySystem& mbs = getMultibodySystem();
     zStart_.assign(elements_.size(), 0);
-    interfaceStart_.assign(elements_.size(), 0);
-    int z = 0, interface = 0;
+    int z = 0;
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         elements_[e]->checkTopology(mbs);
-        zStart_[e] = z, interfaceStart_[e] = interface;
+        zStart_[e] = z;
         z += elements_[e]->getNumZ();
-        interface += elements_[e]->getInterface().size();
     }
-    interfaceSize_ = interface;
     SimTK::Vector zInit(z, 0.0);
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         const Eigen::VectorXd d = elements_[e]->getDefaultZ();
         for (int i = 0; i < d.size(); ++i) zInit[zStart_[e] + i] = d(i);
     }
     if (z > 0) allocateZ(s, zInit);
-    predictedIndex_ = allocateCacheEntry(s, Stage::Dynamics, new SimTK::Value<Eigen::VectorXd>());
+    couplingIndex_ = allocateCacheEntry(s, Stage::Dynamics, new SimTK::Value<CouplingCache>());
     residualIndex_ = allocateCacheEntry(s, Stage::Acceleration, new SimTK::Value<SimTK::Real>(0));
+    return 0;
+}
+
+int FlexibleBeamSubsystem::Guts::realizeSubsystemModelImpl(State& s) const {
+    // Mobility indices exist from Model stage on (Simbody assigns them in realizeModel).
+    interfaceStart_.assign(elements_.size(), 0);
+    int interface = 0;
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        elements_[e]->resolveInterface(s);
+        interfaceStart_[e] = interface;
+        interface += elements_[e]->getInterface().size();
+    }
+    interfaceSize_ = interface;
     return 0;
 }
 
@@ -122,13 +132,13 @@ void FlexibleBeamSubsystem::Guts::scatterForces(const Eigen::VectorXd& forces,
     }
 }
 
-void FlexibleBeamSubsystem::Guts::writeZDot(const State& s, const Eigen::VectorXd& acc) const {
-    const internal::ElementContext context = makeContext(s);
+void FlexibleBeamSubsystem::Guts::writeZDot(const State& s, const CouplingCache& cache,
+                                            const Eigen::VectorXd& acc) const {
     SimTK::Vector& zdot = updZDot(s);
     for (std::size_t e = 0; e < elements_.size(); ++e) {
-        const int n = elements_[e]->getInterface().size();
-        const Eigen::VectorXd ze = elements_[e]->calcZDot(
-            s, context, getElementZ(s, int(e)), acc.segment(interfaceStart_[e], n));
+        const internal::InterfaceLinearization& lin = cache.elements[e];
+        const Eigen::VectorXd ze =
+            lin.zdotBias + lin.zdotGain * acc.segment(interfaceStart_[e], lin.zdotGain.cols());
         for (int i = 0; i < ze.size(); ++i) zdot[zStart_[e] + i] = ze(i);
     }
 }
@@ -158,25 +168,25 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
 
     // Every element: forces = rhs - inertia * acc. Jointly: (I + D Psi) F = rhs - D acc0.
     const internal::ElementContext context = makeContext(s);
+    CouplingCache& cache =
+        SimTK::Value<CouplingCache>::updDowncast(updCacheEntry(s, couplingIndex_)).upd();
+    cache.elements.resize(elements_.size());
     Eigen::MatrixXd D = Eigen::MatrixXd::Zero(N, N);
     Eigen::VectorXd rhs(N);
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
-        Eigen::MatrixXd inertia;
-        Eigen::VectorXd r;
-        elements_[e]->calcInterfaceForces(s, context, getElementZ(s, int(e)), inertia, r);
-        D.block(k, k, n, n) = inertia;
-        rhs.segment(k, n) = r;
+        cache.elements[e] = elements_[e]->linearize(s, context, getElementZ(s, int(e)));
+        D.block(k, k, n, n) = cache.elements[e].inertia;
+        rhs.segment(k, n) = cache.elements[e].rhs;
     }
     const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(N, N) + D * Psi;
     const Eigen::VectorXd forces = A.partialPivLu().solve(rhs - D * acc0);
 
     scatterForces(forces, mbs.updMobilityForces(s, Stage::Dynamics),
                   mbs.updRigidBodyForces(s, Stage::Dynamics));
-    const Eigen::VectorXd predicted = acc0 + Psi * forces;
-    SimTK::Value<Eigen::VectorXd>::updDowncast(updCacheEntry(s, predictedIndex_)) = predicted;
-    markCacheValueRealized(s, predictedIndex_);
-    writeZDot(s, predicted);  // zdot is valid from Dynamics; refreshed at Acceleration
+    cache.predicted = acc0 + Psi * forces;
+    markCacheValueRealized(s, couplingIndex_);
+    writeZDot(s, cache, cache.predicted);  // zdot is valid from Dynamics; refreshed at Acceleration
     return 0;
 }
 
@@ -188,12 +198,12 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s
         for (SimTK::MobilizedBodyIndex b : element->getInterface().bodies)
             A_GB[b] = matter.getMobilizedBody(b).getBodyAcceleration(s);
     const Eigen::VectorXd actual = gatherAccelerations(matter.getUDot(s), A_GB);
-    const Eigen::VectorXd& predicted =
-        SimTK::Value<Eigen::VectorXd>::downcast(getCacheEntry(s, predictedIndex_));
+    const CouplingCache& cache =
+        SimTK::Value<CouplingCache>::downcast(getCacheEntry(s, couplingIndex_)).get();
     SimTK::Value<SimTK::Real>::updDowncast(updCacheEntry(s, residualIndex_)) =
-        (actual - predicted).lpNorm<Eigen::Infinity>();
+        (actual - cache.predicted).lpNorm<Eigen::Infinity>();
     markCacheValueRealized(s, residualIndex_);
-    writeZDot(s, actual);
+    writeZDot(s, cache, actual);
     return 0;
 }
 

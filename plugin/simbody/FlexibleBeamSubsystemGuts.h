@@ -34,6 +34,7 @@ public:
     SimTK::Real getCouplingResidual(const SimTK::State& s) const;
 
     int realizeSubsystemTopologyImpl(SimTK::State& s) const override;
+    int realizeSubsystemModelImpl(SimTK::State& s) const override;
     int realizeSubsystemDynamicsImpl(const SimTK::State& s) const override;
     int realizeSubsystemAccelerationImpl(const SimTK::State& s) const override;
     int calcDecorativeGeometryAndAppendImpl(
@@ -47,13 +48,20 @@ private:
     /** Adds stacked interface forces into Simbody's force arrays. */
     void scatterForces(const Eigen::VectorXd& forces, SimTK::Vector& mobilityForces,
                        SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
-    void writeZDot(const SimTK::State& s, const Eigen::VectorXd& accelerations) const;
+    /** zdot = bias + gain * acc of each element, from the Dynamics-stage linearizations. */
+    struct CouplingCache;
+    void writeZDot(const SimTK::State& s, const CouplingCache& cache,
+                   const Eigen::VectorXd& accelerations) const;
 
     std::vector<std::shared_ptr<internal::FlexibleElement>> elements_;
     // Topology-stage results.
     mutable std::vector<int> zStart_, interfaceStart_;
     mutable int interfaceSize_ = 0;
-    mutable SimTK::CacheEntryIndex predictedIndex_, residualIndex_;
+    struct CouplingCache {  // Dynamics stage
+        std::vector<internal::InterfaceLinearization> elements;
+        Eigen::VectorXd predicted;  // interface accelerations the coupling predicts
+    };
+    mutable SimTK::CacheEntryIndex couplingIndex_, residualIndex_;
 };
 
 }  // namespace flexbeam

@@ -9,8 +9,8 @@ mobilities (udot, mobility force). At Dynamics stage it states the forces it app
 interface as an affine function of the interface accelerations,
     forces = rhs - inertia * accelerations,
 having eliminated its own internal accelerations (the Schur complement of its modes). The
-subsystem solves all elements and Simbody jointly; then each element computes its zdot from
-the interface accelerations. Elements simpler than a beam (a point mass sliding on a spring
+subsystem solves all elements and Simbody jointly; zdot is affine in the same accelerations.
+Elements simpler than a beam (a point mass sliding on a spring
 inside a body) test the coupling against native Simbody models. */
 
 #include <Eigen/Dense>
@@ -36,6 +36,13 @@ struct ElementContext {
     SimTK::Vec3 gravity;  ///< sum of the enabled Force::Gravity vectors, in Ground
 };
 
+struct InterfaceLinearization {
+    Eigen::MatrixXd inertia;
+    Eigen::VectorXd rhs;
+    Eigen::VectorXd zdotBias;
+    Eigen::MatrixXd zdotGain;
+};
+
 class FlexibleElement {
 public:
     virtual ~FlexibleElement() = default;
@@ -43,19 +50,20 @@ public:
     virtual std::string getName() const = 0;
     /** Throws if the element does not fit `system` (e.g. a body of another system). */
     virtual void checkTopology(const SimTK::MultibodySystem& system) const = 0;
+    /** Called at Model stage, once Simbody has assigned its q and u indices. */
+    virtual void resolveInterface(const SimTK::State& /*state*/) {}
+    /** Valid from Model stage on. */
     virtual const ElementInterface& getInterface() const = 0;
     virtual int getNumZ() const = 0;
     virtual Eigen::VectorXd getDefaultZ() const { return Eigen::VectorXd::Zero(getNumZ()); }
 
-    /** Forces on the interface = rhs - inertia * accelerations (state at Velocity stage). */
-    virtual void calcInterfaceForces(const SimTK::State& state, const ElementContext& context,
-                                     const Eigen::VectorXd& z, Eigen::MatrixXd& inertia,
-                                     Eigen::VectorXd& rhs) const = 0;
-    /** zdot given the interface accelerations (ordered as the interface: A_GB of each body as
-    (angular, linear), then each udot). */
-    virtual Eigen::VectorXd calcZDot(const SimTK::State& state, const ElementContext& context,
-                                     const Eigen::VectorXd& z,
-                                     const Eigen::VectorXd& accelerations) const = 0;
+    /** The element's coupling at this state (Velocity stage): forces on the interface =
+    rhs - inertia * accelerations, and zdot = zdotBias + zdotGain * accelerations, with the
+    accelerations ordered as the interface (A_GB of each body as (angular, linear), then each
+    udot). */
+    virtual InterfaceLinearization linearize(const SimTK::State& state,
+                                             const ElementContext& context,
+                                             const Eigen::VectorXd& z) const = 0;
 
     /** Kinetic energy the element adds to what Simbody's matter reports (Velocity stage). */
     virtual SimTK::Real calcKineticEnergy(const SimTK::State& state,

@@ -1,0 +1,85 @@
+#ifndef FLEXBEAM_FLEXIBLE_BEAM_H_
+#define FLEXBEAM_FLEXIBLE_BEAM_H_
+
+/** @file
+A reduced nonlinear beam in a Simbody tree (docs/simbody.md §3).
+
+The beam's frame B is fixed to a frame body F at X_FB: the root section is clamped there. F is
+either a body of yours (a hub, a link: the beam is clamped to it) or a body the beam creates
+and carries on a mobilizer you choose (a Free mobilizer for a floating beam, a Pin, ...). The
+tip is a real MobilizedBody, child of F, whose pose is the deformed tip section: rigid bodies,
+joints, constraints, forces and further beams attach to it. Its mobilities are the physical
+tip pose (MobilizedBody::Bushing for the spatial beam, MobilizedBody::Planar for the planar
+one); the beam's normal modes are Z state of the FlexibleBeamSubsystem.
+
+@code
+  MobilizedBody::Pin hub(matter.Ground(), Transform(), hubBody, Transform());
+  flexbeam::FlexibleBeam blade(beams, hub, Transform(), model);       // clamped to the hub
+  MobilizedBody::Pin elbow(blade.updTipBody(), Transform(), linkBody, Transform());
+  flexbeam::FlexibleBeam floating(beams, model, [&](const Body& b) {  // frame on a Free joint
+      return MobilizedBody::Free(matter.Ground(), Transform(), b, Transform()); });
+@endcode */
+
+#include <Eigen/Dense>
+#include <Simbody.h>
+
+#include <functional>
+#include <memory>
+
+#include "flexbeam/FlexibleBeamSubsystem.h"
+#include "flexbeam/ReducedBeam.h"
+
+namespace flexbeam {
+
+namespace internal {
+class BeamElement;
+}
+
+struct FlexibleBeamOptions {
+    /** Share of the beam's mass given to each Simbody body the beam creates (the tip body, and
+    the frame body when the beam creates it). Simbody needs them to have mass; the element
+    removes exactly what they carry, so results do not depend on it (within (0, 1]). */
+    double bodyMassFraction = 0.05;
+};
+
+class FlexibleBeam {
+public:
+    /** Root clamped to the existing body `frameBody` at X_FB. */
+    FlexibleBeam(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,
+                 const SimTK::Transform& X_FB, const ReducedBeam& model,
+                 const FlexibleBeamOptions& options = FlexibleBeamOptions());
+    /** The beam creates its frame body (beam frame = body frame) and `makeMobilizer` puts it on
+    the mobilizer of your choice, e.g. a Free one from Ground for a floating beam. */
+    FlexibleBeam(FlexibleBeamSubsystem& beams, const ReducedBeam& model,
+                 const std::function<SimTK::MobilizedBody(const SimTK::Body&)>& makeMobilizer,
+                 const FlexibleBeamOptions& options = FlexibleBeamOptions());
+
+    const ReducedBeam& getModel() const;
+    const SimTK::MobilizedBody& getFrameBody() const;
+    SimTK::MobilizedBody& updFrameBody();
+    const SimTK::Transform& getBeamFrameInFrameBody() const;  ///< X_FB
+    const SimTK::MobilizedBody& getTipBody() const;
+    SimTK::MobilizedBody& updTipBody();
+
+    /** qbar = (boundary, normal modes) of the reduced model (Position stage). */
+    Eigen::VectorXd getElasticCoordinates(const SimTK::State& state) const;
+    /** d/dt qbar (Velocity stage). */
+    Eigen::VectorXd getElasticRates(const SimTK::State& state) const;
+    /** Sets the tip mobilities and the normal modes so that the beam has elastic coordinates q
+    and rates qdot. */
+    void setElasticState(SimTK::State& state, const Eigen::VectorXd& q,
+                         const Eigen::VectorXd& qdot) const;
+
+    /** Deformed section at x in [0, L]: axis point and orientation, in Ground. */
+    SimTK::Transform calcSectionTransformInGround(const SimTK::State& state, double x) const;
+    SimTK::Real calcStrainEnergy(const SimTK::State& state) const;
+
+private:
+    std::shared_ptr<internal::BeamElement> element_;
+    const FlexibleBeamSubsystem* beams_ = nullptr;
+    int index_ = -1;
+};
+
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_FLEXIBLE_BEAM_H_

@@ -1,0 +1,239 @@
+#include "BeamElement.h"
+
+#include <stdexcept>
+
+namespace flexbeam {
+namespace internal {
+namespace {
+
+using SimTK::Vec3;
+
+Eigen::Vector3d toEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
+Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v(0), v(1), v(2)); }
+
+Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
+    Eigen::Matrix3d M;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) M(i, j) = R.asMat33()(i, j);
+    return M;
+}
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+    Eigen::Matrix3d S;
+    S << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
+    return S;
+}
+
+Eigen::VectorXd toEigen(const SimTK::Vector& v) {
+    Eigen::VectorXd out(v.size());
+    for (int i = 0; i < v.size(); ++i) out(i) = v[i];
+    return out;
+}
+
+}  // namespace
+
+struct BeamElement::Reduced {
+    Elastic elastic;
+    BeamDynamics dynamics;
+    Eigen::MatrixXd E;           // x_I = E acc + e0, x_I = (alpha_B, a_B, pddot)
+    Eigen::VectorXd e0;
+    Eigen::MatrixXd interfaceInertia;  // dI: Schur complement of the modes
+    Eigen::VectorXd interfaceForce;    // b
+    Eigen::MatrixXd modalCoupling;     // Mtilde_nI
+    Eigen::VectorXd modalForce;        // ftilde_n
+    Eigen::LDLT<Eigen::MatrixXd> modalMass;
+};
+
+BeamElement::BeamElement(const ReducedBeam& model, const SimTK::MobilizedBody& frameBody,
+                         const SimTK::Transform& X_FB, bool frameBodyIsShare, double shareMass,
+                         double shareInertia)
+    : model_(model), impl_(model_.getImpl()), frame_(frameBody), X_FB_(X_FB),
+      shareMass_(shareMass), shareInertia_(shareInertia) {
+    if (frameBodyIsShare) shareBodies_.push_back(0);
+    shareBodies_.push_back(1);  // the tip body
+}
+
+void BeamElement::setTipBody(const SimTK::MobilizedBody& tip) {
+    tip_ = tip;
+    interface_.bodies = {frame_.getMobilizedBodyIndex(), tip_.getMobilizedBodyIndex()};
+}
+
+void BeamElement::checkTopology(const SimTK::MultibodySystem& system) const {
+    if (&frame_.getMatterSubsystem().getSystem() != &system)
+        throw std::invalid_argument(
+            "FlexibleBeam: its frame body belongs to another MultibodySystem than its "
+            "FlexibleBeamSubsystem; build the beam on a body of the subsystem's system");
+}
+
+void BeamElement::resolveInterface(const SimTK::State& state) {
+    interface_.mobilities.clear();
+    const SimTK::UIndex first = tip_.getFirstUIndex(state);
+    for (int i = 0; i < tip_.getNumU(state); ++i)
+        interface_.mobilities.push_back(SimTK::UIndex(first + i));
+}
+
+SimTK::Transform BeamElement::calcBeamFrame(const SimTK::State& state) const {
+    return frame_.getBodyTransform(state) * X_FB_;
+}
+
+BeamElement::Elastic BeamElement::calcElastic(const SimTK::State& state,
+                                              const Eigen::VectorXd& z, SimTK::Stage stage) const {
+    const model::TipPoseMap& map = impl_.mobilizerTipPose;
+    const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes(),
+              n = nb + k;
+    Elastic e;
+    e.q.resize(n);
+    e.q.tail(k) = z.head(k);
+    e.q.head(nb) = map.solveBoundary(toEigen(tip_.getQAsVector(state)), z.head(k));
+    if (stage < SimTK::Stage::Velocity) return e;
+    const Eigen::MatrixXd J = map.jacobian(e.q);
+    const Eigen::MatrixXd JbInverse = J.leftCols(nb).inverse();
+    e.Gamma = Eigen::MatrixXd::Zero(n, n);
+    e.Gamma.topLeftCorner(nb, nb) = JbInverse;
+    e.Gamma.topRightCorner(nb, k) = -JbInverse * J.rightCols(k);
+    e.Gamma.bottomRightCorner(k, k).setIdentity();
+    Eigen::VectorXd ydot(n);
+    ydot << toEigen(tip_.getUAsVector(state)), z.tail(k);
+    e.qdot = e.Gamma * ydot;
+    Eigen::VectorXd curvature(nb);  // d^2 p/dt^2 at fixed yddot = 0: qdot^T H_j qdot
+    for (int j = 0; j < nb; ++j) curvature(j) = e.qdot.dot(map.hessian(j) * e.qdot);
+    e.gamma = Eigen::VectorXd::Zero(n);
+    e.gamma.head(nb) = -JbInverse * curvature;
+    return e;
+}
+
+void BeamElement::calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
+                                 SimTK::Vector& p, SimTK::Vector& pdot, Eigen::VectorXd& z) const {
+    const model::TipPoseMap& map = impl_.mobilizerTipPose;
+    const Eigen::VectorXd pose = map.evaluate(q), rate = map.jacobian(q) * qdot;
+    p.resize(int(pose.size())), pdot.resize(int(pose.size()));
+    for (int i = 0; i < pose.size(); ++i) p[i] = pose(i), pdot[i] = rate(i);
+    const int k = model_.getNumNormalModes();
+    z.resize(2 * k);
+    z << q.tail(k), qdot.tail(k);
+}
+
+BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const ElementContext& context,
+                                         const Eigen::VectorXd& z) const {
+    const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
+    const int n = nb + k, nI = 6 + nb, N = interface_.size();
+    Reduced r;
+    r.elastic = calcElastic(state, z, SimTK::Stage::Velocity);
+
+    // Beam frame motion from the frame body F's (Ground frame).
+    const SimTK::Transform& X_GF = frame_.getBodyTransform(state);
+    const Eigen::Matrix3d R_GB = toEigen((X_GF * X_FB_).R());
+    const Eigen::Vector3d r_FB = toEigen(X_GF.R() * X_FB_.p());
+    const SimTK::SpatialVec& V_GF = frame_.getBodyVelocity(state);
+    const Eigen::Vector3d w = toEigen(V_GF[0]), vF = toEigen(V_GF[1]);
+    FrameMotion frame;
+    frame.angularVelocity = R_GB.transpose() * w;
+    frame.linearVelocity = R_GB.transpose() * (vF + w.cross(r_FB));
+    frame.gravity = R_GB.transpose() * toEigen(context.gravity);
+    r.dynamics = model_.calcDynamics(r.elastic.q, r.elastic.qdot, frame);
+
+    // To y = (p, qbar_n) coordinates.
+    Eigen::MatrixXd Lambda = Eigen::MatrixXd::Identity(6 + n, 6 + n);
+    Lambda.bottomRightCorner(n, n) = r.elastic.Gamma;
+    const Eigen::MatrixXd& M = r.dynamics.massMatrix;
+    const Eigen::MatrixXd Mt = Lambda.transpose() * M * Lambda;
+    const Eigen::VectorXd ft =
+        Lambda.transpose() * (r.dynamics.force - M.rightCols(n) * r.elastic.gamma);
+
+    // Eliminate the normal modes.
+    r.interfaceInertia = Mt.topLeftCorner(nI, nI);
+    r.interfaceForce = ft.head(nI);
+    r.modalCoupling = Mt.bottomLeftCorner(k, nI);
+    r.modalForce = ft.tail(k);
+    if (k > 0) {
+        r.modalMass.compute(Mt.bottomRightCorner(k, k));
+        r.interfaceInertia -= r.modalCoupling.transpose() * r.modalMass.solve(r.modalCoupling);
+        r.interfaceForce -= r.modalCoupling.transpose() * r.modalMass.solve(r.modalForce);
+    }
+
+    // x_I = E acc + e0, acc = (A_F, A_T, pddot).
+    r.E = Eigen::MatrixXd::Zero(nI, N);
+    r.E.block<3, 3>(0, 0) = R_GB.transpose();
+    r.E.block<3, 3>(3, 0) = -R_GB.transpose() * skew(r_FB);
+    r.E.block<3, 3>(3, 3) = R_GB.transpose();
+    r.E.block(6, 12, nb, nb).setIdentity();
+    r.e0 = Eigen::VectorXd::Zero(nI);
+    r.e0.segment<3>(3) = R_GB.transpose() * w.cross(w.cross(r_FB));
+    return r;
+}
+
+InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
+                                             const ElementContext& context,
+                                             const Eigen::VectorXd& z) const {
+    const Reduced r = reduce(state, context, z);
+    InterfaceLinearization lin;
+    lin.inertia = r.E.transpose() * r.interfaceInertia * r.E;
+    lin.rhs = r.E.transpose() * (r.interfaceForce - r.interfaceInertia * r.e0);
+    // Cancel the share each Simbody body carries: apply M_S A_S - m_S g to it.
+    for (int body : shareBodies_) {
+        for (int i = 0; i < 3; ++i) {
+            lin.inertia(6 * body + i, 6 * body + i) -= shareInertia_;
+            lin.inertia(6 * body + 3 + i, 6 * body + 3 + i) -= shareMass_;
+            lin.rhs(6 * body + 3 + i) -= shareMass_ * context.gravity[i];
+        }
+    }
+    // Modes: yddot_n = Mnn^-1 (f_n - M_nI (E acc + e0)).
+    const int k = model_.getNumNormalModes();
+    lin.zdotBias.resize(2 * k);
+    lin.zdotGain = Eigen::MatrixXd::Zero(2 * k, interface_.size());
+    if (k > 0) {
+        lin.zdotBias << z.tail(k), r.modalMass.solve(r.modalForce - r.modalCoupling * r.e0);
+        lin.zdotGain.bottomRows(k) = -r.modalMass.solve(r.modalCoupling * r.E);
+    }
+    return lin;
+}
+
+SimTK::Real BeamElement::calcKineticEnergy(const SimTK::State& state,
+                                           const Eigen::VectorXd& z) const {
+    const Elastic e = calcElastic(state, z, SimTK::Stage::Velocity);
+    const SimTK::Transform X_GB = calcBeamFrame(state);
+    const SimTK::SpatialVec& V_GF = frame_.getBodyVelocity(state);
+    const Vec3 r_FB = frame_.getBodyTransform(state).R() * X_FB_.p();
+    Eigen::VectorXd w(6 + e.q.size());
+    w << toEigen(~X_GB.R() * V_GF[0]), toEigen(~X_GB.R() * (V_GF[1] + V_GF[0] % r_FB)), e.qdot;
+    SimTK::Real energy = 0.5 * w.dot(model_.calcMassMatrix(e.q) * w);
+    for (int body : shareBodies_) {  // what Simbody already reports for the shares
+        const SimTK::SpatialVec& V = (body == 0 ? frame_ : tip_).getBodyVelocity(state);
+        energy -= 0.5 * (shareInertia_ * V[0].normSqr() + shareMass_ * V[1].normSqr());
+    }
+    return energy;
+}
+
+SimTK::Real BeamElement::calcPotentialEnergy(const SimTK::State& state,
+                                             const ElementContext& context,
+                                             const Eigen::VectorXd& z) const {
+    const Elastic e = calcElastic(state, z, SimTK::Stage::Position);
+    const SimTK::Transform X_GB = calcBeamFrame(state);
+    const Eigen::Vector3d g = toEigen(context.gravity);
+    const Eigen::Vector3d firstMoment = toEigen(X_GB.R() * toVec3(
+        impl_.invariants.firstMoment * impl_.monomials.value(e.q)));
+    SimTK::Real energy = 0.5 * e.q.dot(model_.getStiffnessMatrix() * e.q) -
+                         g.dot(model_.getMass() * toEigen(X_GB.p()) + firstMoment);
+    for (int body : shareBodies_)  // Force::Gravity's share: -m_S g . p_S (up to a constant)
+        energy += shareMass_ * g.dot(toEigen((body == 0 ? frame_ : tip_).getBodyOriginLocation(state)));
+    return energy;
+}
+
+void BeamElement::appendDecorations(const SimTK::State& state, const Eigen::VectorXd& z,
+                                    SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const {
+    const Elastic e = calcElastic(state, z, SimTK::Stage::Position);
+    const SimTK::Transform X_GB = calcBeamFrame(state);
+    const int segments = 24;
+    Vec3 previous = X_GB.p();
+    for (int i = 1; i <= segments; ++i) {
+        const double x = model_.getLength() * i / segments;
+        const Vec3 point = X_GB * toVec3(model_.calcSectionPose(x, e.q).position);
+        geometry.push_back(SimTK::DecorativeLine(previous, point)
+                               .setColor(SimTK::Orange)
+                               .setLineThickness(4));
+        previous = point;
+    }
+}
+
+}  // namespace internal
+}  // namespace flexbeam

@@ -1,0 +1,92 @@
+#ifndef FLEXBEAM_SIMBODY_BEAM_ELEMENT_H_
+#define FLEXBEAM_SIMBODY_BEAM_ELEMENT_H_
+
+/** @file
+The reduced beam as a FlexibleElement (docs/simbody.md §3).
+
+Coordinates. The reduced model lives in qbar = (qbar_b, qbar_n). Simbody integrates the tip
+mobilities p (the physical tip pose in the tip mobilizer's coordinates) and the Z state
+(qbar_n, qbar_n dot); qbar_b = P^-1(p; qbar_n) solves p = P(qbar) (TipPoseMap). With
+y = (p, qbar_n):  qbar dot = Gamma ydot,  qbar ddot = Gamma yddot + gamma,
+  Gamma = [Jb^-1, -Jb^-1 Jn; 0, I],  gamma = (-Jb^-1 (qbar dot^T H_j qbar dot)_j, 0).
+The model's equations M [alpha; a; qbar ddot] = f + Q become, with Lambda = diag(I6, Gamma),
+  Lambda^T M Lambda [alpha; a; yddot] = Lambda^T (f - M_q gamma) + Lambda^T Q,
+the same physics in other coordinates (energy still conserved).
+
+Interface. Bodies {F, T} and T's mobilities p. The beam frame's (alpha_B, a_B) follow from F's
+spatial acceleration, x_I = E acc + e0; the normal modes are eliminated (Schur complement), so
+the beam's force on Simbody is E^T (b - dI (E acc + e0)). Every Simbody body the beam created
+(the tip body, and the frame body if it made it) carries a spherical mass share centred at its
+origin; the element applies M_S A_S - m_S g to it, cancelling exactly the inertia and the
+Force::Gravity weight Simbody gives that share. */
+
+#include <memory>
+#include <vector>
+
+#include "FlexibleElement.h"
+#include "ReducedBeamImpl.h"
+#include "flexbeam/ReducedBeam.h"
+
+namespace flexbeam {
+namespace internal {
+
+class BeamElement : public FlexibleElement {
+public:
+    BeamElement(const ReducedBeam& model, const SimTK::MobilizedBody& frameBody,
+                const SimTK::Transform& X_FB, bool frameBodyIsShare, double shareMass,
+                double shareInertia);
+    /** Called once the tip body exists. */
+    void setTipBody(const SimTK::MobilizedBody& tip);
+
+    std::string getName() const override { return "FlexibleBeam"; }
+    void checkTopology(const SimTK::MultibodySystem& system) const override;
+    void resolveInterface(const SimTK::State& state) override;
+    const ElementInterface& getInterface() const override { return interface_; }
+    int getNumZ() const override { return 2 * model_.getNumNormalModes(); }
+
+    InterfaceLinearization linearize(const SimTK::State& state, const ElementContext& context,
+                                     const Eigen::VectorXd& z) const override;
+    SimTK::Real calcKineticEnergy(const SimTK::State& state, const Eigen::VectorXd& z) const override;
+    SimTK::Real calcPotentialEnergy(const SimTK::State& state, const ElementContext& context,
+                                    const Eigen::VectorXd& z) const override;
+    void appendDecorations(const SimTK::State& state, const Eigen::VectorXd& z,
+                           SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const override;
+
+    const ReducedBeam& getModel() const { return model_; }
+    const SimTK::MobilizedBody& getFrameBody() const { return frame_; }
+    const SimTK::MobilizedBody& getTipBody() const { return tip_; }
+    const SimTK::Transform& getX_FB() const { return X_FB_; }
+
+    /** Elastic coordinates and rates from the Simbody state and z. */
+    struct Elastic {
+        Eigen::VectorXd q, qdot;
+        Eigen::MatrixXd Gamma;  // qdot = Gamma ydot
+        Eigen::VectorXd gamma;  // qddot = Gamma yddot + gamma
+    };
+    Elastic calcElastic(const SimTK::State& state, const Eigen::VectorXd& z,
+                        SimTK::Stage stage) const;
+    /** Tip mobilities and z that give elastic coordinates q, rates qdot. */
+    void calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, SimTK::Vector& p,
+                        SimTK::Vector& pdot, Eigen::VectorXd& z) const;
+    /** X_GB of the beam frame. */
+    SimTK::Transform calcBeamFrame(const SimTK::State& state) const;
+
+private:
+    struct Reduced;  // the beam's equations with the modes eliminated, at one state
+    Reduced reduce(const SimTK::State& state, const ElementContext& context,
+                   const Eigen::VectorXd& z) const;
+    /** Simbody bodies carrying a mass share: their index within the interface bodies. */
+    std::vector<int> shareBodies_;
+
+    ReducedBeam model_;
+    const ReducedBeam::Impl& impl_;
+    SimTK::MobilizedBody frame_, tip_;
+    SimTK::Transform X_FB_;
+    double shareMass_, shareInertia_;
+    ElementInterface interface_;
+};
+
+}  // namespace internal
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_SIMBODY_BEAM_ELEMENT_H_

@@ -1,0 +1,151 @@
+#include "flexbeam/FlexibleBeam.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "BeamElement.h"
+#include "FlexibleBeamSubsystemGuts.h"
+
+namespace flexbeam {
+namespace {
+
+/** A spatial beam's twist needs inertia: without it the tip twist coordinate is massless and the
+beam's mass matrix singular (docs/theory.md §8). */
+void validate(const ReducedBeam& model) {
+    if (model.getOptions().variant != BeamVariant::Spatial) return;
+    for (const BeamSegment& segment : model.getImpl().definition.segments)
+        if (!(segment.section.getPolarRotaryInertia() > 0))
+            throw std::invalid_argument(
+                "FlexibleBeam: a spatial beam needs torsional inertia; BeamSection.rotaryInertia2 "
+                "+ rotaryInertia3 must be > 0 (BeamSection::rectangle provides it), or use "
+                "BeamVariant::Planar");
+}
+
+void validate(const FlexibleBeamOptions& options) {
+    if (!(std::isfinite(options.bodyMassFraction) && options.bodyMassFraction > 0 &&
+          options.bodyMassFraction <= 1))
+        throw std::invalid_argument("FlexibleBeamOptions.bodyMassFraction must be in (0, 1]; got " +
+                                    std::to_string(options.bodyMassFraction));
+}
+
+/** Spherical mass share centred at the body origin: no velocity-dependent inertial force, so
+the element can cancel it exactly with M_S A_S - m_S g. */
+SimTK::Body::Rigid shareBody(double mass, double inertia) {
+    return SimTK::Body::Rigid(SimTK::MassProperties(mass, SimTK::Vec3(0), SimTK::Inertia(inertia)));
+}
+
+double shareMass(const ReducedBeam& model, const FlexibleBeamOptions& o) {
+    return o.bodyMassFraction * model.getMass();
+}
+double shareInertia(const ReducedBeam& model, const FlexibleBeamOptions& o) {
+    return shareMass(model, o) * model.getLength() * model.getLength() / 12;
+}
+
+SimTK::MobilizedBody makeTipBody(SimTK::MobilizedBody& frame, const SimTK::Transform& X_FB,
+                                 const ReducedBeam& model, const FlexibleBeamOptions& o) {
+    // The tip mobilizer's F frame is the undeformed tip section: X_FB * (L, 0, 0).
+    const SimTK::Transform X_FTip = X_FB * SimTK::Transform(SimTK::Vec3(model.getLength(), 0, 0));
+    const SimTK::Body::Rigid body = shareBody(shareMass(model, o), shareInertia(model, o));
+    if (model.getOptions().variant == BeamVariant::Planar)
+        return SimTK::MobilizedBody::Planar(frame, X_FTip, body, SimTK::Transform());
+    return SimTK::MobilizedBody::Bushing(frame, X_FTip, body, SimTK::Transform());
+}
+
+}  // namespace
+
+FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,
+                           const SimTK::Transform& X_FB, const ReducedBeam& model,
+                           const FlexibleBeamOptions& options)
+    : beams_(&beams) {
+    validate(options), validate(model);
+    if (!frameBody.isInSubsystem())
+        throw std::invalid_argument("FlexibleBeam: frameBody is not part of a matter subsystem");
+    if (&frameBody.getMatterSubsystem().getSystem() != &beams.getMultibodySystem())
+        throw std::invalid_argument(
+            "FlexibleBeam: frameBody belongs to another MultibodySystem than the "
+            "FlexibleBeamSubsystem; build the beam on a body of the subsystem's system");
+    element_ = std::make_shared<internal::BeamElement>(
+        model, frameBody, X_FB, false, shareMass(model, options), shareInertia(model, options));
+    element_->setTipBody(makeTipBody(frameBody, X_FB, model, options));
+    index_ = beams.adoptElement(element_);
+}
+
+FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, const ReducedBeam& model,
+                           const std::function<SimTK::MobilizedBody(const SimTK::Body&)>& makeMobilizer,
+                           const FlexibleBeamOptions& options)
+    : beams_(&beams) {
+    validate(options), validate(model);
+    SimTK::MobilizedBody frame =
+        makeMobilizer(shareBody(shareMass(model, options), shareInertia(model, options)));
+    if (!frame.isInSubsystem() ||
+        &frame.getMatterSubsystem().getSystem() != &beams.getMultibodySystem())
+        throw std::invalid_argument(
+            "FlexibleBeam: makeMobilizer must return a mobilized body of the "
+            "FlexibleBeamSubsystem's system");
+    element_ = std::make_shared<internal::BeamElement>(model, frame, SimTK::Transform(), true,
+                                                       shareMass(model, options),
+                                                       shareInertia(model, options));
+    element_->setTipBody(makeTipBody(frame, SimTK::Transform(), model, options));
+    index_ = beams.adoptElement(element_);
+}
+
+const ReducedBeam& FlexibleBeam::getModel() const { return element_->getModel(); }
+const SimTK::MobilizedBody& FlexibleBeam::getFrameBody() const { return element_->getFrameBody(); }
+SimTK::MobilizedBody& FlexibleBeam::updFrameBody() {
+    return const_cast<SimTK::MobilizedBody&>(element_->getFrameBody());
+}
+const SimTK::Transform& FlexibleBeam::getBeamFrameInFrameBody() const { return element_->getX_FB(); }
+const SimTK::MobilizedBody& FlexibleBeam::getTipBody() const { return element_->getTipBody(); }
+SimTK::MobilizedBody& FlexibleBeam::updTipBody() {
+    return const_cast<SimTK::MobilizedBody&>(element_->getTipBody());
+}
+
+Eigen::VectorXd FlexibleBeam::getElasticCoordinates(const SimTK::State& state) const {
+    return element_->calcElastic(state, beams_->getGuts().getElementZ(state, index_),
+                                 SimTK::Stage::Position).q;
+}
+
+Eigen::VectorXd FlexibleBeam::getElasticRates(const SimTK::State& state) const {
+    return element_->calcElastic(state, beams_->getGuts().getElementZ(state, index_),
+                                 SimTK::Stage::Velocity).qdot;
+}
+
+void FlexibleBeam::setElasticState(SimTK::State& state, const Eigen::VectorXd& q,
+                                   const Eigen::VectorXd& qdot) const {
+    const int n = getModel().getNumCoordinates();
+    if (q.size() != n || qdot.size() != n)
+        throw std::invalid_argument("FlexibleBeam::setElasticState: q and qdot must have " +
+                                    std::to_string(n) + " entries");
+    SimTK::Vector p, pdot;
+    Eigen::VectorXd z;
+    element_->calcMobilities(q, qdot, p, pdot, z);
+    element_->getTipBody().setQFromVector(state, p);
+    element_->getTipBody().setUFromVector(state, pdot);
+    SimTK::Vector& Z = state.updZ(beams_->getMySubsystemIndex());
+    const int start = beams_->getElementZStart(index_);
+    for (int i = 0; i < z.size(); ++i) Z[start + i] = z(i);
+}
+
+SimTK::Transform FlexibleBeam::calcSectionTransformInGround(const SimTK::State& state,
+                                                            double x) const {
+    const SectionPose pose = getModel().calcSectionPose(x, getElasticCoordinates(state));
+    // The section's exact rotation exp(vartheta~) (Rodrigues), consistent with R to 2nd order.
+    const Eigen::Vector3d& v = pose.rotationVector;
+    const double angle = v.norm();
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    if (angle > 0) R = Eigen::AngleAxisd(angle, v / angle).toRotationMatrix();
+    SimTK::Mat33 M;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) M(i, j) = R(i, j);
+    SimTK::Transform X_BS;
+    X_BS.updR().setRotationFromMat33TrustMe(M);
+    X_BS.updP() = SimTK::Vec3(pose.position(0), pose.position(1), pose.position(2));
+    return element_->calcBeamFrame(state) * X_BS;
+}
+
+SimTK::Real FlexibleBeam::calcStrainEnergy(const SimTK::State& state) const {
+    const Eigen::VectorXd q = getElasticCoordinates(state);
+    return 0.5 * q.dot(getModel().getStiffnessMatrix() * q);
+}
+
+}  // namespace flexbeam

@@ -1,0 +1,158 @@
+// The reduced beam as a Simbody element: frame body on a pin (a flexible pendulum), against the
+// rigid body with the same mass properties in the stiff limit; conservation of the model's
+// energy; independence of the mass share the Simbody bodies carry; tip body pose equal to the
+// beam's own tip section.
+
+#include <gtest/gtest.h>
+
+#include <Simbody.h>
+
+#include <cmath>
+
+#include "flexbeam/FlexibleBeam.h"
+
+namespace flexbeam {
+namespace {
+
+using namespace SimTK;
+
+const double kLength = 1.0;
+const Rotation kFrameTilt(0.3, XAxis);  // gravity loads both bending planes and the twist
+
+BeamSection section(double stiffnessScale) {
+    BeamSection s;
+    s.axialStiffness = 3.0e3 * stiffnessScale, s.torsionalStiffness = 2.0 * stiffnessScale;
+    s.bendingStiffness2 = 15.0 * stiffnessScale, s.bendingStiffness3 = 40.0 * stiffnessScale;
+    s.massPerLength = 2.5, s.rotaryInertia2 = 2.0e-3, s.rotaryInertia3 = 5.0e-3;
+    return s;
+}
+
+void advanceTo(Integrator& integrator, double t) {
+    while (integrator.getTime() < t) integrator.stepTo(t);
+}
+
+struct Pendulum {
+    Pendulum(double stiffnessScale, double massFraction, BeamVariant variant = BeamVariant::Spatial)
+        : matter(system), forces(system), beams(system),
+          model(kLength, section(stiffnessScale), ReductionOptions{6, 2, variant, true}) {
+        Force::Gravity(forces, matter, -YAxis, 9.81);
+        FlexibleBeamOptions options;
+        options.bodyMassFraction = massFraction;
+        beam.reset(new FlexibleBeam(beams, model, [&](const Body& body) {
+            return MobilizedBody::Pin(matter.Ground(), Transform(kFrameTilt), body, Transform());
+        }, options));
+        state = system.realizeTopology();
+        beam->getFrameBody().setOneQ(state, 0, 0.4);
+        beam->getFrameBody().setOneU(state, 0, -1.0);
+    }
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter;
+    GeneralForceSubsystem forces;
+    FlexibleBeamSubsystem beams;
+    ReducedBeam model;
+    std::unique_ptr<FlexibleBeam> beam;
+    State state;
+};
+
+struct RigidPendulum {
+    explicit RigidPendulum(const BeamSection& s) : matter(system), forces(system) {
+        Force::Gravity(forces, matter, -YAxis, 9.81);
+        const double m = s.massPerLength * kLength, L = kLength;
+        const Inertia aboutOrigin(s.getPolarRotaryInertia() * L,
+                                  m * L * L / 3 + s.rotaryInertia2 * L,
+                                  m * L * L / 3 + s.rotaryInertia3 * L);
+        body = MobilizedBody::Pin(matter.Ground(), Transform(kFrameTilt),
+                                  Body::Rigid(MassProperties(m, Vec3(L / 2, 0, 0), aboutOrigin)),
+                                  Transform());
+        state = system.realizeTopology();
+        body.setOneQ(state, 0, 0.4);
+        body.setOneU(state, 0, -1.0);
+    }
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter;
+    GeneralForceSubsystem forces;
+    MobilizedBody::Pin body;
+    State state;
+};
+
+double swingAngle(MultibodySystem& system, const State& initial, const MobilizedBody& body,
+                  double t) {
+    RungeKuttaMersonIntegrator integrator(system);
+    integrator.setAccuracy(1e-9);
+    integrator.initialize(initial);
+    advanceTo(integrator, t);
+    return body.getOneQ(integrator.getState(), 0);
+}
+
+TEST(FlexibleBeam, StiffPendulumConvergesToTheRigidOne) {
+    RigidPendulum rigid(section(1));
+    const double reference = swingAngle(rigid.system, rigid.state, rigid.body, 0.8);
+    double previous = 0;
+    for (double scale : {30.0, 300.0}) {
+        Pendulum flexible(scale, 0.05);
+        const double angle =
+            swingAngle(flexible.system, flexible.state, flexible.beam->getFrameBody(), 0.8);
+        const double error = std::abs(angle - reference);
+        if (previous > 0) {
+            EXPECT_NEAR(previous / error, 10, 3) << "error must fall as 1/stiffness";
+            EXPECT_LT(error, 1e-4);
+        }
+        previous = error;
+    }
+}
+
+TEST(FlexibleBeam, UndampedPendulumConservesEnergy) {
+    for (BeamVariant variant : {BeamVariant::Spatial, BeamVariant::Planar}) {
+        Pendulum p(1, 0.05, variant);
+        RungeKuttaMersonIntegrator integrator(p.system);
+        integrator.setAccuracy(1e-10);
+        integrator.initialize(p.state);
+        p.system.realize(integrator.getState(), Stage::Dynamics);
+        const double e0 = p.beams.calcEnergy(integrator.getState());
+        advanceTo(integrator, 1.0);
+        const State& s = integrator.getState();
+        p.system.realize(s, Stage::Acceleration);
+        EXPECT_GT(p.beam->calcStrainEnergy(s), 1e-4);  // it does deform
+        EXPECT_NEAR(p.beams.calcEnergy(s) / e0, 1, 1e-7);
+        EXPECT_LT(p.beams.getCouplingResidual(s), 1e-8);
+    }
+}
+
+TEST(FlexibleBeam, ResultsDoNotDependOnTheSimbodyMassShare) {
+    Pendulum light(1, 0.02), heavy(1, 0.5);
+    RungeKuttaMersonIntegrator a(light.system), b(heavy.system);
+    for (Integrator* i : {&a, &b}) i->setAccuracy(1e-10);
+    a.initialize(light.state), b.initialize(heavy.state);
+    advanceTo(a, 1.0), advanceTo(b, 1.0);
+    EXPECT_NEAR(light.beam->getFrameBody().getOneQ(a.getState(), 0),
+                heavy.beam->getFrameBody().getOneQ(b.getState(), 0), 1e-7);
+    const Eigen::VectorXd qa = light.beam->getElasticCoordinates(a.getState());
+    const Eigen::VectorXd qb = heavy.beam->getElasticCoordinates(b.getState());
+    EXPECT_LT((qa - qb).norm(), 1e-7 * (1 + qa.norm()));
+}
+
+TEST(FlexibleBeam, TipBodyIsTheDeformedTipSection) {
+    // The tip body's origin is the deformed tip centroid to round-off; its orientation (the
+    // Bushing's X-Y-Z angles from the second-order map) agrees with exp(vartheta~) of the
+    // section to second order: the gap falls by 8 when the deformation halves.
+    Pendulum p(1, 0.05);
+    const int n = p.model.getNumCoordinates();
+    Eigen::VectorXd direction(n);
+    for (int i = 0; i < n; ++i) direction(i) = 0.5 + 0.1 * i * (i % 2 ? -1 : 1);
+    double previousGap = 0;
+    for (double amplitude : {0.08, 0.04, 0.02}) {
+        p.beam->setElasticState(p.state, amplitude * direction, Eigen::VectorXd::Zero(n));
+        p.system.realize(p.state, Stage::Position);
+        const Eigen::VectorXd q = p.beam->getElasticCoordinates(p.state);
+        EXPECT_LT((q - amplitude * direction).norm(), 1e-12);  // the state round-trips
+        const Transform section = p.beam->calcSectionTransformInGround(p.state, kLength);
+        const Transform& tip = p.beam->getTipBody().getBodyTransform(p.state);
+        EXPECT_LT((section.p() - tip.p()).norm(), 1e-13);
+        const double gap = (~section.R() * tip.R()).convertRotationToAngleAxis()[0];
+        if (previousGap > 0) EXPECT_NEAR(previousGap / gap, 8, 1.0) << amplitude;
+        previousGap = gap;
+    }
+}
+
+}  // namespace
+}  // namespace flexbeam

@@ -46,6 +46,8 @@ target_include_directories(flexbeam
 target_link_libraries(flexbeam PUBLIC flexbeam_model SimTKsimbody SimTKmath SimTKcommon)
 flexbeam_set_warnings(flexbeam)
 
+add_subdirectory(examples)
+
 if(FLEXBEAM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

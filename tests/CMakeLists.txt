@@ -41,3 +41,8 @@ endfunction()
 
 flexbeam_simbody_test(test_coupling_equivalence)
 flexbeam_simbody_test(test_flexible_beam)
+
+add_executable(test_spinup test_spinup.cpp)
+target_link_libraries(test_spinup PRIVATE flexbeam_spinup GTest::gtest_main)
+flexbeam_set_warnings(test_spinup)
+gtest_discover_tests(test_spinup DISCOVERY_TIMEOUT 60)

@@ -82,6 +82,9 @@ struct BeamDefinition {
                                   const BeamDamping& damping = BeamDamping());
     double getLength() const;
     void validate() const;
+    /** `count` consecutive pieces of equal length whose segments are this beam's, cut where the
+    pieces meet (for beams in series); damping is copied to every piece. */
+    std::vector<BeamDefinition> splitIntoEqualPieces(int count) const;
 };
 
 }  // namespace flexbeam

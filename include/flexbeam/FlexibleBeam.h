@@ -25,6 +25,7 @@ one); the beam's normal modes are Z state of the FlexibleBeamSubsystem.
 
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "flexbeam/FlexibleBeamSubsystem.h"
 #include "flexbeam/ReducedBeam.h"
@@ -78,6 +79,31 @@ private:
     std::shared_ptr<internal::BeamElement> element_;
     const FlexibleBeamSubsystem* beams_ = nullptr;
     int index_ = -1;
+};
+
+/** N beams in series, a substructured beam (paper §3.2): the beam's properties are split into
+N equal lengths, each reduced with the same options, beam i+1 clamped to the tip body of beam
+i. The first beam is placed like a single FlexibleBeam. */
+class FlexibleBeamSeries {
+public:
+    FlexibleBeamSeries(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,
+                       const SimTK::Transform& X_FB, const BeamDefinition& beam, int count,
+                       const ReductionOptions& options,
+                       const FlexibleBeamOptions& bodyOptions = FlexibleBeamOptions());
+    FlexibleBeamSeries(FlexibleBeamSubsystem& beams, const BeamDefinition& beam, int count,
+                       const ReductionOptions& options,
+                       const std::function<SimTK::MobilizedBody(const SimTK::Body&)>& makeMobilizer,
+                       const FlexibleBeamOptions& bodyOptions = FlexibleBeamOptions());
+
+    int size() const { return int(beams_.size()); }
+    const FlexibleBeam& getBeam(int i) const { return beams_.at(i); }
+    const SimTK::MobilizedBody& getTipBody() const { return beams_.back().getTipBody(); }
+    SimTK::MobilizedBody& updTipBody() { return beams_.back().updTipBody(); }
+
+private:
+    void appendRest(FlexibleBeamSubsystem& beams, const std::vector<BeamDefinition>& pieces,
+                    const ReductionOptions& options, const FlexibleBeamOptions& bodyOptions);
+    std::vector<FlexibleBeam> beams_;
 };
 
 }  // namespace flexbeam

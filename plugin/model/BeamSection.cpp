@@ -100,4 +100,24 @@ void BeamDefinition::validate() const {
     damping.validate();
 }
 
+std::vector<BeamDefinition> BeamDefinition::splitIntoEqualPieces(int count) const {
+    validate();
+    if (count < 1)
+        throw std::invalid_argument("splitIntoEqualPieces: count must be >= 1; got " +
+                                    std::to_string(count));
+    const double length = getLength(), piece = length / count;
+    std::vector<BeamDefinition> pieces(count);
+    for (int i = 0; i < count; ++i) {
+        pieces[i].damping = damping;
+        const double begin = i * piece, end = i + 1 == count ? length : (i + 1) * piece;
+        double x = 0;
+        for (const BeamSegment& segment : segments) {
+            const double a = std::max(x, begin), b = std::min(x + segment.length, end);
+            if (b - a > 1e-12 * length) pieces[i].segments.push_back({b - a, segment.section});
+            x += segment.length;
+        }
+    }
+    return pieces;
+}
+
 }  // namespace flexbeam

@@ -148,4 +148,33 @@ SimTK::Real FlexibleBeam::calcStrainEnergy(const SimTK::State& state) const {
     return 0.5 * q.dot(getModel().getStiffnessMatrix() * q);
 }
 
+FlexibleBeamSeries::FlexibleBeamSeries(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,
+                                       const SimTK::Transform& X_FB, const BeamDefinition& beam,
+                                       int count, const ReductionOptions& options,
+                                       const FlexibleBeamOptions& bodyOptions) {
+    const std::vector<BeamDefinition> pieces = beam.splitIntoEqualPieces(count);
+    beams_.emplace_back(beams, frameBody, X_FB, ReducedBeam(pieces[0], options), bodyOptions);
+    appendRest(beams, pieces, options, bodyOptions);
+}
+
+FlexibleBeamSeries::FlexibleBeamSeries(
+    FlexibleBeamSubsystem& beams, const BeamDefinition& beam, int count,
+    const ReductionOptions& options,
+    const std::function<SimTK::MobilizedBody(const SimTK::Body&)>& makeMobilizer,
+    const FlexibleBeamOptions& bodyOptions) {
+    const std::vector<BeamDefinition> pieces = beam.splitIntoEqualPieces(count);
+    beams_.emplace_back(beams, ReducedBeam(pieces[0], options), makeMobilizer, bodyOptions);
+    appendRest(beams, pieces, options, bodyOptions);
+}
+
+void FlexibleBeamSeries::appendRest(FlexibleBeamSubsystem& beams,
+                                    const std::vector<BeamDefinition>& pieces,
+                                    const ReductionOptions& options,
+                                    const FlexibleBeamOptions& bodyOptions) {
+    beams_.reserve(pieces.size());
+    for (std::size_t i = 1; i < pieces.size(); ++i)
+        beams_.emplace_back(beams, beams_.back().updTipBody(), SimTK::Transform(),
+                            ReducedBeam(pieces[i], options), bodyOptions);
+}
+
 }  // namespace flexbeam

@@ -1,0 +1,11 @@
+# Bundled examples; each executable is named like its folder.
+
+add_library(flexbeam_spinup STATIC spinup/SpinUp.cpp)
+target_include_directories(flexbeam_spinup PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/spinup)
+target_link_libraries(flexbeam_spinup PUBLIC flexbeam)
+flexbeam_set_warnings(flexbeam_spinup)
+
+add_executable(spinup spinup/main.cpp)
+target_link_libraries(spinup PRIVATE flexbeam_spinup)
+set_target_properties(spinup PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/spinup)
+flexbeam_set_warnings(spinup)

@@ -149,7 +149,9 @@ TEST(FlexibleBeam, TipBodyIsTheDeformedTipSection) {
         const Transform& tip = p.beam->getTipBody().getBodyTransform(p.state);
         EXPECT_LT((section.p() - tip.p()).norm(), 1e-13);
         const double gap = (~section.R() * tip.R()).convertRotationToAngleAxis()[0];
-        if (previousGap > 0) EXPECT_NEAR(previousGap / gap, 8, 1.0) << amplitude;
+        if (previousGap > 0) {
+            EXPECT_NEAR(previousGap / gap, 8, 1.0) << amplitude;
+        }
         previousGap = gap;
     }
 }

@@ -55,7 +55,9 @@ BeamElement::BeamElement(const ReducedBeam& model, const SimTK::MobilizedBody& f
 
 void BeamElement::setTipBody(const SimTK::MobilizedBody& tip) {
     tip_ = tip;
-    interface_.bodies = {frame_.getMobilizedBodyIndex(), tip_.getMobilizedBodyIndex()};
+    // The tip body's share is folded into F and the tip mobilities (linearize), so the
+    // interface is F's acceleration and the tip mobilities only.
+    interface_.bodies = {frame_.getMobilizedBodyIndex()};
 }
 
 void BeamElement::checkTopology(const SimTK::MultibodySystem& system) const {
@@ -116,7 +118,7 @@ void BeamElement::calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd
 BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const ElementContext& context,
                                          const Eigen::VectorXd& z) const {
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
-    const int n = nb + k, nI = 6 + nb, N = interface_.size();
+    const int n = nb + k, nI = 6 + nb, N = kFullInterface(nb);
     Reduced r;
     r.elastic = calcElastic(state, z, SimTK::Stage::Velocity);
 
@@ -165,6 +167,7 @@ BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const Elemen
 InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
                                              const ElementContext& context,
                                              const Eigen::VectorXd& z) const {
+    // First on the full interface (A_F, A_T, pddot), then folded onto (A_F, pddot).
     const Reduced r = reduce(state, context, z);
     InterfaceLinearization lin;
     lin.inertia = r.E.transpose() * r.interfaceInertia * r.E;
@@ -180,12 +183,52 @@ InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
     // Modes: yddot_n = Mnn^-1 (f_n - M_nI (E acc + e0)).
     const int k = model_.getNumNormalModes();
     lin.zdotBias.resize(2 * k);
-    lin.zdotGain = Eigen::MatrixXd::Zero(2 * k, interface_.size());
+    lin.zdotGain = Eigen::MatrixXd::Zero(2 * k, kFullInterface(model_.getNumBoundaryCoordinates()));
     if (k > 0) {
         lin.zdotBias << z.tail(k), r.modalMass.solve(r.modalForce - r.modalCoupling * r.e0);
         lin.zdotGain.bottomRows(k) = -r.modalMass.solve(r.modalCoupling * r.E);
     }
-    return lin;
+    return foldTipBody(state, lin);
+}
+
+InterfaceLinearization BeamElement::foldTipBody(const SimTK::State& state,
+                                                const InterfaceLinearization& full) const {
+    // A_T = Phi^T A_F + H_T pddot + b_T exactly (T rides on F through its mobilizer):
+    // Phi^T shifts F's acceleration to T's origin, H_T is T's velocity per unit tip mobility,
+    // and b_T = (Jdot u)_T - Phi^T (Jdot u)_F collects the velocity terms. Forces map back
+    // with G^T (virtual work), G = [I 0; Phi^T H_T; 0 I].
+    const SimTK::SimbodyMatterSubsystem& matter = frame_.getMatterSubsystem();
+    const int nb = model_.getNumBoundaryCoordinates(), N = 6 + nb;
+    const Eigen::Vector3d r_FT =
+        toEigen(tip_.getBodyOriginLocation(state) - frame_.getBodyOriginLocation(state));
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(kFullInterface(nb), N);
+    G.topLeftCorner<6, 6>().setIdentity();
+    G.block<3, 3>(6, 0).setIdentity();
+    G.block<3, 3>(9, 0) = -skew(r_FT);
+    G.block<3, 3>(9, 3).setIdentity();
+    G.bottomRightCorner(nb, nb).setIdentity();
+    SimTK::Vector unit(matter.getNumMobilities(), 0.0);
+    for (int j = 0; j < nb; ++j) {
+        const SimTK::UIndex u = interface_.mobilities[j];
+        unit[u] = 1;
+        const SimTK::SpatialVec H = matter.multiplyByFrameJacobian(
+            state, tip_.getMobilizedBodyIndex(), Vec3(0), unit);
+        unit[u] = 0;
+        G.block<3, 1>(6, 6 + j) = toEigen(H[0]);
+        G.block<3, 1>(9, 6 + j) = toEigen(H[1]);
+    }
+    const SimTK::SpatialVec biasT = matter.calcBiasForFrameJacobian(state, tip_.getMobilizedBodyIndex(), Vec3(0));
+    const SimTK::SpatialVec biasF = matter.calcBiasForFrameJacobian(state, frame_.getMobilizedBodyIndex(), Vec3(0));
+    Eigen::VectorXd g0 = Eigen::VectorXd::Zero(kFullInterface(nb));
+    g0.segment<3>(6) = toEigen(biasT[0] - biasF[0]);
+    g0.segment<3>(9) = toEigen(biasT[1] - biasF[1] - biasF[0] % toVec3(r_FT));
+
+    InterfaceLinearization folded;
+    folded.inertia = G.transpose() * full.inertia * G;
+    folded.rhs = G.transpose() * (full.rhs - full.inertia * g0);
+    folded.zdotBias = full.zdotBias + full.zdotGain * g0;
+    folded.zdotGain = full.zdotGain * G;
+    return folded;
 }
 
 SimTK::Real BeamElement::calcKineticEnergy(const SimTK::State& state,

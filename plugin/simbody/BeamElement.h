@@ -13,7 +13,8 @@ The model's equations M [alpha; a; qbar ddot] = f + Q become, with Lambda = diag
   Lambda^T M Lambda [alpha; a; yddot] = Lambda^T (f - M_q gamma) + Lambda^T Q,
 the same physics in other coordinates (energy still conserved).
 
-Interface. Bodies {F, T} and T's mobilities p. The beam frame's (alpha_B, a_B) follow from F's
+Interface. F's spatial acceleration and T's mobilities p (T's own acceleration, needed to cancel
+its mass share, is folded in: BeamElement::foldTipBody). The beam frame's (alpha_B, a_B) follow from F's
 spatial acceleration, x_I = E acc + e0; the normal modes are eliminated (Schur complement), so
 the beam's force on Simbody is E^T (b - dI (E acc + e0)). Every Simbody body the beam created
 (the tip body, and the frame body if it made it) carries a spherical mass share centred at its
@@ -73,6 +74,10 @@ public:
 
 private:
     struct Reduced;  // the beam's equations with the modes eliminated, at one state
+    /** Before folding: (A_F, A_T, tip mobilities). */
+    static int kFullInterface(int nb) { return 12 + nb; }
+    InterfaceLinearization foldTipBody(const SimTK::State& state,
+                                       const InterfaceLinearization& full) const;
     Reduced reduce(const SimTK::State& state, const ElementContext& context,
                    const Eigen::VectorXd& z) const;
     /** Simbody bodies carrying a mass share: their index within the interface bodies. */

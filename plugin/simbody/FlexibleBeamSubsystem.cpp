@@ -153,16 +153,25 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
     // acc0 includes every other applied force, constraints and prescribed motion.
     const SimTK::Vector otherMobility = mbs.getMobilityForces(s, Stage::Dynamics);
     const SimTK::Vector_<SpatialVec> otherBody = mbs.getRigidBodyForces(s, Stage::Dynamics);
+    // Without enabled constraints the O(n) tree solve is the same operator, and cheaper.
+    bool constrained = false;
+    for (SimTK::ConstraintIndex c(0); c < matter.getNumConstraints(); ++c)
+        constrained = constrained || !matter.getConstraint(c).isDisabled(s);
+    const auto solve = [&](const SimTK::Vector& mobility, const SimTK::Vector_<SpatialVec>& body,
+                           SimTK::Vector& udot, SimTK::Vector_<SpatialVec>& A_GB) {
+        if (constrained) matter.calcAcceleration(s, mobility, body, udot, A_GB);
+        else matter.calcAccelerationIgnoringConstraints(s, mobility, body, udot, A_GB);
+    };
     SimTK::Vector udot;
     SimTK::Vector_<SpatialVec> A_GB;
-    matter.calcAcceleration(s, otherMobility, otherBody, udot, A_GB);
+    solve(otherMobility, otherBody, udot, A_GB);
     const Eigen::VectorXd acc0 = gatherAccelerations(udot, A_GB);
     Eigen::MatrixXd Psi(N, N);
     for (int j = 0; j < N; ++j) {
         SimTK::Vector mobility = otherMobility;
         SimTK::Vector_<SpatialVec> body = otherBody;
         scatterForces(Eigen::VectorXd::Unit(N, j), mobility, body);
-        matter.calcAcceleration(s, mobility, body, udot, A_GB);
+        solve(mobility, body, udot, A_GB);
         Psi.col(j) = gatherAccelerations(udot, A_GB) - acc0;
     }
 

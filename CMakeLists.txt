@@ -39,7 +39,8 @@ flexbeam_set_warnings(flexbeam_model)
 add_library(flexbeam
   plugin/simbody/FlexibleBeamSubsystem.cpp
   plugin/simbody/BeamElement.cpp
-  plugin/simbody/FlexibleBeam.cpp)
+  plugin/simbody/FlexibleBeam.cpp
+  plugin/simbody/StaticEquilibrium.cpp)
 target_include_directories(flexbeam
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${Simbody_INCLUDE_DIR}
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plugin/simbody ${CMAKE_CURRENT_SOURCE_DIR}/plugin/model)

@@ -1,0 +1,141 @@
+#include "flexbeam/StaticEquilibrium.h"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "FlexibleBeamSubsystemGuts.h"
+
+namespace flexbeam {
+namespace {
+
+using SimTK::State;
+
+/** The coordinates the solver moves: every q, then this subsystem's Z values (not rates). */
+class Coordinates {
+public:
+    Coordinates(const FlexibleBeamSubsystem& beams, State& state) : beams_(beams), state_(state) {
+        const SimTK::SimbodyMatterSubsystem& matter = beams.getMultibodySystem().getMatterSubsystem();
+        for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b)
+            if (matter.getMobilizedBody(b).getNumQ(state) != matter.getMobilizedBody(b).getNumU(state))
+                throw std::invalid_argument(
+                    "solveStaticEquilibrium: quaternion mobilizers are not supported; use "
+                    "Euler-angle mobilizers (e.g. Bushing, Gimbal)");
+        nq_ = state.getNQ();
+        const auto& guts = beams.getGuts();
+        for (int e = 0; e < guts.getNumElements(); ++e) {
+            const int half = guts.getElement(e).getNumZ() / 2;  // (modes, rates)
+            for (int i = 0; i < half; ++i) zSlots_.push_back(guts.getElementZStart(e) + i);
+        }
+    }
+    int size() const { return nq_ + int(zSlots_.size()); }
+    Eigen::VectorXd get() const {
+        Eigen::VectorXd x(size());
+        for (int i = 0; i < nq_; ++i) x(i) = state_.getQ()[i];
+        const SimTK::Vector& z = state_.getZ(beams_.getMySubsystemIndex());
+        for (std::size_t i = 0; i < zSlots_.size(); ++i) x(nq_ + i) = z[zSlots_[i]];
+        return x;
+    }
+    void set(const Eigen::VectorXd& x) {
+        for (int i = 0; i < nq_; ++i) state_.updQ()[i] = x(i);
+        SimTK::Vector& z = state_.updZ(beams_.getMySubsystemIndex());
+        for (std::size_t i = 0; i < zSlots_.size(); ++i) z[zSlots_[i]] = x(nq_ + i);
+    }
+
+private:
+    const FlexibleBeamSubsystem& beams_;
+    State& state_;
+    int nq_ = 0;
+    std::vector<int> zSlots_;
+};
+
+}  // namespace
+
+StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beams, State& state,
+                                               const std::vector<DeadForce>& forces,
+                                               const std::vector<CoordinateMoment>& moments,
+                                               const StaticEquilibriumOptions& options) {
+    const SimTK::MultibodySystem& system = beams.getMultibodySystem();
+    system.realize(state, SimTK::Stage::Position);
+    state.updU() = 0;
+    SimTK::Vector& zAll = state.updZ(beams.getMySubsystemIndex());
+    Coordinates coords(beams, state);
+    // Rates to zero: the potential energy does not depend on them.
+    for (int e = 0; e < beams.getNumElements(); ++e) {
+        const int nz = beams.getGuts().getElement(e).getNumZ(), start = beams.getElementZStart(e);
+        for (int i = nz / 2; i < nz; ++i) zAll[start + i] = 0;
+    }
+
+    const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
+    const SimTK::Vec3 gravity = beams.getGuts().makeContext(state).gravity;
+    const auto energyAt = [&](const Eigen::VectorXd& x) {
+        coords.set(x);
+        system.realize(state, SimTK::Stage::Position);
+        // The beams' energy (strain, their weight, minus what Force::Gravity gives the Simbody
+        // bodies' mass shares), plus Force::Gravity on every Simbody body.
+        double energy = beams.getGuts().calcPotentialEnergy(state);
+        for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+            const SimTK::MobilizedBody& body = matter.getMobilizedBody(b);
+            energy -= body.getBodyMass(state) * ~gravity * body.findMassCenterLocationInGround(state);
+        }
+        for (const DeadForce& f : forces)
+            energy -= ~f.force * f.body.findStationLocationInGround(state, f.station);
+        for (const CoordinateMoment& m : moments) energy -= m.moment * m.body.getOneQ(state, m.coordinate);
+        return energy;
+    };
+    const int n = coords.size();
+    const double h = 1e-6;
+    const auto gradientAt = [&](const Eigen::VectorXd& x) {
+        Eigen::VectorXd g(n);
+        for (int i = 0; i < n; ++i) {
+            Eigen::VectorXd a = x, b = x;
+            a(i) += h, b(i) -= h;
+            g(i) = (energyAt(a) - energyAt(b)) / (2 * h);
+        }
+        return g;
+    };
+
+    StaticEquilibriumResult result;
+    Eigen::VectorXd x = coords.get();
+    double energy = energyAt(x);
+    for (result.iterations = 0; result.iterations < options.maxIterations; ++result.iterations) {
+        const Eigen::VectorXd g = gradientAt(x);
+        result.residual = g.lpNorm<Eigen::Infinity>();
+        if (result.residual < options.forceTolerance) {
+            result.converged = true;
+            break;
+        }
+        const double hh = 1e-4;
+        Eigen::MatrixXd H(n, n);
+        for (int i = 0; i < n; ++i) {
+            Eigen::VectorXd a = x, b = x;
+            a(i) += hh, b(i) -= hh;
+            H.col(i) = (gradientAt(a) - gradientAt(b)) / (2 * hh);
+        }
+        H = 0.5 * (H + H.transpose()).eval();
+        // Newton step; if the Hessian is not positive definite, fall back to a shifted one so
+        // the step still descends.
+        Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
+        Eigen::VectorXd step = -ldlt.solve(g);
+        if (ldlt.info() != Eigen::Success || step.dot(g) >= 0) {
+            const double shift = std::abs(H.diagonal().maxCoeff()) * 1e-3 + 1e-12;
+            step = -(H + shift * Eigen::MatrixXd::Identity(n, n)).ldlt().solve(g);
+        }
+        // Backtracking on the energy.
+        double t = 1;
+        double trial = energyAt(x + t * step);
+        while (trial > energy + 1e-4 * t * g.dot(step) && t > 1e-6) {
+            t *= 0.5;
+            trial = energyAt(x + t * step);
+        }
+        x += t * step;
+        energy = trial;
+    }
+    coords.set(x);
+    system.realize(state, SimTK::Stage::Position);
+    result.energy = energyAt(x);
+    return result;
+}
+
+}  // namespace flexbeam

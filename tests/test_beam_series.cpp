@@ -1,0 +1,95 @@
+// Beams in series (substructuring, paper §3.2), through Simbody and the static equilibrium
+// solver: under a small tip force the chain's tip deflection equals the single beam's and the
+// analytic PL^3/3EI; under a large tip moment (roll-up: the exact solution is a circular arc
+// of curvature M/EI) the chain converges to the exact tip position as beams are added.
+
+#include <gtest/gtest.h>
+
+#include <Simbody.h>
+
+#include <cmath>
+
+#include "flexbeam/FlexibleBeam.h"
+#include "flexbeam/StaticEquilibrium.h"
+
+namespace flexbeam {
+namespace {
+
+using namespace SimTK;
+
+const double kLength = 1.2;
+
+BeamSection planarSection() {
+    BeamSection s;
+    s.axialStiffness = 4.0e6, s.torsionalStiffness = 1.0;
+    s.bendingStiffness2 = 1.0, s.bendingStiffness3 = 50.0;
+    s.massPerLength = 1.5;
+    return s;
+}
+
+struct Cantilever {
+    Cantilever(int count, BeamVariant variant) : matter(system), forces(system), beams(system) {
+        ReductionOptions o;
+        o.elements = 6, o.normalModes = 1, o.variant = variant;
+        BeamSection s = planarSection();
+        s.rotaryInertia2 = s.rotaryInertia3 = 1e-4;  // the spatial beam needs twist inertia
+        series.reset(new FlexibleBeamSeries(beams, matter.updGround(), Transform(),
+                                            BeamDefinition::uniform(kLength, s), count, o));
+        state = system.realizeTopology();
+        system.realizeModel(state);
+    }
+    /** Tip centroid in Ground (= the root frame). */
+    Vec3 tip() {
+        system.realize(state, Stage::Position);
+        return series->getTipBody().getBodyOriginLocation(state);
+    }
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter;
+    GeneralForceSubsystem forces;
+    FlexibleBeamSubsystem beams;
+    std::unique_ptr<FlexibleBeamSeries> series;
+    State state;
+};
+
+TEST(BeamSeries, SmallTipForceGivesTheLinearCantileverDeflection) {
+    const double EI = planarSection().bendingStiffness3;
+    const double P = 1e-4 * 3 * EI / (kLength * kLength * kLength);  // deflection 1e-4 L
+    const double analytic = P * std::pow(kLength, 3) / (3 * EI);
+    for (BeamVariant variant : {BeamVariant::Planar, BeamVariant::Spatial})
+        for (int count : {1, 2, 3}) {
+            Cantilever c(count, variant);
+            const StaticEquilibriumResult r = solveStaticEquilibrium(
+                c.beams, c.state, {{c.series->getTipBody(), Vec3(0), Vec3(0, P, 0)}});
+            ASSERT_TRUE(r.converged) << r.residual;
+            EXPECT_NEAR(c.tip()[1] / analytic, 1, 1e-6) << count << " beams";
+        }
+}
+
+TEST(BeamSeries, RollUpConvergesToTheCircularArc) {
+    const double EI = planarSection().bendingStiffness3;
+    const double kappa = 3.14159265358979323846 / 2 / kLength;  // a quarter circle
+    const Vec3 exact(std::sin(kappa * kLength) / kappa, (1 - std::cos(kappa * kLength)) / kappa, 0);
+    double previous = 0;
+    for (int count : {2, 4, 8}) {
+        Cantilever c(count, BeamVariant::Planar);
+        std::vector<CoordinateMoment> moments;  // a tip moment works through every beam's angle
+        for (int i = 0; i < count; ++i)
+            moments.push_back({c.series->getBeam(i).getTipBody(), 0, kappa * EI});
+        // Finite-difference gradients of an energy ~ M theta carry round-off ~1e-16 M / 1e-6:
+        // ask for generalized forces below 1e-8 of the moment.
+        StaticEquilibriumOptions options;
+        options.forceTolerance = 1e-8 * kappa * EI;
+        const StaticEquilibriumResult r =
+            solveStaticEquilibrium(c.beams, c.state, {}, moments, options);
+        ASSERT_TRUE(r.converged) << r.residual;
+        const double error = (c.tip() - exact).norm() / kLength;
+        if (previous > 0) {
+            EXPECT_LT(error, 0.5 * previous) << count << " beams";
+        }
+        previous = error;
+    }
+    EXPECT_LT(previous, 1e-3);
+}
+
+}  // namespace
+}  // namespace flexbeam

@@ -158,3 +158,110 @@ TEST(FlexibleBeam, TipBodyIsTheDeformedTipSection) {
 
 }  // namespace
 }  // namespace flexbeam
+
+namespace flexbeam {
+namespace {
+
+using namespace SimTK;
+
+/** A free-floating beam: its frame body on a Free mobilizer from Ground, no gravity. */
+struct FloatingBeam {
+    explicit FloatingBeam(double massFraction)
+        : matter(system), forces(system), beams(system),
+          model(kLength, section(1), ReductionOptions{6, 2, BeamVariant::Spatial, true}) {
+        FlexibleBeamOptions options;
+        options.bodyMassFraction = massFraction;
+        beam.reset(new FlexibleBeam(beams, model, [&](const Body& body) {
+            // Bushing (Euler angles): a floating frame without quaternion constraints.
+            return MobilizedBody::Bushing(matter.Ground(), Transform(), body, Transform());
+        }, options));
+        state = system.realizeTopology();
+        system.realizeModel(state);
+        const int n = model.getNumCoordinates();
+        Eigen::VectorXd q(n), qdot(n);
+        for (int i = 0; i < n; ++i) q(i) = 0.02 * (i % 3 - 1), qdot(i) = 0.1 * ((i + 1) % 3 - 1);
+        beam->setElasticState(state, q, qdot);
+        const Vector u = Vector(Vec6(0.3, -0.5, 1.2, 0.1, 0.2, -0.1));
+        beam->getFrameBody().setUFromVector(state, u);
+    }
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter;
+    GeneralForceSubsystem forces;
+    FlexibleBeamSubsystem beams;
+    ReducedBeam model;
+    std::unique_ptr<FlexibleBeam> beam;
+    State state;
+};
+
+TEST(FlexibleBeam, FreeFloatingBeamConservesEnergyAndMomentum) {
+    FloatingBeam f(0.05);
+    RungeKuttaMersonIntegrator integrator(f.system);
+    integrator.setAccuracy(1e-9);
+    integrator.initialize(f.state);
+    const State& s0 = integrator.getState();
+    f.system.realize(s0, Stage::Dynamics);
+    const double e0 = f.beams.calcEnergy(s0);
+    const SpatialVec h0 = f.beam->calcMomentumInGround(s0);
+    double energyDrift = 0, linearDrift = 0, angularDrift = 0;
+    for (double t = 1; t <= 10; t += 1) {
+        advanceTo(integrator, t);
+        const State& s = integrator.getState();
+        f.system.realize(s, Stage::Dynamics);
+        const SpatialVec h = f.beam->calcMomentumInGround(s);
+        energyDrift = std::max(energyDrift, std::abs(f.beams.calcEnergy(s) / e0 - 1));
+        linearDrift = std::max(linearDrift, (h[1] - h0[1]).norm() / h0[1].norm());
+        angularDrift = std::max(angularDrift, (h[0] - h0[0]).norm() / h0[0].norm());
+    }
+    EXPECT_LT(energyDrift, 1e-6);
+    EXPECT_LT(linearDrift, 1e-6);
+    EXPECT_LT(angularDrift, 1e-6);
+}
+
+TEST(FlexibleBeam, FreeFloatingBeamDoesNotDependOnTheMassShare) {
+    FloatingBeam light(0.02), heavy(0.6);
+    RungeKuttaMersonIntegrator a(light.system), b(heavy.system);
+    for (Integrator* i : {&a, &b}) i->setAccuracy(1e-10);
+    a.initialize(light.state), b.initialize(heavy.state);
+    advanceTo(a, 1.0), advanceTo(b, 1.0);
+    const Vector qa = light.beam->getFrameBody().getQAsVector(a.getState());
+    const Vector qb = heavy.beam->getFrameBody().getQAsVector(b.getState());
+    for (int i = 0; i < qa.size(); ++i) EXPECT_NEAR(qa[i], qb[i], 1e-7);
+    const Eigen::VectorXd ea = light.beam->getElasticCoordinates(a.getState());
+    const Eigen::VectorXd eb = heavy.beam->getElasticCoordinates(b.getState());
+    EXPECT_LT((ea - eb).norm(), 1e-7);
+}
+
+TEST(FlexibleBeam, ClearErrors) {
+    // A spatial beam without torsional inertia.
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter(system);
+    GeneralForceSubsystem forces(system);
+    FlexibleBeamSubsystem beams(system);
+    BeamSection noTwistInertia = section(1);
+    noTwistInertia.rotaryInertia2 = noTwistInertia.rotaryInertia3 = 0;
+    const ReducedBeam spatial(kLength, noTwistInertia, ReductionOptions());
+    try {
+        FlexibleBeam(beams, matter.updGround(), Transform(), spatial);
+        ADD_FAILURE() << "no exception";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("rotaryInertia"), std::string::npos) << e.what();
+    }
+    // A frame body of another system.
+    MultibodySystem other;
+    SimbodyMatterSubsystem otherMatter(other);
+    const ReducedBeam good(kLength, section(1), ReductionOptions());
+    try {
+        FlexibleBeam(beams, otherMatter.updGround(), Transform(), good);
+        ADD_FAILURE() << "no exception";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("another MultibodySystem"), std::string::npos)
+            << e.what();
+    }
+    FlexibleBeamOptions badShare;
+    badShare.bodyMassFraction = 0;
+    EXPECT_THROW(FlexibleBeam(beams, matter.updGround(), Transform(), good, badShare),
+                 std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace flexbeam

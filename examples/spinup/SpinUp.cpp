@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 #include "flexbeam/FlexibleBeam.h"
 
@@ -88,7 +89,11 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
     }
     State state = system.realizeTopology();
     system.realizeModel(state);
-    RungeKuttaMersonIntegrator integrator(system);
+    std::unique_ptr<Integrator> integratorPtr;
+    if (o.integrator == "rkmerson") integratorPtr.reset(new RungeKuttaMersonIntegrator(system));
+    else if (o.integrator == "cpodes") integratorPtr.reset(new CPodesIntegrator(system));
+    else throw std::invalid_argument("integrator must be rkmerson or cpodes; got '" + o.integrator + "'");
+    Integrator& integrator = *integratorPtr;
     integrator.setAccuracy(o.accuracy);
     integrator.initialize(state);
 
@@ -113,6 +118,7 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
             break;
         }
     }
+    result.steps = integrator.getNumStepsTaken();
     return result;
 }
 

@@ -9,6 +9,7 @@ the paper prints E = 1.3359e10, which does not give its own Table 2 (several met
 deflection instead of 0.54 m). */
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace flexbeam {
@@ -28,6 +29,9 @@ struct SpinUpOptions {
     /** Stop (and report divergence) when the tip deflection exceeds this [m]. */
     double divergenceLimit = 8.0;
     bool visualize = false;   ///< show the run in simbody-visualizer
+    /** "rkmerson" (explicit Runge-Kutta-Merson) or "cpodes" (implicit BDF, for stiff axial
+    modes). */
+    std::string integrator = "rkmerson";
 };
 
 struct SpinUpSample {
@@ -39,6 +43,7 @@ struct SpinUpResult {
     double maxDeflection = 0;  ///< signed value of largest |tip transverse deflection| [m]
     double timeOfMax = 0;
     bool diverged = false;
+    int steps = 0;  ///< integrator steps taken
 };
 
 /** Runs the benchmark; `onSample` sees each report as it is made. */

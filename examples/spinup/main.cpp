@@ -26,6 +26,7 @@ const char* kUsage =
     "  --T VALUE      spin-up time [s] (default 15)\n"
     "  --duration S   simulated time [s] (default 20)\n"
     "  --out PATH     CSV output (default spinup.csv in the working directory)\n"
+    "  --integrator I rkmerson (default) or cpodes\n"
     "  --visualize    show the run in simbody-visualizer\n"
     "  --help         this text\n";
 
@@ -68,6 +69,11 @@ int main(int argc, char** argv) {
             else if (flag == "--duration") options.duration = parseNumber(flag, value(), true);
             else if (flag == "--out") out = value();
             else if (flag == "--visualize") options.visualize = true;
+            else if (flag == "--integrator") {
+                options.integrator = value();
+                if (options.integrator != "rkmerson" && options.integrator != "cpodes")
+                    throw std::invalid_argument("--integrator must be rkmerson or cpodes");
+            }
             else throw std::invalid_argument("unknown option '" + flag + "'");
         }
     } catch (const std::exception& e) {
@@ -106,7 +112,8 @@ int main(int argc, char** argv) {
         if (result.diverged)
             std::cout << "diverged: the tip deflection grew beyond the limit at t = "
                       << result.samples.back().time << " s\n";
-        std::cout << "wrote " << out << " (" << result.samples.size() << " samples)\n";
+        std::cout << "wrote " << out << " (" << result.samples.size() << " samples, "
+                  << result.steps << " integrator steps)\n";
         std::printf("max_tip_deflection_m=%.6f at_t_s=%.3f\n", result.maxDeflection,
                     result.timeOfMax);
     } catch (const std::exception& e) {

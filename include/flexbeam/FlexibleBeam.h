@@ -74,6 +74,9 @@ public:
     /** Deformed section at x in [0, L]: axis point and orientation, in Ground. */
     SimTK::Transform calcSectionTransformInGround(const SimTK::State& state, double x) const;
     SimTK::Real calcStrainEnergy(const SimTK::State& state) const;
+    /** The beam's own momentum (its true distributed mass; the Simbody bodies' mass shares are
+    not part of it): angular about the Ground origin, then linear, in Ground (Velocity stage). */
+    SimTK::SpatialVec calcMomentumInGround(const SimTK::State& state) const;
 
 private:
     std::shared_ptr<internal::BeamElement> element_;

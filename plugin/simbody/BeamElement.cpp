@@ -247,6 +247,20 @@ SimTK::Real BeamElement::calcKineticEnergy(const SimTK::State& state,
     return energy;
 }
 
+SimTK::SpatialVec BeamElement::calcMomentum(const SimTK::State& state,
+                                            const Eigen::VectorXd& z) const {
+    const Elastic e = calcElastic(state, z, SimTK::Stage::Velocity);
+    const SimTK::Transform X_GB = calcBeamFrame(state);
+    const SimTK::SpatialVec& V_GF = frame_.getBodyVelocity(state);
+    const Vec3 r_FB = frame_.getBodyTransform(state).R() * X_FB_.p();
+    Eigen::VectorXd w(6 + e.q.size());
+    w << toEigen(~X_GB.R() * V_GF[0]), toEigen(~X_GB.R() * (V_GF[1] + V_GF[0] % r_FB)), e.qdot;
+    const Eigen::VectorXd h = model_.calcMassMatrix(e.q) * w;  // (about B's origin, linear), in B
+    const Vec3 linear = X_GB.R() * toVec3(h.segment<3>(3));
+    const Vec3 angular = X_GB.R() * toVec3(h.head<3>()) + X_GB.p() % linear;
+    return SimTK::SpatialVec(angular, linear);
+}
+
 SimTK::Real BeamElement::calcPotentialEnergy(const SimTK::State& state,
                                              const ElementContext& context,
                                              const Eigen::VectorXd& z) const {

@@ -69,6 +69,8 @@ public:
     /** Tip mobilities and z that give elastic coordinates q, rates qdot. */
     void calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, SimTK::Vector& p,
                         SimTK::Vector& pdot, Eigen::VectorXd& z) const;
+    /** The beam's momentum about the Ground origin, in Ground. */
+    SimTK::SpatialVec calcMomentum(const SimTK::State& state, const Eigen::VectorXd& z) const;
     /** X_GB of the beam frame. */
     SimTK::Transform calcBeamFrame(const SimTK::State& state) const;
 

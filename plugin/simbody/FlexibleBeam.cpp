@@ -143,6 +143,10 @@ SimTK::Transform FlexibleBeam::calcSectionTransformInGround(const SimTK::State& 
     return element_->calcBeamFrame(state) * X_BS;
 }
 
+SimTK::SpatialVec FlexibleBeam::calcMomentumInGround(const SimTK::State& state) const {
+    return element_->calcMomentum(state, beams_->getGuts().getElementZ(state, index_));
+}
+
 SimTK::Real FlexibleBeam::calcStrainEnergy(const SimTK::State& state) const {
     const Eigen::VectorXd q = getElasticCoordinates(state);
     return 0.5 * q.dot(getModel().getStiffnessMatrix() * q);

@@ -62,6 +62,13 @@ public:
     const SimTK::MobilizedBody& getTipBody() const;
     SimTK::MobilizedBody& updTipBody();
 
+    /** A uniform load per unit length on the axis, constant in Ground [N/m]. It is
+    conservative: its potential is part of the subsystem's energy. Set before realizeTopology. */
+    void setUniformLoad(const SimTK::Vec3& forcePerLengthInGround);
+    /** A load per unit length f(x, t) on the axis, in Ground [N/m], x in [0, L]; it has no
+    potential. Set before realizeTopology. */
+    void setDistributedLoad(const std::function<SimTK::Vec3(double x, double t)>& forcePerLength);
+
     /** qbar = (boundary, normal modes) of the reduced model (Position stage). */
     Eigen::VectorXd getElasticCoordinates(const SimTK::State& state) const;
     /** d/dt qbar (Velocity stage). */

@@ -24,6 +24,7 @@ no damping. Run-time cost depends only on the number of coordinates, never on th
 build the model. Copies share one immutable model. */
 
 #include <Eigen/Dense>
+#include <functional>
 #include <memory>
 
 #include "flexbeam/BeamSection.h"
@@ -102,6 +103,18 @@ public:
     /** M and f (see file comment) with energies. */
     BeamDynamics calcDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                               const FrameMotion& frame) const;
+
+    /** Generalized forces (omega, v, qbar ordering) of a load per unit length acting on the
+    axis, f(x) resolved in the beam frame: ∫ (r_a x f, f, (dr_a/dq)^T f) dx. A uniform load uses
+    the exact invariant ∫ Phi_a dx; a varying one is integrated with 5 Gauss points per finite
+    element (exact for loads polynomial of degree <= 4 in x). */
+    Eigen::VectorXd calcUniformLoadForces(const Eigen::VectorXd& q,
+                                          const Eigen::Vector3d& forcePerLength) const;
+    Eigen::VectorXd calcDistributedLoadForces(
+        const Eigen::VectorXd& q,
+        const std::function<Eigen::Vector3d(double x)>& forcePerLength) const;
+    /** ∫ r_a dx: the axis line's first moment, for the potential of a uniform load. */
+    Eigen::Vector3d calcAxisFirstMoment(const Eigen::VectorXd& q) const;
 
     class Impl;
     const Impl& getImpl() const { return *impl_; }

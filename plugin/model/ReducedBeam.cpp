@@ -5,6 +5,7 @@
 #include <string>
 
 #include "InertiaEvaluation.h"
+#include "GaussQuadrature.h"
 #include "ModalAnalysis.h"
 #include "ReducedBeamImpl.h"
 
@@ -42,6 +43,13 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
       invariants(model::computeInertiaInvariants(mesh, field, monomials)),
       tipPose(field, mesh.getLength(), opts.variant),
       mobilizerTipPose(tipPose.inMobilizerCoordinates(opts.variant)) {
+    axisIntegral.setZero(3, monomials.size());
+    for (int e = 0; e < mesh.getNumElements(); ++e)
+        for (const model::GaussPoint& g : model::gaussLegendre5()) {
+            const double h = mesh.getElementLength(e), x = mesh.getElementStart(e) + g.xi * h;
+            axisSamples.push_back({x, g.weight * h, monomials.coefficients(field.evaluate(x).axis)});
+            axisIntegral += axisSamples.back().weight * axisSamples.back().Phi;
+        }
     const int n = int(basis.mass.rows());
     modalMass = model::InertiaEvaluation(invariants, monomials, Eigen::VectorXd::Zero(n),
                                          Eigen::VectorXd::Zero(n))
@@ -124,6 +132,43 @@ Eigen::VectorXd ReducedBeam::solveBoundaryCoordinates(const Eigen::VectorXd& tip
     requireSize(tipPose, getNumBoundaryCoordinates(), "solveBoundaryCoordinates: tipPose");
     requireSize(normalModes, getNumNormalModes(), "solveBoundaryCoordinates: normalModes");
     return impl_->tipPose.solveBoundary(tipPose, normalModes);
+}
+
+namespace {
+
+/** (r x f, f, (dr/dq)^T f) for a force f at a point r = Phi s(q). */
+Eigen::VectorXd pointForce(const Eigen::Matrix<double, 3, Eigen::Dynamic>& Phi,
+                           const Eigen::VectorXd& s, const Eigen::MatrixXd& dsdq,
+                           const Eigen::Vector3d& f) {
+    Eigen::VectorXd Q(6 + dsdq.cols());
+    Q << Eigen::Vector3d(Phi * s).cross(f), f, (Phi * dsdq).transpose() * f;
+    return Q;
+}
+
+}  // namespace
+
+Eigen::VectorXd ReducedBeam::calcUniformLoadForces(const Eigen::VectorXd& q,
+                                                   const Eigen::Vector3d& f) const {
+    requireSize(q, getNumCoordinates(), "calcUniformLoadForces: q");
+    const model::MonomialBasis& basis = impl_->monomials;
+    return pointForce(impl_->axisIntegral, basis.value(q), basis.jacobian(q), f);
+}
+
+Eigen::VectorXd ReducedBeam::calcDistributedLoadForces(
+    const Eigen::VectorXd& q, const std::function<Eigen::Vector3d(double)>& f) const {
+    requireSize(q, getNumCoordinates(), "calcDistributedLoadForces: q");
+    const model::MonomialBasis& basis = impl_->monomials;
+    const Eigen::VectorXd s = basis.value(q);
+    const Eigen::MatrixXd dsdq = basis.jacobian(q);
+    Eigen::VectorXd Q = Eigen::VectorXd::Zero(6 + getNumCoordinates());
+    for (const Impl::AxisSample& p : impl_->axisSamples)
+        Q += p.weight * pointForce(p.Phi, s, dsdq, f(p.x));
+    return Q;
+}
+
+Eigen::Vector3d ReducedBeam::calcAxisFirstMoment(const Eigen::VectorXd& q) const {
+    requireSize(q, getNumCoordinates(), "calcAxisFirstMoment: q");
+    return impl_->axisIntegral * impl_->monomials.value(q);
 }
 
 Eigen::MatrixXd ReducedBeam::calcMassMatrix(const Eigen::VectorXd& q) const {

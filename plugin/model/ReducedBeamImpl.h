@@ -7,6 +7,7 @@ field, its invariants and the tip map. Only construction touches the mesh; run-t
 uses the invariants alone. */
 
 #include <memory>
+#include <vector>
 
 #include "CraigBampton.h"
 #include "FiniteElementMesh.h"
@@ -32,6 +33,13 @@ public:
     model::InertiaInvariants invariants;
     model::TipPoseMap tipPose;
     model::TipPoseMap mobilizerTipPose;  // tipPose in the tip mobilizer's coordinates
+    /** The axis r_a = Phi_a s(q) at 5 Gauss points per element, and its integral. */
+    struct AxisSample {
+        double x, weight;
+        Eigen::Matrix<double, 3, Eigen::Dynamic> Phi;
+    };
+    std::vector<AxisSample> axisSamples;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> axisIntegral;
     Eigen::MatrixXd modalMass;  // ∫rho S^T S: the elastic block of M at qbar = 0
     Eigen::MatrixXd damping;
 };

@@ -133,6 +133,15 @@ BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const Elemen
     frame.linearVelocity = R_GB.transpose() * (vF + w.cross(r_FB));
     frame.gravity = R_GB.transpose() * toEigen(context.gravity);
     r.dynamics = model_.calcDynamics(r.elastic.q, r.elastic.qdot, frame);
+    if (uniformLoad_ != Vec3(0))
+        r.dynamics.force += model_.calcUniformLoadForces(
+            r.elastic.q, R_GB.transpose() * toEigen(uniformLoad_));
+    if (load_) {
+        const double t = state.getTime();
+        r.dynamics.force += model_.calcDistributedLoadForces(r.elastic.q, [&](double x) {
+            return Eigen::Vector3d(R_GB.transpose() * toEigen(load_(x, t)));
+        });
+    }
 
     // To y = (p, qbar_n) coordinates.
     Eigen::MatrixXd Lambda = Eigen::MatrixXd::Identity(6 + n, 6 + n);
@@ -271,6 +280,9 @@ SimTK::Real BeamElement::calcPotentialEnergy(const SimTK::State& state,
         impl_.invariants.firstMoment * impl_.monomials.value(e.q)));
     SimTK::Real energy = 0.5 * e.q.dot(model_.getStiffnessMatrix() * e.q) -
                          g.dot(model_.getMass() * toEigen(X_GB.p()) + firstMoment);
+    if (uniformLoad_ != Vec3(0))  // -f . ∫ p dx over the axis
+        energy -= ~uniformLoad_ * (model_.getLength() * X_GB.p() +
+                                   X_GB.R() * toVec3(model_.calcAxisFirstMoment(e.q)));
     for (int body : shareBodies_)  // Force::Gravity's share: -m_S g . p_S (up to a constant)
         energy += shareMass_ * g.dot(toEigen((body == 0 ? frame_ : tip_).getBodyOriginLocation(state)));
     return energy;

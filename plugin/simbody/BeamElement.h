@@ -21,6 +21,7 @@ the beam's force on Simbody is E^T (b - dI (E acc + e0)). Every Simbody body the
 origin; the element applies M_S A_S - m_S g to it, cancelling exactly the inertia and the
 Force::Gravity weight Simbody gives that share. */
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -52,6 +53,9 @@ public:
                                     const Eigen::VectorXd& z) const override;
     void appendDecorations(const SimTK::State& state, const Eigen::VectorXd& z,
                            SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const override;
+
+    void setUniformLoad(const SimTK::Vec3& f) { uniformLoad_ = f; }
+    void setDistributedLoad(const std::function<SimTK::Vec3(double, double)>& f) { load_ = f; }
 
     const ReducedBeam& getModel() const { return model_; }
     const SimTK::MobilizedBody& getFrameBody() const { return frame_; }
@@ -90,6 +94,8 @@ private:
     SimTK::MobilizedBody frame_, tip_;
     SimTK::Transform X_FB_;
     double shareMass_, shareInertia_;
+    SimTK::Vec3 uniformLoad_{0};
+    std::function<SimTK::Vec3(double, double)> load_;
     ElementInterface interface_;
 };
 

@@ -89,6 +89,14 @@ FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, const ReducedBeam& mode
     index_ = beams.adoptElement(element_);
 }
 
+void FlexibleBeam::setUniformLoad(const SimTK::Vec3& f) {
+    if (!f.isFinite()) throw std::invalid_argument("FlexibleBeam::setUniformLoad: load must be finite");
+    element_->setUniformLoad(f);
+}
+void FlexibleBeam::setDistributedLoad(const std::function<SimTK::Vec3(double, double)>& f) {
+    element_->setDistributedLoad(f);
+}
+
 const ReducedBeam& FlexibleBeam::getModel() const { return element_->getModel(); }
 const SimTK::MobilizedBody& FlexibleBeam::getFrameBody() const { return element_->getFrameBody(); }
 SimTK::MobilizedBody& FlexibleBeam::updFrameBody() {

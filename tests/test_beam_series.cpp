@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "flexbeam/FlexibleBeam.h"
+#include "FlexibleBeamSubsystemGuts.h"
 #include "flexbeam/StaticEquilibrium.h"
 
 namespace flexbeam {
@@ -62,6 +63,10 @@ TEST(BeamSeries, SmallTipForceGivesTheLinearCantileverDeflection) {
                 c.beams, c.state, {{c.series->getTipBody(), Vec3(0), Vec3(0, P, 0)}});
             ASSERT_TRUE(r.converged) << r.residual;
             EXPECT_NEAR(c.tip()[1] / analytic, 1, 1e-6) << count << " beams";
+            // The first beam pushes its frame (Ground) with the load and its moment PL.
+            const SpatialVec root = c.series->getBeam(0).calcRootSectionLoadsInGround(c.state);
+            EXPECT_NEAR(root[1][1] / P, 1, 1e-6);
+            EXPECT_NEAR(root[0][2] / (P * kLength), 1, 1e-6);
         }
 }
 
@@ -83,12 +88,45 @@ TEST(BeamSeries, RollUpConvergesToTheCircularArc) {
             solveStaticEquilibrium(c.beams, c.state, {}, moments, options);
         ASSERT_TRUE(r.converged) << r.residual;
         const double error = (c.tip() - exact).norm() / kLength;
+        // Each beam turns by pi/(2 count): beyond the validity range for 2 beams, within it for 8.
+        EXPECT_EQ(c.series->getBeam(0).isWithinValidityRange(c.state), count >= 8) << count;
         if (previous > 0) {
             EXPECT_LT(error, 0.5 * previous) << count << " beams";
         }
         previous = error;
     }
     EXPECT_LT(previous, 1e-3);
+}
+
+TEST(BeamSeries, DecorationsDrawTheDeformedAxis) {
+    Cantilever c(2, BeamVariant::Planar);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(c.series->getBeam(1).getModel().getNumCoordinates());
+    q(1) = 0.05;
+    c.series->getBeam(1).setElasticState(c.state, q, 0 * q);
+    c.system.realize(c.state, Stage::Position);
+    Array_<DecorativeGeometry> geometry;
+    c.beams.getGuts().calcDecorativeGeometryAndAppend(c.state, Stage::Position, geometry);
+    ASSERT_GE(geometry.size(), 2u);
+    // The last segment of the last beam ends at its tip body.
+    ASSERT_TRUE(DecorativeLine::isInstanceOf(geometry.back()));
+    const DecorativeLine& last = DecorativeLine::downcast(geometry.back());
+    EXPECT_LT((last.getPoint2() - c.series->getTipBody().getBodyOriginLocation(c.state)).norm(),
+              1e-12);
+}
+
+TEST(BeamSeries, WarnsOnceWhenLeavingTheValidityRange) {
+    Cantilever c(1, BeamVariant::Planar);
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(c.series->getBeam(0).getModel().getNumCoordinates());
+    q(2) = 0.5;  // tip rotation 0.5 rad
+    c.series->getBeam(0).setElasticState(c.state, q, 0 * q);
+    testing::internal::CaptureStderr();
+    c.system.realize(c.state, Stage::Dynamics);
+    c.state.updTime() = 0.1;  // realize again: no second warning
+    c.system.realize(c.state, Stage::Dynamics);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find("more beams in series"), std::string::npos) << err;
+    EXPECT_EQ(err.find("FlexBeam warning"), err.rfind("FlexBeam warning"));
+    EXPECT_FALSE(c.series->getBeam(0).isWithinValidityRange(c.state));
 }
 
 }  // namespace

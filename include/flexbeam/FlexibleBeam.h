@@ -81,6 +81,16 @@ public:
     /** Deformed section at x in [0, L]: axis point and orientation, in Ground. */
     SimTK::Transform calcSectionTransformInGround(const SimTK::State& state, double x) const;
     SimTK::Real calcStrainEnergy(const SimTK::State& state) const;
+    /** What the beam exerts on its frame body at the root section, from the elastic strains
+    (ReducedBeam::calcSectionLoads at x = 0): moment then force, in Ground (Position stage). */
+    SimTK::SpatialVec calcRootSectionLoadsInGround(const SimTK::State& state) const;
+
+    /** Validity range of the second-order model (docs/simbody.md §5): the tip section's
+    rotation relative to the beam frame, |vartheta(L)|, at most kMaxTipRotation. Beyond it the
+    field's third-order error exceeds about 1 % of the deflection; put more beams in series. */
+    static constexpr double kMaxTipRotation = 0.3;
+    double calcTipRotation(const SimTK::State& state) const;
+    bool isWithinValidityRange(const SimTK::State& state) const;
     /** The beam's own momentum (its true distributed mass; the Simbody bodies' mass shares are
     not part of it): angular about the Ground origin, then linear, in Ground (Velocity stage). */
     SimTK::SpatialVec calcMomentumInGround(const SimTK::State& state) const;

@@ -83,6 +83,12 @@ public:
 
     /** Deformed section at x in [0, L]. */
     SectionPose calcSectionPose(double x, const Eigen::VectorXd& q) const;
+    /** Internal loads at station x from the generalized strains (constitutive law of eq. 26):
+    what the part beyond x exerts on the part before it, in the section's axes: moments
+    (M1 = GJ phi', M2 = -EI2 w'', M3 = EI3 v''), then forces (N = EA u', V2 = -EI3 v^(3),
+    V3 = -EI2 w^(3)). Exact for tip loads; under distributed or inertial loads they carry the
+    modal truncation. */
+    Eigen::Matrix<double, 6, 1> calcSectionLoads(double x, const Eigen::VectorXd& q) const;
     /** Place of material point (x, y, z) in the beam frame, field of eq. 14. */
     Eigen::Vector3d calcMaterialPoint(double x, double y, double z, const Eigen::VectorXd& q) const;
 

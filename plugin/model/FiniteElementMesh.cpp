@@ -44,7 +44,7 @@ std::vector<int> distributeElements(const BeamDefinition& beam, int total) {
 
 // Hermite cubics on xi in [0,1] and their xi-derivatives: H1, H2 (slope at a), H3, H4 (slope at b).
 struct Hermite {
-    double h[4], d1[4], d2[4];
+    double h[4], d1[4], d2[4], d3[4];
     explicit Hermite(double xi) {
         const double x2 = xi * xi, x3 = x2 * xi;
         h[0] = 1 - 3 * x2 + 2 * x3;  h[1] = xi - 2 * x2 + x3;
@@ -53,6 +53,7 @@ struct Hermite {
         d1[2] = 6 * xi - 6 * x2;     d1[3] = -2 * xi + 3 * x2;
         d2[0] = -6 + 12 * xi;        d2[1] = -4 + 6 * xi;
         d2[2] = 6 - 12 * xi;         d2[3] = -2 + 6 * xi;
+        d3[0] = 12, d3[1] = 6, d3[2] = -12, d3[3] = 6;
     }
 };
 
@@ -69,14 +70,15 @@ NodalLayout layoutOf(BeamVariant variant) {
 }  // namespace
 
 DeformationRows::DeformationRows(int size) {
-    for (Eigen::RowVectorXd* r : {&u, &du, &v, &dv, &ddv, &w, &dw, &ddw, &phi, &dphi})
+    for (Eigen::RowVectorXd* r : {&u, &du, &v, &dv, &ddv, &dddv, &w, &dw, &ddw, &dddw, &phi, &dphi})
         r->setZero(size);
 }
 
 DeformationRows DeformationRows::transformed(const Eigen::MatrixXd& T) const {
     DeformationRows out(0);
     out.u = u * T, out.du = du * T, out.v = v * T, out.dv = dv * T, out.ddv = ddv * T;
-    out.w = w * T, out.dw = dw * T, out.ddw = ddw * T, out.phi = phi * T, out.dphi = dphi * T;
+    out.dddv = dddv * T, out.w = w * T, out.dw = dw * T, out.ddw = ddw * T, out.dddw = dddw * T;
+    out.phi = phi * T, out.dphi = dphi * T;
     return out;
 }
 
@@ -137,6 +139,7 @@ DeformationRows FiniteElementMesh::evaluateLocal(int e, double x) const {
         r.v(vDof[i]) = slopeScale[i] * H.h[i];
         r.dv(vDof[i]) = slopeScale[i] * H.d1[i] / h;
         r.ddv(vDof[i]) = slopeScale[i] * H.d2[i] / (h * h);
+        r.dddv(vDof[i]) = slopeScale[i] * H.d3[i] / (h * h * h);
     }
     if (variant_ == BeamVariant::Spatial) {
         // w likewise, with w' = -theta2.
@@ -146,6 +149,7 @@ DeformationRows FiniteElementMesh::evaluateLocal(int e, double x) const {
             r.w(wDof[i]) = sign[i] * slopeScale[i] * H.h[i];
             r.dw(wDof[i]) = sign[i] * slopeScale[i] * H.d1[i] / h;
             r.ddw(wDof[i]) = sign[i] * slopeScale[i] * H.d2[i] / (h * h);
+            r.dddw(wDof[i]) = sign[i] * slopeScale[i] * H.d3[i] / (h * h * h);
         }
         r.phi(L.phi) = 1 - xi, r.phi(b + L.phi) = xi;
         r.dphi(L.phi) = -1 / h, r.dphi(b + L.phi) = 1 / h;

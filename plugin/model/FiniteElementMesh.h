@@ -24,7 +24,7 @@ namespace model {
 /** The generalized deformations and their x-derivatives at one x, each as a row that multiplies
 a coordinate vector (FE nodal coordinates or reduced coordinates). */
 struct DeformationRows {
-    Eigen::RowVectorXd u, du, v, dv, ddv, w, dw, ddw, phi, dphi;
+    Eigen::RowVectorXd u, du, v, dv, ddv, dddv, w, dw, ddw, dddw, phi, dphi;
 
     explicit DeformationRows(int size = 0);
     /** Rows for coordinates q with q_old = T q. */

@@ -101,6 +101,21 @@ SectionPose ReducedBeam::calcSectionPose(double x, const Eigen::VectorXd& q) con
     return {k.axis.evaluate(q), k.rotation.evaluate(q), k.directionCosines(q)};
 }
 
+Eigen::Matrix<double, 6, 1> ReducedBeam::calcSectionLoads(double x,
+                                                          const Eigen::VectorXd& q) const {
+    if (!(x >= 0 && x <= getLength()))
+        throw std::invalid_argument("calcSectionLoads: x must be in [0, L]; got " + std::to_string(x));
+    requireSize(q, getNumCoordinates(), "calcSectionLoads: q");
+    const model::FiniteElementMesh& mesh = impl_->mesh;
+    const BeamSection& s = mesh.getElementSection(mesh.findElement(x));
+    const model::DeformationRows r = impl_->field.rowsAt(x);
+    Eigen::Matrix<double, 6, 1> loads;
+    loads << s.torsionalStiffness * r.dphi.dot(q), -s.bendingStiffness2 * r.ddw.dot(q),
+        s.bendingStiffness3 * r.ddv.dot(q), s.axialStiffness * r.du.dot(q),
+        -s.bendingStiffness3 * r.dddv.dot(q), -s.bendingStiffness2 * r.dddw.dot(q);
+    return loads;
+}
+
 Eigen::Vector3d ReducedBeam::calcMaterialPoint(double x, double y, double z,
                                                const Eigen::VectorXd& q) const {
     if (!(x >= 0 && x <= getLength()))

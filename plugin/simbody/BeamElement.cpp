@@ -1,6 +1,10 @@
 #include "BeamElement.h"
 
+#include <cmath>
+#include <iostream>
 #include <stdexcept>
+
+#include "flexbeam/FlexibleBeam.h"
 
 namespace flexbeam {
 namespace internal {
@@ -173,11 +177,31 @@ BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const Elemen
     return r;
 }
 
+double BeamElement::calcTipRotation(const Eigen::VectorXd& q) const {
+    const Eigen::VectorXd pose = model_.calcTipPose(q);  // (t, vartheta) or (t1, t2, vartheta3)
+    return model_.getOptions().variant == BeamVariant::Planar ? std::abs(pose(2))
+                                                              : pose.tail<3>().norm();
+}
+
+void BeamElement::monitorValidity(const Eigen::VectorXd& q) const {
+    if (warnedOutOfRange_) return;
+    const double rotation = calcTipRotation(q);
+    if (rotation <= FlexibleBeam::kMaxTipRotation) return;
+    warnedOutOfRange_ = true;
+    std::cerr << "FlexBeam warning: a beam's tip section rotated " << rotation
+              << " rad relative to its root frame, beyond the second-order model's validity "
+                 "range (" << FlexibleBeam::kMaxTipRotation
+              << " rad); results lose accuracy. Put more beams in series "
+                 "(FlexibleBeamSeries). Said once per beam; query "
+                 "FlexibleBeam::isWithinValidityRange().\n";
+}
+
 InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
                                              const ElementContext& context,
                                              const Eigen::VectorXd& z) const {
     // First on the full interface (A_F, A_T, pddot), then folded onto (A_F, pddot).
     const Reduced r = reduce(state, context, z);
+    monitorValidity(r.elastic.q);
     InterfaceLinearization lin;
     lin.inertia = r.E.transpose() * r.interfaceInertia * r.E;
     lin.rhs = r.E.transpose() * (r.interfaceForce - r.interfaceInertia * r.e0);

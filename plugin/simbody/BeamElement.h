@@ -73,6 +73,11 @@ public:
     /** Tip mobilities and z that give elastic coordinates q, rates qdot. */
     void calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, SimTK::Vector& p,
                         SimTK::Vector& pdot, Eigen::VectorXd& z) const;
+    /** |vartheta(L)| (the in-plane angle for the planar beam). */
+    double calcTipRotation(const Eigen::VectorXd& q) const;
+    /** Warns once on stderr when the beam leaves its validity range. */
+    void monitorValidity(const Eigen::VectorXd& q) const;
+
     /** The beam's momentum about the Ground origin, in Ground. */
     SimTK::SpatialVec calcMomentum(const SimTK::State& state, const Eigen::VectorXd& z) const;
     /** X_GB of the beam frame. */
@@ -96,6 +101,7 @@ private:
     double shareMass_, shareInertia_;
     SimTK::Vec3 uniformLoad_{0};
     std::function<SimTK::Vec3(double, double)> load_;
+    mutable bool warnedOutOfRange_ = false;
     ElementInterface interface_;
 };
 

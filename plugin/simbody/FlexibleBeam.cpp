@@ -155,6 +155,22 @@ SimTK::SpatialVec FlexibleBeam::calcMomentumInGround(const SimTK::State& state) 
     return element_->calcMomentum(state, beams_->getGuts().getElementZ(state, index_));
 }
 
+SimTK::SpatialVec FlexibleBeam::calcRootSectionLoadsInGround(const SimTK::State& state) const {
+    const Eigen::Matrix<double, 6, 1> loads =
+        getModel().calcSectionLoads(0, getElasticCoordinates(state));
+    const SimTK::Rotation R_GB = element_->calcBeamFrame(state).R();  // a copy: the frame is a temporary
+    return SimTK::SpatialVec(R_GB * SimTK::Vec3(loads(0), loads(1), loads(2)),
+                             R_GB * SimTK::Vec3(loads(3), loads(4), loads(5)));
+}
+
+double FlexibleBeam::calcTipRotation(const SimTK::State& state) const {
+    return element_->calcTipRotation(getElasticCoordinates(state));
+}
+
+bool FlexibleBeam::isWithinValidityRange(const SimTK::State& state) const {
+    return calcTipRotation(state) <= kMaxTipRotation;
+}
+
 SimTK::Real FlexibleBeam::calcStrainEnergy(const SimTK::State& state) const {
     const Eigen::VectorXd q = getElasticCoordinates(state);
     return 0.5 * q.dot(getModel().getStiffnessMatrix() * q);

@@ -10,12 +10,20 @@ endif()
 
 option(FLEXBEAM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLEXBEAM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(FLEXBEAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BUILD_SHARED_LIBS "Build shared libraries (OFF: static)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(FlexBeamCompilerSettings)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Simbody 3.7 REQUIRED)
+
+if(FLEXBEAM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Layer 1: the beam mathematics, free of Simbody (docs/theory.md).
 add_library(flexbeam_model
@@ -29,10 +37,11 @@ add_library(flexbeam_model
   plugin/model/TipPoseMap.cpp
   plugin/model/ReducedBeam.cpp)
 target_include_directories(flexbeam_model
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plugin/model)
 target_link_libraries(flexbeam_model PUBLIC Eigen3::Eigen)
-set_target_properties(flexbeam_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(flexbeam_model PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      EXPORT_NAME Model OUTPUT_NAME flexbeam_model)
 flexbeam_set_warnings(flexbeam_model)
 
 # Layer 2: the Simbody element (docs/simbody.md).
@@ -42,10 +51,20 @@ add_library(flexbeam
   plugin/simbody/FlexibleBeam.cpp
   plugin/simbody/StaticEquilibrium.cpp)
 target_include_directories(flexbeam
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${Simbody_INCLUDE_DIR}
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plugin/simbody ${CMAKE_CURRENT_SOURCE_DIR}/plugin/model)
 target_link_libraries(flexbeam PUBLIC flexbeam_model SimTKsimbody SimTKmath SimTKcommon)
+# Clients inherit -UNDEBUG: a Release client of Debian's Simbody 3.7 must not define NDEBUG
+# (cmake/FlexBeamCompilerSettings.cmake says why); it comes after CMake's -DNDEBUG, so it wins.
+target_compile_options(flexbeam INTERFACE -UNDEBUG)
+set_target_properties(flexbeam PROPERTIES EXPORT_NAME FlexBeam
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+set_target_properties(flexbeam_model PROPERTIES
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 flexbeam_set_warnings(flexbeam)
+add_library(FlexBeam::FlexBeam ALIAS flexbeam)
+
+include(FlexBeamInstall)
 
 add_subdirectory(examples)
 

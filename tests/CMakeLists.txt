@@ -49,3 +49,10 @@ gtest_discover_tests(test_spinup DISCOVERY_TIMEOUT 60)
 flexbeam_simbody_test(test_beam_series)
 flexbeam_simbody_test(test_flexible_double_pendulum)
 flexbeam_simbody_test(test_distributed_load)
+
+# The installed package works for a client project outside the source tree.
+if(NOT FLEXBEAM_SANITIZE)
+  add_test(NAME installed_package_consumer
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_package_consumer.sh
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()

@@ -9,3 +9,13 @@ add_executable(spinup spinup/main.cpp)
 target_link_libraries(spinup PRIVATE flexbeam_spinup)
 set_target_properties(spinup PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/spinup)
 flexbeam_set_warnings(spinup)
+
+add_library(flexbeam_princeton STATIC princeton/Princeton.cpp)
+target_include_directories(flexbeam_princeton PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/princeton)
+target_link_libraries(flexbeam_princeton PUBLIC flexbeam)
+flexbeam_set_warnings(flexbeam_princeton)
+
+add_executable(princeton princeton/main.cpp)
+target_link_libraries(princeton PRIVATE flexbeam_princeton)
+set_target_properties(princeton PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/princeton)
+flexbeam_set_warnings(princeton)

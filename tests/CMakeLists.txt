@@ -56,3 +56,8 @@ if(NOT FLEXBEAM_SANITIZE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_package_consumer.sh
                    ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
+
+add_executable(test_princeton test_princeton.cpp)
+target_link_libraries(test_princeton PRIVATE flexbeam_princeton GTest::gtest_main)
+flexbeam_set_warnings(test_princeton)
+gtest_discover_tests(test_princeton DISCOVERY_TIMEOUT 60)

@@ -12,7 +12,8 @@ The energy is the beams' (strain and weight), Force::Gravity on every Simbody bo
 given loads; other force elements are not included: express them as DeadForce or
 CoordinateMoment loads. Derivatives are central finite differences of the energy (gradient) and of the gradient
 (Hessian); convergence is declared when the largest generalized force falls below the
-tolerance. Quaternion (ball/free) mobilizers are rejected: use Euler-angle ones. */
+tolerance, or when a full Newton step is below the coordinates' round-off with the force
+within 1000 times the tolerance (the finite-difference noise floor); `residual` says which. Quaternion (ball/free) mobilizers are rejected: use Euler-angle ones. */
 
 #include <Simbody.h>
 

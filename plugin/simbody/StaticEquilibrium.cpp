@@ -131,6 +131,14 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
         }
         x += t * step;
         energy = trial;
+        // A full Newton step below round-off of the coordinates: the gradient is at its
+        // finite-difference noise floor; report the residual reached.
+        if (t == 1 && step.lpNorm<Eigen::Infinity>() < 1e-13 * (1 + x.lpNorm<Eigen::Infinity>())) {
+            result.residual = gradientAt(x).lpNorm<Eigen::Infinity>();
+            result.converged = result.residual < 1e3 * options.forceTolerance;
+            ++result.iterations;
+            break;
+        }
     }
     coords.set(x);
     system.realize(state, SimTK::Stage::Position);

@@ -19,3 +19,8 @@ add_executable(princeton princeton/main.cpp)
 target_link_libraries(princeton PRIVATE flexbeam_princeton)
 set_target_properties(princeton PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/princeton)
 flexbeam_set_warnings(princeton)
+
+add_executable(campbell campbell/main.cpp)
+target_link_libraries(campbell PRIVATE flexbeam_model)
+set_target_properties(campbell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/campbell)
+flexbeam_set_warnings(campbell)

@@ -24,3 +24,8 @@ add_executable(campbell campbell/main.cpp)
 target_link_libraries(campbell PRIVATE flexbeam_model)
 set_target_properties(campbell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/campbell)
 flexbeam_set_warnings(campbell)
+
+add_executable(flexible_arm flexible_arm/main.cpp)
+target_link_libraries(flexible_arm PRIVATE flexbeam)
+set_target_properties(flexible_arm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/flexible_arm)
+flexbeam_set_warnings(flexible_arm)

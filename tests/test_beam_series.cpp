@@ -120,9 +120,12 @@ TEST(BeamSeries, WarnsOnceWhenLeavingTheValidityRange) {
     q(2) = 0.5;  // tip rotation 0.5 rad
     c.series->getBeam(0).setElasticState(c.state, q, 0 * q);
     testing::internal::CaptureStderr();
-    c.system.realize(c.state, Stage::Dynamics);
+    c.system.realize(c.state, Stage::Dynamics);  // trial states (Acceleration or lower): silent
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+    testing::internal::CaptureStderr();
+    c.system.realize(c.state, Stage::Report);
     c.state.updTime() = 0.1;  // realize again: no second warning
-    c.system.realize(c.state, Stage::Dynamics);
+    c.system.realize(c.state, Stage::Report);
     const std::string err = testing::internal::GetCapturedStderr();
     EXPECT_NE(err.find("more beams in series"), std::string::npos) << err;
     EXPECT_EQ(err.find("FlexBeam warning"), err.rfind("FlexBeam warning"));

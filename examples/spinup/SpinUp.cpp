@@ -103,7 +103,7 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
         const double t = i * o.reportInterval;
         while (integrator.getTime() < t) integrator.stepTo(t);
         const State& s = integrator.getState();
-        system.realize(s, Stage::Position);
+        system.realize(s, Stage::Report);  // the accepted state: the validity check runs here
         // Tip centroid in the hub (root) frame, which rotates with the prescribed angle.
         const Vec3 tipInHub = ~hub.getBodyTransform(s) * tip.getBodyOriginLocation(s);
         const SpinUpSample sample{s.getTime(), tipInHub[1], tipInHub[0] - kLength,

@@ -183,9 +183,9 @@ double BeamElement::calcTipRotation(const Eigen::VectorXd& q) const {
                                                               : pose.tail<3>().norm();
 }
 
-void BeamElement::monitorValidity(const Eigen::VectorXd& q) const {
+void BeamElement::checkValidity(const SimTK::State& state, const Eigen::VectorXd& z) const {
     if (warnedOutOfRange_) return;
-    const double rotation = calcTipRotation(q);
+    const double rotation = calcTipRotation(calcElastic(state, z, SimTK::Stage::Position).q);
     if (rotation <= FlexibleBeam::kMaxTipRotation) return;
     warnedOutOfRange_ = true;
     std::cerr << "FlexBeam warning: a beam's tip section rotated " << rotation
@@ -201,7 +201,6 @@ InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
                                              const Eigen::VectorXd& z) const {
     // First on the full interface (A_F, A_T, pddot), then folded onto (A_F, pddot).
     const Reduced r = reduce(state, context, z);
-    monitorValidity(r.elastic.q);
     InterfaceLinearization lin;
     lin.inertia = r.E.transpose() * r.interfaceInertia * r.E;
     lin.rhs = r.E.transpose() * (r.interfaceForce - r.interfaceInertia * r.e0);

@@ -75,8 +75,8 @@ public:
                         SimTK::Vector& pdot, Eigen::VectorXd& z) const;
     /** |vartheta(L)| (the in-plane angle for the planar beam). */
     double calcTipRotation(const Eigen::VectorXd& q) const;
-    /** Warns once on stderr when the beam leaves its validity range. */
-    void monitorValidity(const Eigen::VectorXd& q) const;
+    /** Warns once on stderr when the beam leaves its validity range (Report stage). */
+    void checkValidity(const SimTK::State& state, const Eigen::VectorXd& z) const override;
 
     /** The beam's momentum about the Ground origin, in Ground. */
     SimTK::SpatialVec calcMomentum(const SimTK::State& state, const Eigen::VectorXd& z) const;

@@ -216,6 +216,12 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s
     return 0;
 }
 
+int FlexibleBeamSubsystem::Guts::realizeSubsystemReportImpl(const State& s) const {
+    for (std::size_t e = 0; e < elements_.size(); ++e)
+        elements_[e]->checkValidity(s, getElementZ(s, int(e)));
+    return 0;
+}
+
 SimTK::Real FlexibleBeamSubsystem::Guts::getCouplingResidual(const State& s) const {
     if (elements_.empty()) return 0;
     return SimTK::Value<SimTK::Real>::downcast(getCacheEntry(s, residualIndex_));

@@ -73,6 +73,10 @@ public:
                                             const ElementContext& context,
                                             const Eigen::VectorXd& z) const = 0;
 
+    /** Called at Report stage, i.e. on states the caller accepted (integrators realize trial
+    states to Acceleration only): a place to check the element's validity range. */
+    virtual void checkValidity(const SimTK::State&, const Eigen::VectorXd& /*z*/) const {}
+
     virtual void appendDecorations(const SimTK::State&, const Eigen::VectorXd& /*z*/,
                                    SimTK::Array_<SimTK::DecorativeGeometry>&) const {}
 };

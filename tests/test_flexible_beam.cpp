@@ -231,6 +231,99 @@ TEST(FlexibleBeam, FreeFloatingBeamDoesNotDependOnTheMassShare) {
     EXPECT_LT((ea - eb).norm(), 1e-7);
 }
 
+TEST(FlexibleBeam, StiffFloatingBeamMovesAsTheRigidBody) {
+    // The rigid twin: the beam's mass properties on the same Bushing from Ground.
+    const BeamSection s = section(1);
+    const double m = s.massPerLength * kLength, L = kLength;
+    MultibodySystem rigidSystem;
+    SimbodyMatterSubsystem matter(rigidSystem);
+    GeneralForceSubsystem forces(rigidSystem);
+    MobilizedBody::Bushing rigid(matter.Ground(), Transform(),
+                                 Body::Rigid(MassProperties(
+                                     m, Vec3(L / 2, 0, 0),
+                                     Inertia(s.getPolarRotaryInertia() * L,
+                                             m * L * L / 3 + s.rotaryInertia2 * L,
+                                             m * L * L / 3 + s.rotaryInertia3 * L))),
+                                 Transform());
+    State rigidState = rigidSystem.realizeTopology();
+    const Vector u = Vector(Vec6(0.3, -0.5, 1.2, 0.1, 0.2, -0.1));
+    rigid.setUFromVector(rigidState, u);
+    RungeKuttaMersonIntegrator ri(rigidSystem);
+    ri.setAccuracy(1e-10);
+    ri.initialize(rigidState);
+    advanceTo(ri, 0.5);
+    const Vector reference = rigid.getQAsVector(ri.getState());
+
+    double previous = 0;
+    for (double scale : {30.0, 300.0}) {
+        MultibodySystem system;
+        SimbodyMatterSubsystem m2(system);
+        GeneralForceSubsystem f2(system);
+        FlexibleBeamSubsystem beams(system);
+        const ReducedBeam model(kLength, section(scale), ReductionOptions{6, 2, BeamVariant::Spatial, true});
+        FlexibleBeam beam(beams, model, [&](const Body& body) {
+            return MobilizedBody::Bushing(m2.Ground(), Transform(), body, Transform());
+        });
+        State state = system.realizeTopology();
+        beam.getFrameBody().setUFromVector(state, u);
+        RungeKuttaMersonIntegrator integrator(system);
+        integrator.setAccuracy(1e-9);
+        integrator.initialize(state);
+        advanceTo(integrator, 0.5);
+        const Vector q = beam.getFrameBody().getQAsVector(integrator.getState());
+        double error = 0;
+        for (int i = 0; i < 6; ++i) error = std::max(error, std::abs(q[i] - reference[i]));
+        if (previous > 0) {
+            EXPECT_NEAR(previous / error, 10, 3) << "error must fall as 1/stiffness";
+            EXPECT_LT(error, 1e-5);
+        }
+        previous = error;
+    }
+}
+
+TEST(FlexibleBeam, ModalDampingDissipatesEnergy) {
+    // Damping from the beam data: the energy only decreases, at the rate qdot^T D qdot.
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter(system);
+    GeneralForceSubsystem forces(system);
+    FlexibleBeamSubsystem beams(system);
+    BeamDamping damping;
+    damping.modalDampingRatio = 0.05;
+    damping.stiffnessProportional = 1e-4;
+    const ReducedBeam model(kLength, section(1), ReductionOptions{6, 2, BeamVariant::Planar, true},
+                            damping);
+    FlexibleBeam beam(beams, matter.updGround(), Transform(), model);
+    State state = system.realizeTopology();
+    const int n = model.getNumCoordinates();
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+    q(1) = 0.02;
+    beam.setElasticState(state, q, Eigen::VectorXd::Zero(n));
+    RungeKuttaMersonIntegrator integrator(system);
+    integrator.setAccuracy(1e-10);
+    integrator.initialize(state);
+    const auto dissipation = [&](const State& s) {
+        const Eigen::VectorXd qdot = beam.getElasticRates(s);
+        return qdot.dot(model.getDampingMatrix() * qdot);
+    };
+    system.realize(integrator.getState(), Stage::Dynamics);
+    const double e0 = beams.calcEnergy(integrator.getState());
+    double previous = e0, dissipated = 0, lastRate = dissipation(integrator.getState());
+    const double dt = 0.001;
+    for (int i = 1; i <= 1000; ++i) {
+        advanceTo(integrator, i * dt);
+        const State& s = integrator.getState();
+        system.realize(s, Stage::Dynamics);
+        const double e = beams.calcEnergy(s), rate = dissipation(s);
+        EXPECT_LE(e, previous + 1e-12);
+        dissipated += 0.5 * dt * (rate + lastRate);  // trapezoid of qdot^T D qdot
+        previous = e, lastRate = rate;
+    }
+    // dE/dt = -qdot^T D qdot: the energy lost is the dissipation integral (sampled every ms:
+    // the stiffness-proportional part damps fast modes, which coarser sampling misses).
+    EXPECT_NEAR((e0 - previous) / dissipated, 1, 0.01);
+    EXPECT_LT(previous, 0.9 * e0);  // it does dissipate
+}
+
 TEST(FlexibleBeam, ClearErrors) {
     // A spatial beam without torsional inertia.
     MultibodySystem system;

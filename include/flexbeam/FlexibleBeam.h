@@ -78,6 +78,9 @@ public:
     void setElasticState(SimTK::State& state, const Eigen::VectorXd& q,
                          const Eigen::VectorXd& qdot) const;
 
+    /** The tip body's pose in the beam frame B (the deformed tip section relative to the
+    root; Position stage). Its pose in Ground is getTipBody().getBodyTransform(). */
+    SimTK::Transform calcTipTransformInBeamFrame(const SimTK::State& state) const;
     /** Deformed section at x in [0, L]: axis point and orientation, in Ground. */
     SimTK::Transform calcSectionTransformInGround(const SimTK::State& state, double x) const;
     SimTK::Real calcStrainEnergy(const SimTK::State& state) const;

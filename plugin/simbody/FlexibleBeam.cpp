@@ -134,6 +134,10 @@ void FlexibleBeam::setElasticState(SimTK::State& state, const Eigen::VectorXd& q
     for (int i = 0; i < z.size(); ++i) Z[start + i] = z(i);
 }
 
+SimTK::Transform FlexibleBeam::calcTipTransformInBeamFrame(const SimTK::State& state) const {
+    return ~element_->calcBeamFrame(state) * element_->getTipBody().getBodyTransform(state);
+}
+
 SimTK::Transform FlexibleBeam::calcSectionTransformInGround(const SimTK::State& state,
                                                             double x) const {
     const SectionPose pose = getModel().calcSectionPose(x, getElasticCoordinates(state));

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Regenerates the figures in docs/ from the examples (run on demand; a few minutes): spin-up
+# tip deflection for 1 beam, 4 beams in series and the linear FFR model; Princeton flap, lag and
+# twist against the root angle with the ANSYS reference points; the Campbell diagram.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-dependencies.sh
+command -v gnuplot > /dev/null || { export DEBIAN_FRONTEND=noninteractive; apt-get update; apt-get install -y gnuplot-nox; }
+scripts/build.sh
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+bin=build/examples
+"$bin/spinup/spinup" --out "$out/spinup1.csv" | tail -1
+"$bin/spinup/spinup" --beams 4 --out "$out/spinup4.csv" | tail -1
+"$bin/spinup/spinup" --linear --out "$out/spinuplinear.csv" | tail -1
+"$bin/princeton/princeton" --out "$out/princeton.csv" > /dev/null
+"$bin/campbell/campbell" --out "$out/campbell.csv" > /dev/null
+
+gnuplot <<GNUPLOT
+set datafile separator ','
+set terminal pngcairo size 900,560 font ',11'
+set key autotitle columnhead
+
+set output 'docs/spinup.png'
+set title 'Planar spin-up (E = 6.8952e10 Pa, Omega = 4 rad/s, T = 15 s)'
+set xlabel 't [s]'; set ylabel 'tip deflection in the root frame [m]'
+set yrange [-1.5:1.5]
+plot '$out/spinup1.csv' using 1:2 with lines lw 2 title '1 beam x 2 modes', \
+     '$out/spinup4.csv' using 1:2 with lines lw 2 dt 2 title '4 beams in series', \
+     '$out/spinuplinear.csv' using 1:2 with lines lw 2 title 'linear FFR (diverges)'
+
+set output 'docs/princeton.png'
+set multiplot layout 1,3 title 'Princeton beam: tip response vs root angle (1 and 5 beams in series)'
+set xlabel 'theta [deg]'; unset yrange
+set ylabel 'flap [m]'
+plot for [P in '4.448 8.896 13.345'] for [N in '1 5'] '$out/princeton.csv' \
+       using (\$1==P+0 && \$3==N+0 ? \$2 : 1/0):(abs(\$4)) with linespoints title sprintf('%s N, %s beam(s)', P, N), \
+     '-' using 1:2 with points pt 7 ps 1.5 lc 'black' title 'ANSYS (Obrezkov 2022)'
+45 0.10899
+90 0.14625
+45 0.15647
+90 0.20068
+e
+set ylabel 'lag [m]'
+plot for [P in '4.448 8.896 13.345'] for [N in '1 5'] '$out/princeton.csv' \
+       using (\$1==P+0 && \$3==N+0 ? \$2 : 1/0):(abs(\$5)) with linespoints notitle, \
+     '-' using 1:2 with points pt 7 ps 1.5 lc 'black' notitle
+45 0.008837
+45 0.015186
+e
+set ylabel 'twist [deg]'
+plot for [P in '4.448 8.896 13.345'] for [N in '1 5'] '$out/princeton.csv' \
+       using (\$1==P+0 && \$3==N+0 ? \$2 : 1/0):7 with linespoints notitle
+unset multiplot
+
+set output 'docs/campbell.png'
+set title 'Rotating cantilever: Campbell diagram (reduced model)'
+set xlabel 'delta = Omega / sqrt(EI / rho A L^4)'; set ylabel 'lambda = omega / sqrt(EI / rho A L^4)'
+plot '$out/campbell.csv' using (\$3==1 && strcol(4) eq 'flap' ? \$2 : 1/0):6 with linespoints title 'flap 1', \
+     '' using (\$3==1 && strcol(4) eq 'lag' ? \$2 : 1/0):6 with linespoints title 'lag 1', \
+     '' using (\$3==2 && strcol(4) eq 'flap' ? \$2 : 1/0):6 with linespoints title 'flap 2', \
+     '' using (\$3==2 && strcol(4) eq 'lag' ? \$2 : 1/0):6 with linespoints title 'lag 2', \
+     x with lines dt 3 lc 'gray' title '1 per rev'
+GNUPLOT
+echo "wrote docs/spinup.png docs/princeton.png docs/campbell.png"

@@ -7,6 +7,5 @@ scripts/install-dependencies.sh
 scripts/build.sh "$@"
 build_dir=build
 [ "${1:-}" = "--sanitize" ] && build_dir=build-sanitize
-# Simbody's own allocations live until exit; leak reports would be about them, not us.
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)"

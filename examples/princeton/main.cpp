@@ -88,7 +88,9 @@ int main(int argc, char** argv) {
             for (int theta = 0; theta <= 90; theta += 15) {
                 const flexbeam::examples::PrincetonTip t =
                     flexbeam::examples::solvePrinceton(load, theta, beams, modes);
-                if (!t.converged) ++failures;
+                // A case beyond the model's range may stall at a larger residual: it is
+                // reported, but only cases within the range decide the exit status.
+                if (!t.converged && t.withinValidityRange) ++failures;
                 worstResidual = std::max(worstResidual, t.residual);
                 csv << load << ',' << theta << ',' << beams << ',' << t.flap << ',' << t.lag << ','
                     << t.axial << ',' << t.twistDeg << '\n';

@@ -82,6 +82,23 @@ SimTK::Transform BeamElement::calcBeamFrame(const SimTK::State& state) const {
     return frame_.getBodyTransform(state) * X_FB_;
 }
 
+FrameMotion BeamElement::calcFrameMotion(const SimTK::State& state) const {
+    const SimTK::Rotation R_GB = calcBeamFrame(state).R();
+    const SimTK::SpatialVec& V_GF = frame_.getBodyVelocity(state);
+    const Vec3 r_FB = frame_.getBodyTransform(state).R() * X_FB_.p();
+    FrameMotion frame;
+    frame.angularVelocity = toEigen(~R_GB * V_GF[0]);
+    frame.linearVelocity = toEigen(~R_GB * (V_GF[1] + V_GF[0] % r_FB));  // B's origin
+    return frame;
+}
+
+Eigen::VectorXd BeamElement::generalizedVelocity(const SimTK::State& state, const Elastic& e) const {
+    const FrameMotion frame = calcFrameMotion(state);
+    Eigen::VectorXd w(6 + e.qdot.size());
+    w << frame.angularVelocity, frame.linearVelocity, e.qdot;
+    return w;
+}
+
 BeamElement::Elastic BeamElement::calcElastic(const SimTK::State& state,
                                               const Eigen::VectorXd& z, SimTK::Stage stage) const {
     const model::TipPoseMap& map = impl_.mobilizerTipPose;
@@ -130,11 +147,8 @@ BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const Elemen
     const SimTK::Transform& X_GF = frame_.getBodyTransform(state);
     const Eigen::Matrix3d R_GB = toEigen((X_GF * X_FB_).R());
     const Eigen::Vector3d r_FB = toEigen(X_GF.R() * X_FB_.p());
-    const SimTK::SpatialVec& V_GF = frame_.getBodyVelocity(state);
-    const Eigen::Vector3d w = toEigen(V_GF[0]), vF = toEigen(V_GF[1]);
-    FrameMotion frame;
-    frame.angularVelocity = R_GB.transpose() * w;
-    frame.linearVelocity = R_GB.transpose() * (vF + w.cross(r_FB));
+    const Eigen::Vector3d w = toEigen(frame_.getBodyVelocity(state)[0]);
+    FrameMotion frame = calcFrameMotion(state);
     frame.gravity = R_GB.transpose() * toEigen(context.gravity);
     r.dynamics = model_.calcDynamics(r.elastic.q, r.elastic.qdot, frame);
     if (uniformLoad_ != Vec3(0))
@@ -266,11 +280,7 @@ InterfaceLinearization BeamElement::foldTipBody(const SimTK::State& state,
 SimTK::Real BeamElement::calcKineticEnergy(const SimTK::State& state,
                                            const Eigen::VectorXd& z) const {
     const Elastic e = calcElastic(state, z, SimTK::Stage::Velocity);
-    const SimTK::Transform X_GB = calcBeamFrame(state);
-    const SimTK::SpatialVec& V_GF = frame_.getBodyVelocity(state);
-    const Vec3 r_FB = frame_.getBodyTransform(state).R() * X_FB_.p();
-    Eigen::VectorXd w(6 + e.q.size());
-    w << toEigen(~X_GB.R() * V_GF[0]), toEigen(~X_GB.R() * (V_GF[1] + V_GF[0] % r_FB)), e.qdot;
+    const Eigen::VectorXd w = generalizedVelocity(state, e);
     SimTK::Real energy = 0.5 * w.dot(model_.calcMassMatrix(e.q) * w);
     for (int body : shareBodies_) {  // what Simbody already reports for the shares
         const SimTK::SpatialVec& V = (body == 0 ? frame_ : tip_).getBodyVelocity(state);
@@ -283,11 +293,8 @@ SimTK::SpatialVec BeamElement::calcMomentum(const SimTK::State& state,
                                             const Eigen::VectorXd& z) const {
     const Elastic e = calcElastic(state, z, SimTK::Stage::Velocity);
     const SimTK::Transform X_GB = calcBeamFrame(state);
-    const SimTK::SpatialVec& V_GF = frame_.getBodyVelocity(state);
-    const Vec3 r_FB = frame_.getBodyTransform(state).R() * X_FB_.p();
-    Eigen::VectorXd w(6 + e.q.size());
-    w << toEigen(~X_GB.R() * V_GF[0]), toEigen(~X_GB.R() * (V_GF[1] + V_GF[0] % r_FB)), e.qdot;
-    const Eigen::VectorXd h = model_.calcMassMatrix(e.q) * w;  // (about B's origin, linear), in B
+    // (about B's origin, linear), in B
+    const Eigen::VectorXd h = model_.calcMassMatrix(e.q) * generalizedVelocity(state, e);
     const Vec3 linear = X_GB.R() * toVec3(h.segment<3>(3));
     const Vec3 angular = X_GB.R() * toVec3(h.head<3>()) + X_GB.p() % linear;
     return SimTK::SpatialVec(angular, linear);

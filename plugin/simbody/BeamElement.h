@@ -82,6 +82,10 @@ public:
     SimTK::SpatialVec calcMomentum(const SimTK::State& state, const Eigen::VectorXd& z) const;
     /** X_GB of the beam frame. */
     SimTK::Transform calcBeamFrame(const SimTK::State& state) const;
+    /** The beam frame's angular velocity and origin velocity, in B (gravity left zero). */
+    FrameMotion calcFrameMotion(const SimTK::State& state) const;
+    /** w = (omega, v, qbar dot) of the reduced model. */
+    Eigen::VectorXd generalizedVelocity(const SimTK::State& state, const Elastic& e) const;
 
 private:
     struct Reduced;  // the beam's equations with the modes eliminated, at one state

@@ -30,23 +30,27 @@ plot '$out/spinup1.csv' using 1:2 with lines lw 2 title '1 beam x 2 modes', \
      '$out/spinuplinear.csv' using 1:2 with lines lw 2 title 'linear FFR (diverges)'
 
 set output 'docs/princeton.png'
-set multiplot layout 1,3 title 'Princeton beam: tip response vs root angle (1 and 5 beams in series)'
+set terminal pngcairo size 1200,560 font ',10'
+unset title
+set multiplot layout 1,3 title 'Princeton beam: tip response vs root angle (1 and 5 beams in series; black: ANSYS, Obrezkov et al. 2022)'
 set xlabel 'theta [deg]'; unset yrange
+set key left top font ',8'
+set xrange [0:90]
 set ylabel 'flap [m]'
 plot for [P in '4.448 8.896 13.345'] for [N in '1 5'] '$out/princeton.csv' \
        using (\$1==P+0 && \$3==N+0 ? \$2 : 1/0):(abs(\$4)) with linespoints title sprintf('%s N, %s beam(s)', P, N), \
      '-' using 1:2 with points pt 7 ps 1.5 lc 'black' title 'ANSYS (Obrezkov 2022)'
-45 0.10899
-90 0.14625
-45 0.15647
-90 0.20068
+45,0.10899
+90,0.14625
+45,0.15647
+90,0.20068
 e
 set ylabel 'lag [m]'
 plot for [P in '4.448 8.896 13.345'] for [N in '1 5'] '$out/princeton.csv' \
        using (\$1==P+0 && \$3==N+0 ? \$2 : 1/0):(abs(\$5)) with linespoints notitle, \
      '-' using 1:2 with points pt 7 ps 1.5 lc 'black' notitle
-45 0.008837
-45 0.015186
+45,0.008837
+45,0.015186
 e
 set ylabel 'twist [deg]'
 plot for [P in '4.448 8.896 13.345'] for [N in '1 5'] '$out/princeton.csv' \
@@ -54,6 +58,9 @@ plot for [P in '4.448 8.896 13.345'] for [N in '1 5'] '$out/princeton.csv' \
 unset multiplot
 
 set output 'docs/campbell.png'
+set terminal pngcairo size 900,560 font ',11'
+set key default
+unset xrange
 set title 'Rotating cantilever: Campbell diagram (reduced model)'
 set xlabel 'delta = Omega / sqrt(EI / rho A L^4)'; set ylabel 'lambda = omega / sqrt(EI / rho A L^4)'
 plot '$out/campbell.csv' using (\$3==1 && strcol(4) eq 'flap' ? \$2 : 1/0):6 with linespoints title 'flap 1', \

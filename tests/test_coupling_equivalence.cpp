@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "FlexibleBeamSubsystemGuts.h"
+#include "SimbodyTestSupport.h"
 #include "SliderElement.h"
 #include "flexbeam/FlexibleBeamSubsystem.h"
 
@@ -93,10 +94,7 @@ public:
     State state;
 };
 
-/** Integrator::stepTo() may return early (e.g. at the start of a continuous interval). */
-void advanceTo(Integrator& integrator, double t) {
-    while (integrator.getTime() < t) integrator.stepTo(t);
-}
+using test::advanceTo;
 
 void expectSameTrajectory(Topology topology, double damping) {
     Model native(topology, true, damping), element(topology, false, damping);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "SimbodyTestSupport.h"
 #include "flexbeam/FlexibleBeam.h"
 
 namespace flexbeam {
@@ -19,17 +20,9 @@ using namespace SimTK;
 const double kLength = 1.0;
 const Rotation kFrameTilt(0.3, XAxis);  // gravity loads both bending planes and the twist
 
-BeamSection section(double stiffnessScale) {
-    BeamSection s;
-    s.axialStiffness = 3.0e3 * stiffnessScale, s.torsionalStiffness = 2.0 * stiffnessScale;
-    s.bendingStiffness2 = 15.0 * stiffnessScale, s.bendingStiffness3 = 40.0 * stiffnessScale;
-    s.massPerLength = 2.5, s.rotaryInertia2 = 2.0e-3, s.rotaryInertia3 = 5.0e-3;
-    return s;
-}
+BeamSection section(double scale) { return test::softSection(scale); }
 
-void advanceTo(Integrator& integrator, double t) {
-    while (integrator.getTime() < t) integrator.stepTo(t);
-}
+using test::advanceTo;
 
 struct Pendulum {
     Pendulum(double stiffnessScale, double massFraction, BeamVariant variant = BeamVariant::Spatial)

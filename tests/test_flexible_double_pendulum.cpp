@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "SimbodyTestSupport.h"
 #include "flexbeam/FlexibleBeam.h"
 
 namespace flexbeam {
@@ -18,17 +19,9 @@ using namespace SimTK;
 const double kLength = 1.0;
 const Body::Rigid kLink(MassProperties(0.8, Vec3(0.3, 0, 0), Inertia(0.01, 0.08, 0.08)));
 
-BeamSection section(double scale) {
-    BeamSection s;
-    s.axialStiffness = 3.0e3 * scale, s.torsionalStiffness = 2.0 * scale;
-    s.bendingStiffness2 = 15.0 * scale, s.bendingStiffness3 = 40.0 * scale;
-    s.massPerLength = 2.5, s.rotaryInertia2 = 2.0e-3, s.rotaryInertia3 = 5.0e-3;
-    return s;
-}
+BeamSection section(double scale) { return test::softSection(scale); }
 
-void advanceTo(Integrator& integrator, double t) {
-    while (integrator.getTime() < t) integrator.stepTo(t);
-}
+using test::advanceTo;
 
 struct FlexibleDoublePendulum {
     explicit FlexibleDoublePendulum(double scale)

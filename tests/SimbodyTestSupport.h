@@ -1,0 +1,31 @@
+#ifndef FLEXBEAM_TESTS_SIMBODY_TEST_SUPPORT_H_
+#define FLEXBEAM_TESTS_SIMBODY_TEST_SUPPORT_H_
+
+// Helpers shared by the tests of the Simbody element.
+
+#include <Simbody.h>
+
+#include "flexbeam/BeamSection.h"
+
+namespace flexbeam {
+namespace test {
+
+/** Integrator::stepTo() may return early (e.g. at the start of a continuous interval). */
+inline void advanceTo(SimTK::Integrator& integrator, double t) {
+    while (integrator.getTime() < t) integrator.stepTo(t);
+}
+
+/** A soft, heavy-sectioned beam (scaled stiffness): every mode stays below a few hundred rad/s
+so that explicit integration is quick; scale up for the stiff (rigid) limit. */
+inline BeamSection softSection(double stiffnessScale) {
+    BeamSection s;
+    s.axialStiffness = 3.0e3 * stiffnessScale, s.torsionalStiffness = 2.0 * stiffnessScale;
+    s.bendingStiffness2 = 15.0 * stiffnessScale, s.bendingStiffness3 = 40.0 * stiffnessScale;
+    s.massPerLength = 2.5, s.rotaryInertia2 = 2.0e-3, s.rotaryInertia3 = 5.0e-3;
+    return s;
+}
+
+}  // namespace test
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_TESTS_SIMBODY_TEST_SUPPORT_H_

@@ -1,12 +1,8 @@
 #include "SpinUp.h"
 
-#include <Simbody.h>
-
 #include <cmath>
 #include <memory>
 #include <stdexcept>
-
-#include "flexbeam/FlexibleBeam.h"
 
 namespace flexbeam {
 namespace examples {
@@ -37,8 +33,8 @@ private:
     double omega_, T_;
 };
 
-// Classic benchmark data (DESIGN.md §5).
-const double kLength = 8.0, kArea = 7.2968e-5, kSecondMoment = 8.2189e-9, kDensity = 2766.67;
+const double kLength = kSpinUpLength, kArea = kSpinUpArea, kSecondMoment = kSpinUpSecondMoment,
+             kDensity = kSpinUpDensity;
 
 }  // namespace
 
@@ -54,8 +50,12 @@ void spinUpAngle(double t, double omega, double T, double& theta, double& rate, 
     }
 }
 
-SpinUpResult runSpinUp(const SpinUpOptions& o,
-                       const std::function<void(const SpinUpSample&)>& onSample) {
+void prescribeSpinUp(MobilizedBody::Pin& pin, double omega, double T) {
+    Motion::Custom(pin, new SpinUpMotion(omega, T));
+}
+
+SpinUpModel::SpinUpModel(const SpinUpOptions& o)
+    : matter_(system_), forces_(system_), beams_(system_) {
     BeamSection section;  // Euler-Bernoulli, planar: no rotary inertia
     section.axialStiffness = o.youngsModulus * kArea;
     section.bendingStiffness3 = o.youngsModulus * kSecondMoment;
@@ -63,25 +63,39 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
     section.torsionalStiffness = section.bendingStiffness3;     // unused by the planar beam
     section.massPerLength = kDensity * kArea;
 
-    MultibodySystem system;
-    SimbodyMatterSubsystem matter(system);
-    GeneralForceSubsystem forces(system);
-    FlexibleBeamSubsystem beams(system);
+    BeamDamping damping;
+    damping.stiffnessProportional = o.stiffnessDamping;
     ReductionOptions reduction;
     reduction.elements = o.elementsPerBeam;
     reduction.normalModes = o.modes;
     reduction.variant = BeamVariant::Planar;
     reduction.secondOrder = !o.linear;
-    FlexibleBeamSeries series(
-        beams, BeamDefinition::uniform(kLength, section), o.beams, reduction,
+    series_.reset(new FlexibleBeamSeries(
+        beams_, BeamDefinition::uniform(kLength, section, damping), o.beams, reduction,
         [&](const Body& hub) {
-            MobilizedBody::Pin pin(matter.Ground(), Transform(), hub, Transform());
-            Motion::Custom(pin, new SpinUpMotion(o.omega, o.spinUpTime));
+            MobilizedBody::Pin pin(matter_.Ground(), Transform(), hub, Transform());
+            prescribeSpinUp(pin, o.omega, o.spinUpTime);
             return pin;
-        });
-    const MobilizedBody& hub = series.getBeam(0).getFrameBody();
-    const MobilizedBody& tip = series.getTipBody();
+        }));
+}
 
+SpinUpSample SpinUpModel::sample(const State& s) const {
+    // Tip centroid in the hub (root) frame, which rotates with the prescribed angle.
+    const MobilizedBody& hub = getHub();
+    const Vec3 tipInHub = ~hub.getBodyTransform(s) * getTip().getBodyOriginLocation(s);
+    return SpinUpSample{s.getTime(), tipInHub[1], tipInHub[0] - kLength, hub.getOneQ(s, 0)};
+}
+
+std::unique_ptr<Integrator> makeIntegrator(const std::string& name, MultibodySystem& system) {
+    if (name == "rkmerson") return std::unique_ptr<Integrator>(new RungeKuttaMersonIntegrator(system));
+    if (name == "cpodes") return std::unique_ptr<Integrator>(new CPodesIntegrator(system));
+    throw std::invalid_argument("integrator must be rkmerson or cpodes; got '" + name + "'");
+}
+
+SpinUpResult runSpinUp(const SpinUpOptions& o,
+                       const std::function<void(const SpinUpSample&)>& onSample) {
+    SpinUpModel model(o);
+    MultibodySystem& system = model.updSystem();
     std::unique_ptr<Visualizer> visualizer;
     if (o.visualize) {
         visualizer.reset(new Visualizer(system));
@@ -89,25 +103,19 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
     }
     State state = system.realizeTopology();
     system.realizeModel(state);
-    std::unique_ptr<Integrator> integratorPtr;
-    if (o.integrator == "rkmerson") integratorPtr.reset(new RungeKuttaMersonIntegrator(system));
-    else if (o.integrator == "cpodes") integratorPtr.reset(new CPodesIntegrator(system));
-    else throw std::invalid_argument("integrator must be rkmerson or cpodes; got '" + o.integrator + "'");
-    Integrator& integrator = *integratorPtr;
-    integrator.setAccuracy(o.accuracy);
-    integrator.initialize(state);
+    const std::unique_ptr<Integrator> integrator = makeIntegrator(o.integrator, system);
+    integrator->setAccuracy(o.accuracy);
+    integrator->initialize(state);
 
     SpinUpResult result;
+    result.states = state.getNY();
     const int reports = int(std::lround(o.duration / o.reportInterval));
     for (int i = 0; i <= reports; ++i) {
         const double t = i * o.reportInterval;
-        while (integrator.getTime() < t) integrator.stepTo(t);
-        const State& s = integrator.getState();
+        while (integrator->getTime() < t) integrator->stepTo(t);
+        const State& s = integrator->getState();
         system.realize(s, Stage::Report);  // the accepted state: the validity check runs here
-        // Tip centroid in the hub (root) frame, which rotates with the prescribed angle.
-        const Vec3 tipInHub = ~hub.getBodyTransform(s) * tip.getBodyOriginLocation(s);
-        const SpinUpSample sample{s.getTime(), tipInHub[1], tipInHub[0] - kLength,
-                                  hub.getOneQ(s, 0)};
+        const SpinUpSample sample = model.sample(s);
         result.samples.push_back(sample);
         if (onSample) onSample(sample);
         if (std::abs(sample.tipTransverse) > std::abs(result.maxDeflection))
@@ -118,7 +126,7 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
             break;
         }
     }
-    result.steps = integrator.getNumStepsTaken();
+    result.steps = integrator->getNumStepsTaken();
     return result;
 }
 

@@ -8,12 +8,22 @@ Omega (t - T/2) after. Defaults: the classic benchmark (Wu & Haug 1988) with E =
 the paper prints E = 1.3359e10, which does not give its own Table 2 (several metres of
 deflection instead of 0.54 m). */
 
+#include <Simbody.h>
+
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "flexbeam/FlexibleBeam.h"
+
 namespace flexbeam {
 namespace examples {
+
+/** The classic benchmark beam (DESIGN.md §5): length [m], area [m^2], second moment [m^4],
+density [kg/m^3]. */
+constexpr double kSpinUpLength = 8.0, kSpinUpArea = 7.2968e-5, kSpinUpSecondMoment = 8.2189e-9,
+                 kSpinUpDensity = 2766.67;
 
 struct SpinUpOptions {
     int beams = 1;            ///< in series
@@ -25,6 +35,9 @@ struct SpinUpOptions {
     double duration = 20.0;   ///< simulated time [s]
     int elementsPerBeam = 12; ///< finite elements used to build each beam's invariants
     double accuracy = 1e-6;   ///< integrator accuracy
+    /** beta of stiffness-proportional damping D = beta K [s]; 0 (the benchmark) is undamped. A
+    small beta damps the stiff axial mode (zeta = beta omega / 2) and barely the bending ones. */
+    double stiffnessDamping = 0;
     double reportInterval = 0.01;
     /** Stop (and report divergence) when the tip deflection exceeds this [m]. */
     double divergenceLimit = 8.0;
@@ -44,7 +57,39 @@ struct SpinUpResult {
     double timeOfMax = 0;
     bool diverged = false;
     int steps = 0;  ///< integrator steps taken
+    int states = 0; ///< continuous states (q, u and the beams' modal velocities z)
 };
+
+/** The spin-up system, built but not simulated: the example runs it, the benchmarks time its
+parts (benchmarks/). */
+class SpinUpModel {
+public:
+    explicit SpinUpModel(const SpinUpOptions& options);
+    SpinUpModel(const SpinUpModel&) = delete;
+    SpinUpModel& operator=(const SpinUpModel&) = delete;
+
+    SimTK::MultibodySystem& updSystem() { return system_; }
+    const SimTK::MultibodySystem& getSystem() const { return system_; }
+    const SimTK::MobilizedBody& getHub() const { return series_->getBeam(0).getFrameBody(); }
+    const SimTK::MobilizedBody& getTip() const { return series_->getTipBody(); }
+    /** The report of state `s` (realized through Position): tip centroid in the hub frame. */
+    SpinUpSample sample(const SimTK::State& s) const;
+
+private:
+    SimTK::MultibodySystem system_;
+    SimTK::SimbodyMatterSubsystem matter_;
+    SimTK::GeneralForceSubsystem forces_;  // the flexible-beam subsystem must come last
+    FlexibleBeamSubsystem beams_;
+    std::unique_ptr<FlexibleBeamSeries> series_;
+};
+
+/** Makes the integrator named by `name` ("rkmerson" or "cpodes"; otherwise throws
+std::invalid_argument naming the parameter). */
+std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
+                                                  SimTK::MultibodySystem& system);
+
+/** The hub's prescribed angle (eq. 36) as a Simbody Motion on `pin`. */
+void prescribeSpinUp(SimTK::MobilizedBody::Pin& pin, double omega, double T);
 
 /** Runs the benchmark; `onSample` sees each report as it is made. */
 SpinUpResult runSpinUp(const SpinUpOptions& options,

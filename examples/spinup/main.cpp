@@ -27,6 +27,8 @@ const char* kUsage =
     "  --duration S   simulated time [s] (default 20)\n"
     "  --out PATH     CSV output (default spinup.csv in the working directory)\n"
     "  --integrator I rkmerson (default) or cpodes\n"
+    "  --accuracy A   integrator accuracy (default 1e-6)\n"
+    "  --stiffness-damping BETA  damping D = BETA K [s] (default 0: undamped, the benchmark)\n"
     "  --visualize    show the run in simbody-visualizer\n"
     "  --help         this text\n";
 
@@ -68,6 +70,13 @@ int main(int argc, char** argv) {
             else if (flag == "--T") options.spinUpTime = parseNumber(flag, value(), true);
             else if (flag == "--duration") options.duration = parseNumber(flag, value(), true);
             else if (flag == "--out") out = value();
+            else if (flag == "--stiffness-damping")
+                options.stiffnessDamping = parseNumber(flag, value(), false);
+            else if (flag == "--accuracy") {
+                options.accuracy = parseNumber(flag, value(), true);
+                if (options.accuracy >= 1)
+                    throw std::invalid_argument("--accuracy must be below 1 (a relative tolerance)");
+            }
             else if (flag == "--visualize") options.visualize = true;
             else if (flag == "--integrator") {
                 options.integrator = value();

@@ -1,0 +1,17 @@
+# Benchmarks: run on demand (README, "Benchmarks"); a smoke run is part of the tests.
+
+add_library(flexbeam_rigid_chain STATIC RigidChainSpinUp.cpp)
+target_include_directories(flexbeam_rigid_chain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flexbeam_rigid_chain PUBLIC flexbeam_spinup)
+flexbeam_set_warnings(flexbeam_rigid_chain)
+
+add_executable(spinup_benchmark spinup_benchmark.cpp)
+target_link_libraries(spinup_benchmark PRIVATE flexbeam_rigid_chain)
+flexbeam_set_warnings(spinup_benchmark)
+
+if(FLEXBEAM_BUILD_TESTS)
+  # A smoke run: every benchmark case builds and runs (its numbers are not checked; timing
+  # belongs to the benchmark, not to the tests).
+  add_test(NAME benchmark_smoke COMMAND spinup_benchmark --quick)
+  set_tests_properties(benchmark_smoke PROPERTIES PASS_REGULAR_EXPRESSION "Integrators")
+endif()

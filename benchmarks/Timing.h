@@ -1,0 +1,43 @@
+#ifndef FLEXBEAM_BENCHMARKS_TIMING_H_
+#define FLEXBEAM_BENCHMARKS_TIMING_H_
+
+/** @file
+Wall-clock timing for the benchmarks: the median of repeated runs, with a time budget so that the
+long cases (a minute or more each) are not repeated for hours. Only ratios measured in one run of
+the benchmark are meaningful (README, "Benchmarks"). */
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+namespace flexbeam {
+namespace benchmarks {
+
+struct Timed {
+    double medianSeconds = 0;
+    int runs = 0;
+};
+
+/** Runs `work` `maxRuns` times, or fewer once `budgetSeconds` of wall time are spent (always at
+least once), and returns the median run time. `work` may keep its result in captured state. */
+template <class Work>
+Timed timeMedian(Work&& work, int maxRuns, double budgetSeconds) {
+    std::vector<double> seconds;
+    double spent = 0;
+    while (int(seconds.size()) < std::max(1, maxRuns) && (seconds.empty() || spent < budgetSeconds)) {
+        const auto start = std::chrono::steady_clock::now();
+        work();
+        const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+        seconds.push_back(elapsed.count());
+        spent += elapsed.count();
+    }
+    std::sort(seconds.begin(), seconds.end());
+    const std::size_t n = seconds.size();
+    const double median = n % 2 ? seconds[n / 2] : 0.5 * (seconds[n / 2 - 1] + seconds[n / 2]);
+    return Timed{median, int(n)};
+}
+
+}  // namespace benchmarks
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_BENCHMARKS_TIMING_H_

@@ -1,0 +1,369 @@
+/** @file
+Accuracy per cost on the planar spin-up (issue #4; DESIGN.md §6). One run measures, on this
+machine and under the same load:
+  1. FlexBeam with 1, 2, 4 beams in series and 1-4 normal modes per beam;
+  2. the native Simbody alternative, a chain of N rigid segments with rotational springs;
+  3. the linear floating-frame model (it diverges: Omega exceeds the first bending frequency);
+and prints each model's peak tip deflection, its error against the converged reference, its
+states, integrator steps and median wall time; then the speed ratio at equal accuracy, the cost
+of the second-order terms, the cost of N beams in series, the price of flexibility against a
+rigid body on the same prescribed pin, and the integrators compared.
+
+Reference: the Richardson extrapolation of the two finest rigid chains. The chain is an
+independent discretization of the same continuum (inextensible Euler-Bernoulli beam, exact
+rigid-body kinematics) whose error is O(1/N^2) (RigidChainSpinUp.h); the benchmark prints the
+observed convergence ratio of the three finest chains (4 for O(1/N^2)) so the assumption is
+checked, not assumed. Axial extension, which the chain lacks, changes the tip by about
+rho Omega^2 L^2 / E = 4e-5 of the length's effect: far below the 0.5 % accuracy band. */
+
+#include <Simbody.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "RigidChainSpinUp.h"
+#include "SpinUp.h"
+#include "Timing.h"
+
+namespace {
+
+using flexbeam::benchmarks::Timed;
+using flexbeam::benchmarks::timeMedian;
+using flexbeam::examples::SpinUpModel;
+using flexbeam::examples::SpinUpOptions;
+using flexbeam::examples::SpinUpResult;
+
+const char* const kUsage =
+    "usage: spinup_benchmark [options]\n"
+    "  --runs K        timed repetitions per case, median reported (default 3; a case stops\n"
+    "                  repeating once it has used --budget seconds)\n"
+    "  --budget S      wall-time budget per case [s] (default 30)\n"
+    "  --max-segments N  finest rigid chain (power of two, default 128)\n"
+    "  --quick         smoke run: 2 s simulated, few cases, one run each (numbers not meaningful)\n"
+    "  --help          this text\n";
+
+struct Settings {
+    int runs = 3;
+    double budget = 30;
+    int maxSegments = 128;
+    bool quick = false;
+    double duration = 20;
+};
+
+/** One measured spin-up. */
+struct Row {
+    std::string model, configuration;
+    int states = 0, steps = 0, runs = 0;
+    double seconds = 0, maxDeflection = 0, timeOfMax = 0;
+    bool diverged = false;
+};
+
+Row measureBeam(const Settings& settings, SpinUpOptions options, const std::string& model) {
+    options.duration = settings.duration;
+    SpinUpResult result;
+    const Timed t = timeMedian([&] { result = flexbeam::examples::runSpinUp(options); },
+                               settings.runs, settings.budget);
+    std::string configuration = std::to_string(options.beams) + " beam(s) x " +
+                                std::to_string(options.modes) + " modes, " + options.integrator;
+    if (options.stiffnessDamping > 0) {
+        char beta[32];
+        std::snprintf(beta, sizeof beta, ", beta=%g", options.stiffnessDamping);
+        configuration += beta;
+    }
+    return Row{model, configuration,
+               result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
+               result.timeOfMax, result.diverged};
+}
+
+Row measureChain(const Settings& settings, int segments, const std::string& integrator) {
+    flexbeam::benchmarks::RigidChainOptions options;
+    options.segments = segments;
+    options.duration = settings.duration;
+    options.integrator = integrator;
+    flexbeam::benchmarks::RigidChainResult result;
+    const Timed t = timeMedian(
+        [&] { result = flexbeam::benchmarks::runRigidChainSpinUp(options); }, settings.runs,
+        settings.budget);
+    return Row{"rigid chain", std::to_string(segments) + " segments, " + integrator,
+               result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
+               result.timeOfMax, false};
+}
+
+double relativeError(const Row& row, double reference) {
+    return std::abs(row.maxDeflection - reference) / std::abs(reference);
+}
+
+void printRows(const std::vector<Row>& rows, double reference) {
+    std::printf("%-12s %-40s %6s %8s %10s %4s %12s %7s %9s\n", "model", "configuration", "states",
+                "steps", "wall_s", "runs", "max_defl_m", "at_t_s", "error_%");
+    for (const Row& r : rows) {
+        std::printf("%-12s %-40s %6d %8d %10.3f %4d %12.6f %7.2f ", r.model.c_str(),
+                    r.configuration.c_str(), r.states, r.steps, r.seconds, r.runs,
+                    r.maxDeflection, r.timeOfMax);
+        if (r.diverged) std::printf("%9s\n", "diverged");
+        else std::printf("%9.3f\n", 100 * relativeError(r, reference));
+    }
+}
+
+/** The cheapest row within `tolerance` of the reference, or nullptr. */
+const Row* cheapestWithin(const std::vector<Row>& rows, double reference, double tolerance) {
+    const Row* best = nullptr;
+    for (const Row& r : rows)
+        if (!r.diverged && relativeError(r, reference) <= tolerance &&
+            (!best || r.seconds < best->seconds))
+            best = &r;
+    return best;
+}
+
+/** Median wall time of one derivative evaluation (realize through Acceleration after a change of
+q, as an integrator does per stage) at a deformed, spinning state. Independent of step-size
+control, so it isolates what one evaluation costs. */
+double secondsPerEvaluation(SimTK::MultibodySystem& system, const Settings& settings) {
+    SimTK::State s = system.realizeTopology();
+    system.realizeModel(s);
+    s.setTime(5.0);  // spinning up: every inertial term is non-zero
+    for (int i = 0; i < s.getNY(); ++i) s.updY()[i] += 1e-4 * std::sin(1.0 + i);
+    system.realize(s, SimTK::Stage::Acceleration);
+    const int evaluations = 200;
+    const Timed t = timeMedian(
+        [&] {
+            for (int i = 0; i < evaluations; ++i) {
+                s.updQ();  // invalidates Position and above, as a new trial state does
+                system.realize(s, SimTK::Stage::Acceleration);
+            }
+        },
+        std::max(settings.runs, 5), settings.budget);
+    return t.medianSeconds / evaluations;
+}
+
+double beamSecondsPerEvaluation(const SpinUpOptions& options, const Settings& settings) {
+    SpinUpModel model(options);
+    return secondsPerEvaluation(model.updSystem(), settings);
+}
+
+/** The same hub carrying the beam as one rigid body: what flexibility costs. */
+struct RigidBodyOnPin {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    RigidBodyOnPin() {
+        const double length = flexbeam::examples::kSpinUpLength;
+        const double massPerLength = flexbeam::examples::kSpinUpDensity * flexbeam::examples::kSpinUpArea;
+        const double mass = massPerLength * length;
+        const SimTK::MassProperties rod(
+            mass, SimTK::Vec3(length / 2, 0, 0),
+            SimTK::UnitInertia::cylinderAlongX(1e-3, length / 2).shiftFromCentroid(
+                SimTK::Vec3(-length / 2, 0, 0)) * mass);
+        SimTK::MobilizedBody::Pin pin(matter.Ground(), SimTK::Transform(), SimTK::Body::Rigid(rod),
+                                      SimTK::Transform());
+        flexbeam::examples::prescribeSpinUp(pin, 4.0, 15.0);
+    }
+};
+
+Timed timeRigidBodySpinUp(const Settings& settings) {
+    return timeMedian(
+        [&] {
+            RigidBodyOnPin rigid;
+            SimTK::State s = rigid.system.realizeTopology();
+            SimTK::RungeKuttaMersonIntegrator integrator(rigid.system);
+            integrator.setAccuracy(1e-6);
+            integrator.initialize(s);
+            const int reports = int(std::lround(settings.duration / 0.01));
+            for (int i = 0; i <= reports; ++i) {
+                while (integrator.getTime() < i * 0.01) integrator.stepTo(i * 0.01);
+                rigid.system.realize(integrator.getState(), SimTK::Stage::Report);
+            }
+        },
+        settings.runs, settings.budget);
+}
+
+SpinUpOptions beamOptions(int beams, int modes) {
+    SpinUpOptions o;
+    o.beams = beams, o.modes = modes;
+    return o;
+}
+
+/** The recommended setting for stiff beams: implicit CPodes, with stiffness-proportional damping
+that nearly critically damps the axial mode (omega = 980 rad/s for one 8 m beam, zeta = 0.49)
+and leaves the first bending mode at zeta = 0.0015. Undamped, the axial vibration the spin-up
+excites must be followed by any integrator held to accuracy. */
+SpinUpOptions recommendedOptions(int beams, int modes) {
+    SpinUpOptions o = beamOptions(beams, modes);
+    o.integrator = "cpodes";
+    o.stiffnessDamping = 1e-3;
+    return o;
+}
+
+void run(const Settings& settings) {
+    const std::vector<int> beamCounts = settings.quick ? std::vector<int>{1, 2}
+                                                       : std::vector<int>{1, 2, 4};
+    const std::vector<int> modeCounts = settings.quick ? std::vector<int>{2}
+                                                       : std::vector<int>{1, 2, 3, 4};
+    std::vector<int> segmentCounts;
+    for (int n = 4; n <= (settings.quick ? 8 : settings.maxSegments); n *= 2)
+        segmentCounts.push_back(n);
+    if (segmentCounts.size() < 2)
+        throw std::invalid_argument("--max-segments must be at least 8 (two chains for the "
+                                    "reference)");
+
+    std::vector<Row> beams, chains, all;
+    for (int b : beamCounts)
+        for (int m : modeCounts) beams.push_back(measureBeam(settings, beamOptions(b, m), "FlexBeam"));
+    std::vector<Row> recommended;
+    for (int b : beamCounts)
+        recommended.push_back(measureBeam(settings, recommendedOptions(b, 2), "FlexBeam"));
+    SpinUpOptions linear = beamOptions(1, 2);
+    linear.linear = true;
+    const Row linearRow = measureBeam(settings, linear, "linear FFR");
+    for (int n : segmentCounts) chains.push_back(measureChain(settings, n, "rkmerson"));
+
+    // Reference: Richardson extrapolation of the two finest chains, error O(1/N^2).
+    const std::size_t c = chains.size();
+    const double n1 = segmentCounts[c - 2], n2 = segmentCounts[c - 1];
+    const double d1 = chains[c - 2].maxDeflection, d2 = chains[c - 1].maxDeflection;
+    const double reference = (n2 * n2 * d2 - n1 * n1 * d1) / (n2 * n2 - n1 * n1);
+    std::printf("Spin-up, %.0f s simulated; integrator accuracy 1e-6 for every model; Runge-Kutta-"
+                "Merson unless the row says cpodes.\n",
+                settings.duration);
+    std::printf("Reference (Richardson, chains of %d and %d segments): %.6f m\n", int(n1), int(n2),
+                reference);
+    if (c >= 3) {
+        const double ratio = (chains[c - 3].maxDeflection - chains[c - 2].maxDeflection) /
+                             (chains[c - 2].maxDeflection - chains[c - 1].maxDeflection);
+        std::printf("Observed chain convergence ratio (%d, %d, %d segments): %.2f "
+                    "(4 for O(1/N^2))\n",
+                    segmentCounts[c - 3], int(n1), int(n2), ratio);
+    }
+    all = beams;
+    all.insert(all.end(), recommended.begin(), recommended.end());
+    all.push_back(linearRow);
+    all.insert(all.end(), chains.begin(), chains.end());
+    std::printf("\n");
+    printRows(all, reference);
+
+    const double tolerance = 0.005;
+    const Row* bestChain = cheapestWithin(chains, reference, tolerance);
+    const auto printRatio = [&](const char* label, const std::vector<Row>& candidates) {
+        const Row* bestBeam = cheapestWithin(candidates, reference, tolerance);
+        std::printf("At equal accuracy (error <= 0.5 %%), %s: ", label);
+        if (bestBeam && bestChain)
+            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.2f "
+                        "(chain/beam)\n",
+                        bestBeam->configuration.c_str(), bestBeam->seconds,
+                        bestChain->configuration.c_str(), bestChain->seconds,
+                        bestChain->seconds / bestBeam->seconds);
+        else
+            std::printf("no %s reaches it in this run\n",
+                        bestBeam ? "rigid chain" : "FlexBeam case");
+    };
+    std::printf("\n");
+    printRatio("same integrator, undamped", beams);
+    printRatio("recommended setting (cpodes, beta = 1e-3)", recommended);
+
+    // Cost of the second-order terms: below the first bending frequency the linear model is
+    // stable, so both models can run the same manoeuvre.
+    SpinUpOptions slowSecondOrder = beamOptions(1, 2), slowLinear = beamOptions(1, 2);
+    slowSecondOrder.omega = slowLinear.omega = 2.0;
+    slowLinear.linear = true;
+    const Row slow2 = measureBeam(settings, slowSecondOrder, "FlexBeam");
+    const Row slow1 = measureBeam(settings, slowLinear, "linear FFR");
+    const double evaluation2 = beamSecondsPerEvaluation(slowSecondOrder, settings);
+    const double evaluation1 = beamSecondsPerEvaluation(slowLinear, settings);
+    std::printf("\nCost of the second-order terms (1 beam x 2 modes, Omega = 2 rad/s < 2.91, both "
+                "stable):\n  second-order %.3f s (%d steps), linear %.3f s (%d steps): ratio %.2f; "
+                "per evaluation %.1f us vs %.1f us: ratio %.2f\n",
+                slow2.seconds, slow2.steps, slow1.seconds, slow1.steps,
+                slow2.seconds / slow1.seconds, 1e6 * evaluation2, 1e6 * evaluation1,
+                evaluation2 / evaluation1);
+
+    // Beams in series: cost of one evaluation (the coupling pre-solve) against N.
+    std::printf("\nBeams in series (2 modes each): cost of one derivative evaluation\n");
+    std::printf("%6s %7s %14s %12s %14s\n", "beams", "states", "us_per_eval", "vs_1_beam",
+                "vs_1_beam/N");
+    double single = 0;
+    for (int n : settings.quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 5, 10, 20}) {
+        SpinUpModel model(beamOptions(n, 2));
+        const int states = model.updSystem().realizeTopology().getNY();
+        const double e = secondsPerEvaluation(model.updSystem(), settings);
+        if (n == 1) single = e;
+        std::printf("%6d %7d %14.1f %12.2f %14.2f\n", n, states, 1e6 * e, e / single,
+                    e / single / n);
+    }
+
+    // The price of flexibility: the same prescribed pin carrying one rigid body.
+    const Timed rigid = timeRigidBodySpinUp(settings);
+    RigidBodyOnPin rigidModel;
+    const double rigidEvaluation = secondsPerEvaluation(rigidModel.system, settings);
+    const double beamEvaluation = beamSecondsPerEvaluation(beamOptions(1, 2), settings);
+    const Row& oneBeam = beams[settings.quick ? 0 : 1];  // 1 beam x 2 modes
+    std::printf("\nPrice of flexibility (1 beam x 2 modes vs one rigid body on the same pin):\n"
+                "  whole run %.3f s vs %.4f s: ratio %.1f; per evaluation %.1f us vs %.1f us: "
+                "ratio %.1f\n",
+                oneBeam.seconds, rigid.medianSeconds, oneBeam.seconds / rigid.medianSeconds,
+                1e6 * beamEvaluation, 1e6 * rigidEvaluation, beamEvaluation / rigidEvaluation);
+
+    // Integrators: explicit Runge-Kutta-Merson against implicit CPodes (BDF).
+    std::printf("\nIntegrators (accuracy 1e-6):\n");
+    std::vector<Row> integrators;
+    for (const std::string name : {"rkmerson", "cpodes"}) {
+        for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2}) {
+            SpinUpOptions o = beamOptions(b, 2);
+            o.integrator = name;
+            integrators.push_back(measureBeam(settings, o, "FlexBeam"));
+        }
+        integrators.push_back(measureChain(settings, settings.quick ? 8 : 16, name));
+    }
+    for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2})
+        for (const std::string name : {"rkmerson", "cpodes"}) {
+            SpinUpOptions o = recommendedOptions(b, 2);
+            o.integrator = name;
+            integrators.push_back(measureBeam(settings, o, "FlexBeam"));
+        }
+    printRows(integrators, reference);
+}
+
+Settings parse(int argc, char** argv) {
+    Settings s;
+    for (int i = 1; i < argc; ++i) {
+        const std::string flag = argv[i];
+        const auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
+            return argv[++i];
+        };
+        const auto number = [&](double low) {
+            const std::string text = value();
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < low)
+                throw std::invalid_argument(flag + " must be a number >= " + std::to_string(low) +
+                                            "; got '" + text + "'");
+            return v;
+        };
+        if (flag == "--help") {
+            std::cout << kUsage;
+            std::exit(0);
+        } else if (flag == "--runs") s.runs = int(number(1));
+        else if (flag == "--budget") s.budget = number(0);
+        else if (flag == "--max-segments") s.maxSegments = int(number(8));
+        else if (flag == "--quick") s.quick = true, s.runs = 1, s.duration = 2;
+        else throw std::invalid_argument("unknown option '" + flag + "' (see --help)");
+    }
+    return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        run(parse(argc, argv));
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "spinup_benchmark: " << e.what() << "\n" << kUsage;
+        return 2;
+    }
+}

@@ -20,8 +20,13 @@ target_link_libraries(princeton PRIVATE flexbeam_princeton)
 set_target_properties(princeton PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/princeton)
 flexbeam_set_warnings(princeton)
 
+add_library(flexbeam_campbell STATIC campbell/Campbell.cpp)
+target_include_directories(flexbeam_campbell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/campbell)
+target_link_libraries(flexbeam_campbell PUBLIC flexbeam)
+flexbeam_set_warnings(flexbeam_campbell)
+
 add_executable(campbell campbell/main.cpp)
-target_link_libraries(campbell PRIVATE flexbeam_model)
+target_link_libraries(campbell PRIVATE flexbeam_campbell)
 set_target_properties(campbell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/campbell)
 flexbeam_set_warnings(campbell)
 

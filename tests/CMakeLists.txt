@@ -61,3 +61,8 @@ add_executable(test_princeton test_princeton.cpp)
 target_link_libraries(test_princeton PRIVATE flexbeam_princeton GTest::gtest_main)
 flexbeam_set_warnings(test_princeton)
 gtest_discover_tests(test_princeton DISCOVERY_TIMEOUT 60)
+
+add_executable(test_campbell test_campbell.cpp)
+target_link_libraries(test_campbell PRIVATE flexbeam_campbell GTest::gtest_main)
+flexbeam_set_warnings(test_campbell)
+gtest_discover_tests(test_campbell DISCOVERY_TIMEOUT 60)

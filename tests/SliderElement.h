@@ -14,10 +14,14 @@
 //   F = -m P (a - r~ alpha + kappa - g) + d_G (k s + c sdot),   P = I - d_G d_G^T,
 // and moment r x F about B's origin: affine in (alpha, a), as the interface requires.
 
+#include "EigenSimTK.h"
 #include "FlexibleElement.h"
 
 namespace flexbeam {
 namespace test {
+
+using internal::skew;
+using internal::toEigen;
 
 class SliderElement : public internal::FlexibleElement {
 public:
@@ -72,12 +76,6 @@ private:
     struct Kinematics {
         Eigen::Vector3d r, d, w, v, origin, kappa;
     };
-    static Eigen::Vector3d toEigen(const SimTK::Vec3& x) { return {x[0], x[1], x[2]}; }
-    static Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
-        Eigen::Matrix3d S;
-        S << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
-        return S;
-    }
     Kinematics kinematics(const SimTK::State& state, const Eigen::VectorXd& z) const {
         const SimTK::Transform& X = body_.getBodyTransform(state);
         const SimTK::SpatialVec& V = body_.getBodyVelocity(state);

@@ -1,14 +1,10 @@
 #include "InertiaEvaluation.h"
 
+#include "CrossProductMatrix.h"
+
 namespace flexbeam {
 namespace model {
 namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
-    Eigen::Matrix3d S;
-    S << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
-    return S;
-}
 
 // (i, j, l) with epsilon_ijl = +1: row i of a x b is a_j b_l - a_l b_j.
 const int kCyclic[3][2] = {{1, 2}, {2, 0}, {0, 1}};

@@ -4,37 +4,13 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "EigenSimTK.h"
 #include "flexbeam/FlexibleBeam.h"
 
 namespace flexbeam {
 namespace internal {
-namespace {
 
 using SimTK::Vec3;
-
-Eigen::Vector3d toEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
-Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v(0), v(1), v(2)); }
-
-Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
-    Eigen::Matrix3d M;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) M(i, j) = R.asMat33()(i, j);
-    return M;
-}
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
-    Eigen::Matrix3d S;
-    S << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
-    return S;
-}
-
-Eigen::VectorXd toEigen(const SimTK::Vector& v) {
-    Eigen::VectorXd out(v.size());
-    for (int i = 0; i < v.size(); ++i) out(i) = v[i];
-    return out;
-}
-
-}  // namespace
 
 struct BeamElement::Reduced {
     Elastic elastic;

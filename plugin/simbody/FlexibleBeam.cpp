@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "BeamElement.h"
+#include "EigenSimTK.h"
 #include "FlexibleBeamSubsystemGuts.h"
 
 namespace flexbeam {
@@ -151,7 +152,7 @@ SimTK::Transform FlexibleBeam::calcSectionTransformInGround(const SimTK::State& 
         for (int j = 0; j < 3; ++j) M(i, j) = R(i, j);
     SimTK::Transform X_BS;
     X_BS.updR().setRotationFromMat33TrustMe(M);
-    X_BS.updP() = SimTK::Vec3(pose.position(0), pose.position(1), pose.position(2));
+    X_BS.updP() = internal::toVec3(pose.position);
     return element_->calcBeamFrame(state) * X_BS;
 }
 
@@ -163,8 +164,8 @@ SimTK::SpatialVec FlexibleBeam::calcRootSectionLoadsInGround(const SimTK::State&
     const Eigen::Matrix<double, 6, 1> loads =
         getModel().calcSectionLoads(0, getElasticCoordinates(state));
     const SimTK::Rotation R_GB = element_->calcBeamFrame(state).R();  // a copy: the frame is a temporary
-    return SimTK::SpatialVec(R_GB * SimTK::Vec3(loads(0), loads(1), loads(2)),
-                             R_GB * SimTK::Vec3(loads(3), loads(4), loads(5)));
+    return SimTK::SpatialVec(R_GB * internal::toVec3(loads.head<3>()),
+                             R_GB * internal::toVec3(loads.tail<3>()));
 }
 
 double FlexibleBeam::calcTipRotation(const SimTK::State& state) const {

@@ -48,10 +48,14 @@
 
 #include "ReducedBeamImpl.h"
 #include "TestBeams.h"
+#include "TestQuadrature.h"
 #include "flexbeam/ReducedBeam.h"
 
 namespace flexbeam {
 namespace {
+
+using test::gaussLegendre;
+using test::QuadraturePoint;
 
 // Brute force and library are both exact quadratures of polynomials; they differ by round-off
 // from ~1e4-term sums and from the Vandermonde extraction of the eps coefficients (condition
@@ -69,34 +73,7 @@ constexpr double kTolerance = 1e-10;
 constexpr int kKineticOrdersKept = 4;
 
 // ---------------------------------------------------------------------------------------------
-// Quadrature, computed here (not the library's table).
-
-struct QuadraturePoint {
-    double x, weight;
-};
-
-/** n-point Gauss-Legendre rule on [a, b] (exact for degree 2n-1), by Newton's method on P_n. */
-std::vector<QuadraturePoint> gaussLegendre(int n, double a, double b) {
-    std::vector<QuadraturePoint> rule;
-    const double pi = std::acos(-1.0);
-    for (int i = 0; i < n; ++i) {
-        double t = std::cos(pi * (i + 0.75) / (n + 0.5)), derivative = 1;
-        for (int iteration = 0; iteration < 100; ++iteration) {
-            double previous = 1, legendre = t;  // P_0, P_1
-            for (int k = 2; k <= n; ++k) {
-                const double next = ((2 * k - 1) * t * legendre - (k - 1) * previous) / k;
-                previous = legendre, legendre = next;
-            }
-            derivative = n * (t * legendre - previous) / (t * t - 1);
-            const double step = legendre / derivative;
-            t -= step;
-            if (std::abs(step) < 1e-16) break;
-        }
-        const double weight = 2 / ((1 - t * t) * derivative * derivative);
-        rule.push_back({a + 0.5 * (b - a) * (1 + t), 0.5 * (b - a) * weight});
-    }
-    return rule;
-}
+// Quadrature: the tests' own Gauss-Legendre rules (TestQuadrature.h), not the library's table.
 
 /** Composite rule over the pieces [breaks[i], breaks[i+1]] that end at or before `upTo`. */
 std::vector<QuadraturePoint> compositeRule(const std::vector<double>& breaks, double upTo,

@@ -20,6 +20,7 @@
 
 #include "ReducedBeamImpl.h"
 #include "TestBeams.h"
+#include "TestQuadrature.h"
 #include "flexbeam/ReducedBeam.h"
 
 namespace flexbeam {
@@ -468,17 +469,14 @@ TEST(SecondOrderKinematics, PlanarErrorAgainstExactKinematicsIsThirdOrder) {
 /** ∫_0^x v'(s)^2 ds by three-point Gauss-Legendre on each element (exact: v'^2 is quartic). */
 double integralOfSlopeSquared(const ReducedBeam& beam, const VectorXd& q, double x) {
     const model::FiniteElementMesh& mesh = beam.getImpl().mesh;
-    const double nodes[3] = {-std::sqrt(0.6), 0, std::sqrt(0.6)};
-    const double weights[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
     double integral = 0;
     for (int e = 0; e < mesh.getNumElements(); ++e) {
         const double a = mesh.getElementStart(e);
         const double b = std::min(a + mesh.getElementLength(e), x);
         if (b <= a) break;
-        for (int i = 0; i < 3; ++i) {
-            const double s = 0.5 * (a + b) + 0.5 * (b - a) * nodes[i];
-            const double slope = beam.getImpl().field.rowsAt(s).dv.dot(q);
-            integral += 0.5 * (b - a) * weights[i] * slope * slope;
+        for (const test::QuadraturePoint& p : test::gaussLegendre(3, a, b)) {
+            const double slope = beam.getImpl().field.rowsAt(p.x).dv.dot(q);
+            integral += p.weight * slope * slope;
         }
     }
     return integral;

@@ -6,6 +6,7 @@
 #include <Simbody.h>
 
 #include "flexbeam/BeamSection.h"
+#include "flexbeam/FlexibleBeamSubsystem.h"
 
 namespace flexbeam {
 namespace test {
@@ -14,6 +15,15 @@ namespace test {
 inline void advanceTo(SimTK::Integrator& integrator, double t) {
     while (integrator.getTime() < t) integrator.stepTo(t);
 }
+
+/** The subsystems every test system with beams has, in the order the beams need (the
+FlexibleBeamSubsystem after every other force subsystem). Fixtures derive from it. */
+struct BeamTestSystem {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    FlexibleBeamSubsystem beams{system};
+};
 
 /** A soft, heavy-sectioned beam (scaled stiffness): every mode stays below a few hundred rad/s
 so that explicit integration is quick; scale up for the stiff (rigid) limit. */

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "SimbodyTestSupport.h"
 #include "flexbeam/FlexibleBeam.h"
 #include "FlexibleBeamSubsystemGuts.h"
 #include "flexbeam/StaticEquilibrium.h"
@@ -28,8 +29,8 @@ BeamSection planarSection() {
     return s;
 }
 
-struct Cantilever {
-    Cantilever(int count, BeamVariant variant) : matter(system), forces(system), beams(system) {
+struct Cantilever : test::BeamTestSystem {
+    Cantilever(int count, BeamVariant variant) {
         ReductionOptions o;
         o.elements = 6, o.normalModes = 1, o.variant = variant;
         BeamSection s = planarSection();
@@ -44,10 +45,6 @@ struct Cantilever {
         system.realize(state, Stage::Position);
         return series->getTipBody().getBodyOriginLocation(state);
     }
-    MultibodySystem system;
-    SimbodyMatterSubsystem matter;
-    GeneralForceSubsystem forces;
-    FlexibleBeamSubsystem beams;
     std::unique_ptr<FlexibleBeamSeries> series;
     State state;
 };

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "SimbodyTestSupport.h"
 #include "flexbeam/FlexibleBeam.h"
 #include "flexbeam/StaticEquilibrium.h"
 
@@ -19,8 +20,8 @@ using namespace SimTK;
 
 const double kLength = 1.2, kEI = 50.0;
 
-struct LoadedCantilever {
-    explicit LoadedCantilever(int modes) : matter(system), forces(system), beams(system) {
+struct LoadedCantilever : test::BeamTestSystem {
+    explicit LoadedCantilever(int modes) {
         BeamSection s;
         s.axialStiffness = 4.0e6, s.torsionalStiffness = 1.0;
         s.bendingStiffness2 = 1.0, s.bendingStiffness3 = kEI;
@@ -30,10 +31,6 @@ struct LoadedCantilever {
         beam.reset(new FlexibleBeam(beams, matter.updGround(), Transform(),
                                     ReducedBeam(kLength, s, o)));
     }
-    MultibodySystem system;
-    SimbodyMatterSubsystem matter;
-    GeneralForceSubsystem forces;
-    FlexibleBeamSubsystem beams;
     std::unique_ptr<FlexibleBeam> beam;
 };
 

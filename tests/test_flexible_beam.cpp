@@ -24,10 +24,9 @@ BeamSection section(double scale) { return test::softSection(scale); }
 
 using test::advanceTo;
 
-struct Pendulum {
+struct Pendulum : test::BeamTestSystem {
     Pendulum(double stiffnessScale, double massFraction, BeamVariant variant = BeamVariant::Spatial)
-        : matter(system), forces(system), beams(system),
-          model(kLength, section(stiffnessScale), ReductionOptions{6, 2, variant, true}) {
+        : model(kLength, section(stiffnessScale), ReductionOptions{6, 2, variant, true}) {
         Force::Gravity(forces, matter, -YAxis, 9.81);
         FlexibleBeamOptions options;
         options.bodyMassFraction = massFraction;
@@ -38,10 +37,6 @@ struct Pendulum {
         beam->getFrameBody().setOneQ(state, 0, 0.4);
         beam->getFrameBody().setOneU(state, 0, -1.0);
     }
-    MultibodySystem system;
-    SimbodyMatterSubsystem matter;
-    GeneralForceSubsystem forces;
-    FlexibleBeamSubsystem beams;
     ReducedBeam model;
     std::unique_ptr<FlexibleBeam> beam;
     State state;
@@ -158,10 +153,9 @@ namespace {
 using namespace SimTK;
 
 /** A free-floating beam: its frame body on a Free mobilizer from Ground, no gravity. */
-struct FloatingBeam {
+struct FloatingBeam : test::BeamTestSystem {
     explicit FloatingBeam(double massFraction)
-        : matter(system), forces(system), beams(system),
-          model(kLength, section(1), ReductionOptions{6, 2, BeamVariant::Spatial, true}) {
+        : model(kLength, section(1), ReductionOptions{6, 2, BeamVariant::Spatial, true}) {
         FlexibleBeamOptions options;
         options.bodyMassFraction = massFraction;
         beam.reset(new FlexibleBeam(beams, model, [&](const Body& body) {
@@ -177,10 +171,6 @@ struct FloatingBeam {
         const Vector u = Vector(Vec6(0.3, -0.5, 1.2, 0.1, 0.2, -0.1));
         beam->getFrameBody().setUFromVector(state, u);
     }
-    MultibodySystem system;
-    SimbodyMatterSubsystem matter;
-    GeneralForceSubsystem forces;
-    FlexibleBeamSubsystem beams;
     ReducedBeam model;
     std::unique_ptr<FlexibleBeam> beam;
     State state;

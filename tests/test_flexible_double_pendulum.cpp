@@ -23,10 +23,9 @@ BeamSection section(double scale) { return test::softSection(scale); }
 
 using test::advanceTo;
 
-struct FlexibleDoublePendulum {
+struct FlexibleDoublePendulum : test::BeamTestSystem {
     explicit FlexibleDoublePendulum(double scale)
-        : matter(system), forces(system), beams(system),
-          model(kLength, section(scale), ReductionOptions{6, 2, BeamVariant::Planar, true}) {
+        : model(kLength, section(scale), ReductionOptions{6, 2, BeamVariant::Planar, true}) {
         Force::Gravity(forces, matter, -YAxis, 9.81);
         beam.reset(new FlexibleBeam(beams, model, [&](const Body& b) {
             return MobilizedBody::Pin(matter.Ground(), Transform(), b, Transform());
@@ -37,10 +36,6 @@ struct FlexibleDoublePendulum {
         elbow.setOneQ(state, 0, 0.8);
         elbow.setOneU(state, 0, -1.0);
     }
-    MultibodySystem system;
-    SimbodyMatterSubsystem matter;
-    GeneralForceSubsystem forces;
-    FlexibleBeamSubsystem beams;
     ReducedBeam model;
     std::unique_ptr<FlexibleBeam> beam;
     MobilizedBody::Pin elbow;

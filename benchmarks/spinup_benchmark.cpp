@@ -63,6 +63,12 @@ struct Row {
     bool diverged = false;
 };
 
+std::string shortNumber(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", x);
+    return text;
+}
+
 Row measureBeam(const Settings& settings, SpinUpOptions options, const std::string& model) {
     options.duration = settings.duration;
     SpinUpResult result;
@@ -70,26 +76,27 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
                                settings.runs, settings.budget);
     std::string configuration = std::to_string(options.beams) + " beam(s) x " +
                                 std::to_string(options.modes) + " modes, " + options.integrator;
-    if (options.stiffnessDamping > 0) {
-        char beta[32];
-        std::snprintf(beta, sizeof beta, ", beta=%g", options.stiffnessDamping);
-        configuration += beta;
-    }
+    if (options.stiffnessDamping > 0) configuration += ", beta=" + shortNumber(options.stiffnessDamping);
+    if (options.accuracy != 1e-6) configuration += ", acc=" + shortNumber(options.accuracy);
     return Row{model, configuration,
                result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
                result.timeOfMax, result.diverged};
 }
 
-Row measureChain(const Settings& settings, int segments, const std::string& integrator) {
+Row measureChain(const Settings& settings, int segments, const std::string& integrator,
+                 double accuracy = 1e-6) {
     flexbeam::benchmarks::RigidChainOptions options;
     options.segments = segments;
+    options.accuracy = accuracy;
     options.duration = settings.duration;
     options.integrator = integrator;
     flexbeam::benchmarks::RigidChainResult result;
     const Timed t = timeMedian(
         [&] { result = flexbeam::benchmarks::runRigidChainSpinUp(options); }, settings.runs,
         settings.budget);
-    return Row{"rigid chain", std::to_string(segments) + " segments, " + integrator,
+    std::string configuration = std::to_string(segments) + " segments, " + integrator;
+    if (accuracy != 1e-6) configuration += ", acc=" + shortNumber(accuracy);
+    return Row{"rigid chain", configuration,
                result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
                result.timeOfMax, false};
 }
@@ -99,10 +106,10 @@ double relativeError(const Row& row, double reference) {
 }
 
 void printRows(const std::vector<Row>& rows, double reference) {
-    std::printf("%-12s %-40s %6s %8s %10s %4s %12s %7s %9s\n", "model", "configuration", "states",
+    std::printf("%-12s %-52s %6s %8s %10s %4s %12s %7s %9s\n", "model", "configuration", "states",
                 "steps", "wall_s", "runs", "max_defl_m", "at_t_s", "error_%");
     for (const Row& r : rows) {
-        std::printf("%-12s %-40s %6d %8d %10.3f %4d %12.6f %7.2f ", r.model.c_str(),
+        std::printf("%-12s %-52s %6d %8d %10.3f %4d %12.6f %7.2f ", r.model.c_str(),
                     r.configuration.c_str(), r.states, r.steps, r.seconds, r.runs,
                     r.maxDeflection, r.timeOfMax);
         if (r.diverged) std::printf("%9s\n", "diverged");
@@ -246,14 +253,34 @@ void run(const Settings& settings) {
     std::printf("\n");
     printRows(all, reference);
 
+    // Each model at its cheapest: the integrator accuracy loosened while the error stays in the
+    // band. The beam is tried in the recommended setting, the chain with Runge-Kutta-Merson (its
+    // faster integrator here).
+    std::vector<Row> looseBeams, looseChains;
+    for (double accuracy : settings.quick ? std::vector<double>{1e-4}
+                                          : std::vector<double>{1e-3, 1e-4, 1e-5}) {
+        for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2}) {
+            SpinUpOptions o = recommendedOptions(b, 2);
+            o.accuracy = accuracy;
+            looseBeams.push_back(measureBeam(settings, o, "FlexBeam"));
+        }
+        for (int n : settings.quick ? std::vector<int>{8} : std::vector<int>{16, 32})
+            looseChains.push_back(measureChain(settings, n, "rkmerson", accuracy));
+    }
+    std::vector<Row> loose = looseBeams;
+    loose.insert(loose.end(), looseChains.begin(), looseChains.end());
+    std::printf("\nLooser integrator accuracy (acc):\n");
+    printRows(loose, reference);
+
     const double tolerance = 0.005;
-    const Row* bestChain = cheapestWithin(chains, reference, tolerance);
-    const auto printRatio = [&](const char* label, const std::vector<Row>& candidates) {
-        const Row* bestBeam = cheapestWithin(candidates, reference, tolerance);
-        std::printf("At equal accuracy (error <= 0.5 %%), %s: ", label);
+    const auto printRatio = [&](const char* label, std::vector<Row> beamRows,
+                                std::vector<Row> chainRows) {
+        const Row* bestBeam = cheapestWithin(beamRows, reference, tolerance);
+        const Row* bestChain = cheapestWithin(chainRows, reference, tolerance);
+        std::printf("At equal accuracy (error <= 0.5 %%), %s:\n  ", label);
         if (bestBeam && bestChain)
             std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.2f "
-                        "(chain/beam)\n",
+                        "(chain time / beam time)\n",
                         bestBeam->configuration.c_str(), bestBeam->seconds,
                         bestChain->configuration.c_str(), bestChain->seconds,
                         bestChain->seconds / bestBeam->seconds);
@@ -261,9 +288,16 @@ void run(const Settings& settings) {
             std::printf("no %s reaches it in this run\n",
                         bestBeam ? "rigid chain" : "FlexBeam case");
     };
+    const auto join = [](std::vector<Row> a, const std::vector<Row>& b) {
+        a.insert(a.end(), b.begin(), b.end());
+        return a;
+    };
     std::printf("\n");
-    printRatio("same integrator, undamped", beams);
-    printRatio("recommended setting (cpodes, beta = 1e-3)", recommended);
+    printRatio("both undamped, Runge-Kutta-Merson, accuracy 1e-6", beams, chains);
+    printRatio("FlexBeam in the recommended setting (cpodes, beta = 1e-3), accuracy 1e-6",
+               recommended, chains);
+    printRatio("each model's cheapest setting in this run", join(join(beams, recommended), looseBeams),
+               join(chains, looseChains));
 
     // Cost of the second-order terms: below the first bending frequency the linear model is
     // stable, so both models can run the same manoeuvre.
@@ -306,6 +340,8 @@ void run(const Settings& settings) {
                 "ratio %.1f\n",
                 oneBeam.seconds, rigid.medianSeconds, oneBeam.seconds / rigid.medianSeconds,
                 1e6 * beamEvaluation, 1e6 * rigidEvaluation, beamEvaluation / rigidEvaluation);
+    std::printf("  recommended setting (cpodes, beta = 1e-3): whole run %.3f s: ratio %.1f\n",
+                recommended[0].seconds, recommended[0].seconds / rigid.medianSeconds);
 
     // Integrators: explicit Runge-Kutta-Merson against implicit CPodes (BDF).
     std::printf("\nIntegrators (accuracy 1e-6):\n");

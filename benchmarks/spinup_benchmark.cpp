@@ -45,6 +45,8 @@ const char* const kUsage =
     "  --budget S      wall-time budget per case [s] (default 30)\n"
     "  --max-segments N  finest rigid chain (power of two, default 128)\n"
     "  --quick         smoke run: 2 s simulated, few cases, one run each (numbers not meaningful)\n"
+    "  --section S     only one part: accuracy (the models, the reference and the speed ratio),\n"
+    "                  linear, series, flexibility or integrators (default all)\n"
     "  --help          this text\n";
 
 struct Settings {
@@ -53,6 +55,7 @@ struct Settings {
     int maxSegments = 128;
     bool quick = false;
     double duration = 20;
+    std::string section = "all";
 };
 
 /** One measured spin-up. */
@@ -113,6 +116,7 @@ void printRows(const std::vector<Row>& rows, double reference) {
                     r.configuration.c_str(), r.states, r.steps, r.seconds, r.runs,
                     r.maxDeflection, r.timeOfMax);
         if (r.diverged) std::printf("%9s\n", "diverged");
+        else if (std::isnan(reference)) std::printf("%9s\n", "-");
         else std::printf("%9.3f\n", 100 * relativeError(r, reference));
     }
 }
@@ -206,7 +210,14 @@ SpinUpOptions recommendedOptions(int beams, int modes) {
     return o;
 }
 
-void run(const Settings& settings) {
+std::vector<Row> join(std::vector<Row> a, const std::vector<Row>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+/** Models, errors and costs, the reference, and the speed ratio at equal accuracy. Returns the
+reference. */
+double compareAccuracyAndCost(const Settings& settings) {
     const std::vector<int> beamCounts = settings.quick ? std::vector<int>{1, 2}
                                                        : std::vector<int>{1, 2, 4};
     const std::vector<int> modeCounts = settings.quick ? std::vector<int>{2}
@@ -218,10 +229,9 @@ void run(const Settings& settings) {
         throw std::invalid_argument("--max-segments must be at least 8 (two chains for the "
                                     "reference)");
 
-    std::vector<Row> beams, chains, all;
+    std::vector<Row> beams, recommended, chains;
     for (int b : beamCounts)
         for (int m : modeCounts) beams.push_back(measureBeam(settings, beamOptions(b, m), "FlexBeam"));
-    std::vector<Row> recommended;
     for (int b : beamCounts)
         recommended.push_back(measureBeam(settings, recommendedOptions(b, 2), "FlexBeam"));
     SpinUpOptions linear = beamOptions(1, 2);
@@ -234,8 +244,8 @@ void run(const Settings& settings) {
     const double n1 = segmentCounts[c - 2], n2 = segmentCounts[c - 1];
     const double d1 = chains[c - 2].maxDeflection, d2 = chains[c - 1].maxDeflection;
     const double reference = (n2 * n2 * d2 - n1 * n1 * d1) / (n2 * n2 - n1 * n1);
-    std::printf("Spin-up, %.0f s simulated; integrator accuracy 1e-6 for every model; Runge-Kutta-"
-                "Merson unless the row says cpodes.\n",
+    std::printf("Spin-up, %.0f s simulated; integrator accuracy 1e-6 unless the row says acc; "
+                "Runge-Kutta-Merson unless it says cpodes.\n",
                 settings.duration);
     std::printf("Reference (Richardson, chains of %d and %d segments): %.6f m\n", int(n1), int(n2),
                 reference);
@@ -246,12 +256,8 @@ void run(const Settings& settings) {
                     "(4 for O(1/N^2))\n",
                     segmentCounts[c - 3], int(n1), int(n2), ratio);
     }
-    all = beams;
-    all.insert(all.end(), recommended.begin(), recommended.end());
-    all.push_back(linearRow);
-    all.insert(all.end(), chains.begin(), chains.end());
     std::printf("\n");
-    printRows(all, reference);
+    printRows(join(join(join(beams, recommended), {linearRow}), chains), reference);
 
     // Each model at its cheapest: the integrator accuracy loosened while the error stays in the
     // band. The beam is tried in the recommended setting, the chain with Runge-Kutta-Merson (its
@@ -267,20 +273,17 @@ void run(const Settings& settings) {
         for (int n : settings.quick ? std::vector<int>{8} : std::vector<int>{16, 32})
             looseChains.push_back(measureChain(settings, n, "rkmerson", accuracy));
     }
-    std::vector<Row> loose = looseBeams;
-    loose.insert(loose.end(), looseChains.begin(), looseChains.end());
     std::printf("\nLooser integrator accuracy (acc):\n");
-    printRows(loose, reference);
+    printRows(join(looseBeams, looseChains), reference);
 
-    const double tolerance = 0.005;
-    const auto printRatio = [&](const char* label, std::vector<Row> beamRows,
-                                std::vector<Row> chainRows) {
+    const auto printRatio = [&](double tolerance, const char* label,
+                                const std::vector<Row>& beamRows,
+                                const std::vector<Row>& chainRows) {
         const Row* bestBeam = cheapestWithin(beamRows, reference, tolerance);
         const Row* bestChain = cheapestWithin(chainRows, reference, tolerance);
-        std::printf("At equal accuracy (error <= 0.5 %%), %s:\n  ", label);
+        std::printf("error <= %.2f %%, %s:\n  ", 100 * tolerance, label);
         if (bestBeam && bestChain)
-            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.2f "
-                        "(chain time / beam time)\n",
+            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.2f\n",
                         bestBeam->configuration.c_str(), bestBeam->seconds,
                         bestChain->configuration.c_str(), bestChain->seconds,
                         bestChain->seconds / bestBeam->seconds);
@@ -288,34 +291,35 @@ void run(const Settings& settings) {
             std::printf("no %s reaches it in this run\n",
                         bestBeam ? "rigid chain" : "FlexBeam case");
     };
-    const auto join = [](std::vector<Row> a, const std::vector<Row>& b) {
-        a.insert(a.end(), b.begin(), b.end());
-        return a;
-    };
-    std::printf("\n");
-    printRatio("both undamped, Runge-Kutta-Merson, accuracy 1e-6", beams, chains);
-    printRatio("FlexBeam in the recommended setting (cpodes, beta = 1e-3), accuracy 1e-6",
-               recommended, chains);
-    printRatio("each model's cheapest setting in this run", join(join(beams, recommended), looseBeams),
-               join(chains, looseChains));
+    std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time):\n");
+    printRatio(0.005, "both undamped, Runge-Kutta-Merson, accuracy 1e-6", beams, chains);
+    const std::vector<Row> allBeams = join(join(beams, recommended), looseBeams);
+    const std::vector<Row> allChains = join(chains, looseChains);
+    for (double tolerance : {0.005, 0.002, 0.0005})
+        printRatio(tolerance, "each model's cheapest row", allBeams, allChains);
+    return reference;
+}
 
-    // Cost of the second-order terms: below the first bending frequency the linear model is
-    // stable, so both models can run the same manoeuvre.
-    SpinUpOptions slowSecondOrder = beamOptions(1, 2), slowLinear = beamOptions(1, 2);
-    slowSecondOrder.omega = slowLinear.omega = 2.0;
-    slowLinear.linear = true;
-    const Row slow2 = measureBeam(settings, slowSecondOrder, "FlexBeam");
-    const Row slow1 = measureBeam(settings, slowLinear, "linear FFR");
-    const double evaluation2 = beamSecondsPerEvaluation(slowSecondOrder, settings);
-    const double evaluation1 = beamSecondsPerEvaluation(slowLinear, settings);
+/** The cost of the second-order terms: below the first bending frequency the linear model is
+stable, so both models can run the same manoeuvre. */
+void compareWithLinearModel(const Settings& settings) {
+    SpinUpOptions secondOrder = beamOptions(1, 2), linear = beamOptions(1, 2);
+    secondOrder.omega = linear.omega = 2.0;
+    linear.linear = true;
+    const Row slow2 = measureBeam(settings, secondOrder, "FlexBeam");
+    const Row slow1 = measureBeam(settings, linear, "linear FFR");
+    const double evaluation2 = beamSecondsPerEvaluation(secondOrder, settings);
+    const double evaluation1 = beamSecondsPerEvaluation(linear, settings);
     std::printf("\nCost of the second-order terms (1 beam x 2 modes, Omega = 2 rad/s < 2.91, both "
                 "stable):\n  second-order %.3f s (%d steps), linear %.3f s (%d steps): ratio %.2f; "
                 "per evaluation %.1f us vs %.1f us: ratio %.2f\n",
                 slow2.seconds, slow2.steps, slow1.seconds, slow1.steps,
                 slow2.seconds / slow1.seconds, 1e6 * evaluation2, 1e6 * evaluation1,
                 evaluation2 / evaluation1);
+}
 
-    // Beams in series: cost of one evaluation (the coupling pre-solve) against N.
+/** Beams in series: the cost of one evaluation (the coupling pre-solve) against N. */
+void measureSeriesScaling(const Settings& settings) {
     std::printf("\nBeams in series (2 modes each): cost of one derivative evaluation\n");
     std::printf("%6s %7s %14s %12s %14s\n", "beams", "states", "us_per_eval", "vs_1_beam",
                 "vs_1_beam/N");
@@ -328,39 +332,54 @@ void run(const Settings& settings) {
         std::printf("%6d %7d %14.1f %12.2f %14.2f\n", n, states, 1e6 * e, e / single,
                     e / single / n);
     }
+}
 
-    // The price of flexibility: the same prescribed pin carrying one rigid body.
+/** The price of flexibility: the same prescribed pin carrying one rigid body. */
+void measurePriceOfFlexibility(const Settings& settings) {
+    const Row beam = measureBeam(settings, beamOptions(1, 2), "FlexBeam");
+    const Row recommended = measureBeam(settings, recommendedOptions(1, 2), "FlexBeam");
     const Timed rigid = timeRigidBodySpinUp(settings);
     RigidBodyOnPin rigidModel;
     const double rigidEvaluation = secondsPerEvaluation(rigidModel.system, settings);
     const double beamEvaluation = beamSecondsPerEvaluation(beamOptions(1, 2), settings);
-    const Row& oneBeam = beams[settings.quick ? 0 : 1];  // 1 beam x 2 modes
     std::printf("\nPrice of flexibility (1 beam x 2 modes vs one rigid body on the same pin):\n"
                 "  whole run %.3f s vs %.4f s: ratio %.1f; per evaluation %.1f us vs %.1f us: "
                 "ratio %.1f\n",
-                oneBeam.seconds, rigid.medianSeconds, oneBeam.seconds / rigid.medianSeconds,
+                beam.seconds, rigid.medianSeconds, beam.seconds / rigid.medianSeconds,
                 1e6 * beamEvaluation, 1e6 * rigidEvaluation, beamEvaluation / rigidEvaluation);
     std::printf("  recommended setting (cpodes, beta = 1e-3): whole run %.3f s: ratio %.1f\n",
-                recommended[0].seconds, recommended[0].seconds / rigid.medianSeconds);
+                recommended.seconds, recommended.seconds / rigid.medianSeconds);
+}
 
-    // Integrators: explicit Runge-Kutta-Merson against implicit CPodes (BDF).
+/** Explicit Runge-Kutta-Merson against implicit CPodes (BDF), undamped and damped. */
+void compareIntegrators(const Settings& settings, double reference) {
     std::printf("\nIntegrators (accuracy 1e-6):\n");
-    std::vector<Row> integrators;
+    std::vector<Row> rows;
     for (const std::string name : {"rkmerson", "cpodes"}) {
         for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2}) {
             SpinUpOptions o = beamOptions(b, 2);
             o.integrator = name;
-            integrators.push_back(measureBeam(settings, o, "FlexBeam"));
+            rows.push_back(measureBeam(settings, o, "FlexBeam"));
         }
-        integrators.push_back(measureChain(settings, settings.quick ? 8 : 16, name));
+        rows.push_back(measureChain(settings, settings.quick ? 8 : 16, name));
     }
     for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2})
         for (const std::string name : {"rkmerson", "cpodes"}) {
             SpinUpOptions o = recommendedOptions(b, 2);
             o.integrator = name;
-            integrators.push_back(measureBeam(settings, o, "FlexBeam"));
+            rows.push_back(measureBeam(settings, o, "FlexBeam"));
         }
-    printRows(integrators, reference);
+    printRows(rows, reference);
+}
+
+void run(const Settings& settings) {
+    const bool all = settings.section == "all";
+    double reference = std::nan("");
+    if (all || settings.section == "accuracy") reference = compareAccuracyAndCost(settings);
+    if (all || settings.section == "linear") compareWithLinearModel(settings);
+    if (all || settings.section == "series") measureSeriesScaling(settings);
+    if (all || settings.section == "flexibility") measurePriceOfFlexibility(settings);
+    if (all || settings.section == "integrators") compareIntegrators(settings, reference);
 }
 
 Settings parse(int argc, char** argv) {
@@ -387,6 +406,13 @@ Settings parse(int argc, char** argv) {
         else if (flag == "--budget") s.budget = number(0);
         else if (flag == "--max-segments") s.maxSegments = int(number(8));
         else if (flag == "--quick") s.quick = true, s.runs = 1, s.duration = 2;
+        else if (flag == "--section") {
+            s.section = value();
+            if (s.section != "all" && s.section != "accuracy" && s.section != "linear" &&
+                s.section != "series" && s.section != "flexibility" && s.section != "integrators")
+                throw std::invalid_argument("--section must be all, accuracy, linear, series, "
+                                            "flexibility or integrators; got '" + s.section + "'");
+        }
         else throw std::invalid_argument("unknown option '" + flag + "' (see --help)");
     }
     return s;

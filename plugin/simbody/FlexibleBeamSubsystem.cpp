@@ -175,21 +175,23 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
         Psi.col(j) = gatherAccelerations(udot, A_GB) - acc0;
     }
 
-    // Every element: forces = rhs - inertia * acc. Jointly: (I + D Psi) F = rhs - D acc0.
+    // Every element: forces = rhs - inertia * acc. Jointly: (I + D Psi) F = rhs - D acc0, where
+    // D is block diagonal (one block per element): the products are formed block by block, so
+    // their cost grows with N^2, not N^3, in the number of beams.
     const internal::ElementContext context = makeContext(s);
     CouplingCache& cache =
         SimTK::Value<CouplingCache>::updDowncast(updCacheEntry(s, couplingIndex_)).upd();
     cache.elements.resize(elements_.size());
-    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(N, N);
-    Eigen::VectorXd rhs(N);
+    Eigen::MatrixXd A = Eigen::MatrixXd::Identity(N, N);
+    Eigen::VectorXd b(N);
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
         cache.elements[e] = elements_[e]->linearize(s, context, getElementZ(s, int(e)));
-        D.block(k, k, n, n) = cache.elements[e].inertia;
-        rhs.segment(k, n) = cache.elements[e].rhs;
+        const Eigen::MatrixXd& D = cache.elements[e].inertia;
+        A.middleRows(k, n).noalias() += D * Psi.middleRows(k, n);
+        b.segment(k, n) = cache.elements[e].rhs - D * acc0.segment(k, n);
     }
-    const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(N, N) + D * Psi;
-    const Eigen::VectorXd forces = A.partialPivLu().solve(rhs - D * acc0);
+    const Eigen::VectorXd forces = A.partialPivLu().solve(b);
 
     scatterForces(forces, mbs.updMobilityForces(s, Stage::Dynamics),
                   mbs.updRigidBodyForces(s, Stage::Dynamics));

@@ -43,7 +43,7 @@ const char* const kUsage =
     "  --runs K        timed repetitions per case, median reported (default 3; a case stops\n"
     "                  repeating once it has used --budget seconds)\n"
     "  --budget S      wall-time budget per case [s] (default 30)\n"
-    "  --max-segments N  finest rigid chain (power of two, default 128)\n"
+    "  --max-segments N  finest rigid chain: 4, 8, 16, ... segments up to N (default 128)\n"
     "  --quick         smoke run: 2 s simulated, few cases, one run each (numbers not meaningful)\n"
     "  --section S     only one part: accuracy (the models, the reference and the speed ratio),\n"
     "                  linear, series, flexibility or integrators (default all)\n"

@@ -66,3 +66,6 @@ add_executable(test_campbell test_campbell.cpp)
 target_link_libraries(test_campbell PRIVATE flexbeam_campbell GTest::gtest_main)
 flexbeam_set_warnings(test_campbell)
 gtest_discover_tests(test_campbell DISCOVERY_TIMEOUT 60)
+
+# The examples' command lines: output formats, bad flags, unwritable outputs.
+add_test(NAME examples_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples_cli.sh ${PROJECT_BINARY_DIR})

@@ -70,8 +70,11 @@ int main(int argc, char** argv) {
             else if (flag == "--T") options.spinUpTime = parseNumber(flag, value(), true);
             else if (flag == "--duration") options.duration = parseNumber(flag, value(), true);
             else if (flag == "--out") out = value();
-            else if (flag == "--stiffness-damping")
+            else if (flag == "--stiffness-damping") {
                 options.stiffnessDamping = parseNumber(flag, value(), false);
+                if (options.stiffnessDamping < 0)
+                    throw std::invalid_argument("--stiffness-damping must be >= 0 (0: undamped)");
+            }
             else if (flag == "--accuracy") {
                 options.accuracy = parseNumber(flag, value(), true);
                 if (options.accuracy >= 1)

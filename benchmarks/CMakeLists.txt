@@ -10,6 +10,14 @@ target_link_libraries(spinup_benchmark PRIVATE flexbeam_rigid_chain)
 flexbeam_set_warnings(spinup_benchmark)
 
 if(FLEXBEAM_BUILD_TESTS)
+  # The baseline is tested before it is trusted (its test lives with the others in tests/).
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(test_rigid_chain ${PROJECT_SOURCE_DIR}/tests/test_rigid_chain.cpp)
+  target_link_libraries(test_rigid_chain PRIVATE flexbeam_rigid_chain GTest::gtest_main)
+  flexbeam_set_warnings(test_rigid_chain)
+  gtest_discover_tests(test_rigid_chain DISCOVERY_TIMEOUT 60)
+
   # A smoke run: every benchmark case builds and runs (its numbers are not checked; timing
   # belongs to the benchmark, not to the tests).
   add_test(NAME benchmark_smoke COMMAND spinup_benchmark --quick)

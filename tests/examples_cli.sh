@@ -28,12 +28,13 @@ for args in "--beams 0" "--modes x" "--E -1" "--bogus" "--integrator euler" "--a
   echo "$err" | grep -q -- "$flag" || fail "spinup $args: message does not name $flag: $err"
 done
 
-# An unwritable output fails at once, before simulating, and leaves nothing behind.
+# An unwritable output fails at once, before simulating, and leaves nothing behind: asked for
+# an hour of simulated time (minutes of work), it must still return within seconds.
 start=$(date +%s)
-if "$bin/spinup/spinup" --out /nonexistent-dir/s.csv > /dev/null 2>&1; then
+if timeout 60 "$bin/spinup/spinup" --duration 3600 --out /nonexistent-dir/s.csv > /dev/null 2>&1; then
   fail "spinup wrote to an unwritable path"
 fi
-[ $(( $(date +%s) - start )) -lt 5 ] || fail "spinup simulated before failing on the output path"
+[ $(( $(date +%s) - start )) -lt 10 ] || fail "spinup simulated before failing on the output path"
 [ ! -e /nonexistent-dir ] || fail "spinup created the missing directory"
 
 # campbell: the CSV header and the table; --beams is accepted.
@@ -50,10 +51,10 @@ fi
 # princeton: bad flags and unwritable outputs fail before solving.
 if "$bin/princeton/princeton" --beams 0 > /dev/null 2>&1; then fail "princeton --beams 0 succeeded"; fi
 start=$(date +%s)
-if "$bin/princeton/princeton" --out /nonexistent-dir/p.csv > /dev/null 2>&1; then
+if timeout 60 "$bin/princeton/princeton" --out /nonexistent-dir/p.csv > /dev/null 2>&1; then
   fail "princeton wrote to an unwritable path"
 fi
-[ $(( $(date +%s) - start )) -lt 5 ] || fail "princeton solved before failing on the output path"
+[ $(( $(date +%s) - start )) -lt 10 ] || fail "princeton solved before failing on the output path"
 
 ls ./*.partial > /dev/null 2>&1 && fail "a .partial file was left behind"
 [ "$failures" -eq 0 ] && echo "examples_cli: all checks passed"

@@ -45,7 +45,7 @@ TEST(Campbell, LagSquaredIsFlapSquaredMinusSpinSquared) {
     // out-of-plane one minus Omega^2 (the centrifugal softening of in-plane motion), exactly.
     for (double delta : {3.0, 12.0}) {
         const double f = flap(delta)[0], l = lag(delta)[0];
-        EXPECT_NEAR(l * l / (f * f - delta * delta), 1, 1e-3) << "delta " << delta;
+        EXPECT_NEAR(l * l / (f * f - delta * delta), 1, 2e-4) << "delta " << delta;
     }
 }
 
@@ -72,7 +72,7 @@ TEST(Campbell, RejectsBadOptions) {
     o.beams = 0;
     EXPECT_THROW(flap(1, o), std::invalid_argument);
     o = CampbellOptions();
-    o.modes = 0;
+    o.modes = 1;
     EXPECT_THROW(lag(1, o), std::invalid_argument);
 }
 

@@ -31,7 +31,8 @@ BeamSection unitSection(CampbellDirection direction) {
 }
 
 /** The hub spinning steadily with the beams in series, as a first-order system
-y' = f(y) over its free states: every state but the hub's prescribed angle and rate. */
+y' = f(y) over its free states: every state but the hub's angle (cyclic: nothing depends on it,
+and its rate Omega is never zero at a steady state) and its prescribed rate. */
 class SpinningBeams {
 public:
     SpinningBeams(CampbellDirection direction, double spin, const CampbellOptions& o)
@@ -51,7 +52,7 @@ public:
         state_ = system_.realizeTopology();
         system_.realizeModel(state_);
         system_.realize(state_, Stage::Time);
-        system_.prescribe(state_);  // the hub's angle and rate
+        system_.prescribe(state_);  // the hub's rate (Motion::Steady)
 
         const MobilizedBody& hub = series_->getBeam(0).getFrameBody();
         const int hubQ = hub.getFirstQIndex(state_), hubU = state_.getNQ() + hub.getFirstUIndex(state_);
@@ -100,7 +101,8 @@ private:
 
 void CampbellOptions::validate() const {
     if (beams < 1) throw std::invalid_argument("beams must be at least 1");
-    if (modes < 1) throw std::invalid_argument("modes must be at least 1");
+    // Two per family are reported; with one mode the second frequency would be the stiff family's.
+    if (modes < 2) throw std::invalid_argument("modes must be at least 2");
     if (elements < 2) throw std::invalid_argument("elements must be at least 2");
 }
 

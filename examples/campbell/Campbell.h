@@ -27,7 +27,7 @@ enum class CampbellDirection { Flap, Lag };
 
 struct CampbellOptions {
     int beams = 1;      ///< in series, >= 1
-    int modes = 4;      ///< fixed-interface normal modes per beam, >= 1
+    int modes = 4;      ///< fixed-interface normal modes per beam, >= 2
     int elements = 16;  ///< finite elements per beam used to build its invariants, >= 2
     void validate() const;  ///< throws std::invalid_argument naming the bad option
 };

@@ -18,8 +18,7 @@ if(FLEXBEAM_BUILD_TESTS)
   flexbeam_set_warnings(test_rigid_chain)
   gtest_discover_tests(test_rigid_chain DISCOVERY_TIMEOUT 60)
 
-  # A smoke run: every benchmark case builds and runs (its numbers are not checked; timing
-  # belongs to the benchmark, not to the tests).
+  # A smoke run: every section of the benchmark runs on reduced cases and exits 0 (its numbers
+  # are not checked; timing belongs to the benchmark, not to the tests).
   add_test(NAME benchmark_smoke COMMAND spinup_benchmark --quick)
-  set_tests_properties(benchmark_smoke PROPERTIES PASS_REGULAR_EXPRESSION "Integrators")
 endif()

@@ -17,12 +17,14 @@ const double kLength = examples::kSpinUpLength, kArea = examples::kSpinUpArea,
 }  // namespace
 
 RigidChain addRigidChain(GeneralForceSubsystem& forces, MobilizedBody& hub, int segments,
-                         double youngsModulus) {
+                         double youngsModulus, double stiffnessDamping) {
     if (segments < 1)
         throw std::invalid_argument("segments must be at least 1; got " +
                                     std::to_string(segments));
     if (!(youngsModulus > 0))
         throw std::invalid_argument("youngsModulus must be positive");
+    if (!(stiffnessDamping >= 0))
+        throw std::invalid_argument("stiffnessDamping must be >= 0");
     const double h = kLength / segments, EI = youngsModulus * kSecondMoment;
     const double mass = kDensity * kArea * h;
     // Body frame at the segment's root end, segment along +x. A thin rod: m h^2/12 about y and z
@@ -44,6 +46,8 @@ RigidChain addRigidChain(GeneralForceSubsystem& forces, MobilizedBody& hub, int 
         // node has half the weight but its joint angle is only half the curvature times h.
         const double stiffness = (j == 0 ? 2 : 1) * EI / h;
         Force::MobilityLinearSpring(forces, chain.segments.back(), 0, stiffness, 0);
+        if (stiffnessDamping > 0)
+            Force::MobilityLinearDamper(forces, chain.segments.back(), 0, stiffnessDamping * stiffness);
     }
     return chain;
 }
@@ -65,7 +69,8 @@ RigidChainResult runRigidChainSpinUp(
     MobilizedBody::Pin hub(matter.Ground(), Transform(),
                            Body::Rigid(MassProperties(1, Vec3(0), UnitInertia(1))), Transform());
     examples::prescribeSpinUp(hub, o.omega, o.spinUpTime);
-    const RigidChain chain = addRigidChain(forces, hub, o.segments, o.youngsModulus);
+    const RigidChain chain =
+        addRigidChain(forces, hub, o.segments, o.youngsModulus, o.stiffnessDamping);
     const MobilizedBody& tip = chain.segments.back();
 
     State state = system.realizeTopology();

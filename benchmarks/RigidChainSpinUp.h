@@ -42,6 +42,9 @@ struct RigidChainOptions {
     double accuracy = 1e-6;              ///< integrator accuracy
     double reportInterval = 0.01;        ///< [s]
     std::string integrator = "rkmerson"; ///< "rkmerson" or "cpodes"
+    /** beta of stiffness-proportional joint damping, c = beta k on every joint [s]; 0 (the
+    benchmark) is undamped. The same damping law as SpinUpOptions::stiffnessDamping. */
+    double stiffnessDamping = 0;
 };
 
 struct RigidChainResult {
@@ -63,7 +66,7 @@ struct RigidChain {
 rooted at the hub origin, with its springs in `forces`. Throws std::invalid_argument for
 segments < 1 or youngsModulus <= 0. */
 RigidChain addRigidChain(SimTK::GeneralForceSubsystem& forces, SimTK::MobilizedBody& hub,
-                         int segments, double youngsModulus);
+                         int segments, double youngsModulus, double stiffnessDamping = 0);
 
 /** Runs the benchmark; `onSample` sees each report as it is made. Throws std::invalid_argument
 naming the offending option. */

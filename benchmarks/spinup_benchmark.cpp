@@ -87,10 +87,11 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
 }
 
 Row measureChain(const Settings& settings, int segments, const std::string& integrator,
-                 double accuracy = 1e-6) {
+                 double accuracy = 1e-6, double stiffnessDamping = 0) {
     flexbeam::benchmarks::RigidChainOptions options;
     options.segments = segments;
     options.accuracy = accuracy;
+    options.stiffnessDamping = stiffnessDamping;
     options.duration = settings.duration;
     options.integrator = integrator;
     flexbeam::benchmarks::RigidChainResult result;
@@ -98,6 +99,7 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
         [&] { result = flexbeam::benchmarks::runRigidChainSpinUp(options); }, settings.runs,
         settings.budget);
     std::string configuration = std::to_string(segments) + " segments, " + integrator;
+    if (stiffnessDamping > 0) configuration += ", beta=" + shortNumber(stiffnessDamping);
     if (accuracy != 1e-6) configuration += ", acc=" + shortNumber(accuracy);
     return Row{"rigid chain", configuration,
                result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
@@ -139,6 +141,8 @@ double secondsPerEvaluation(SimTK::MultibodySystem& system, const Settings& sett
     system.realizeModel(s);
     s.setTime(5.0);  // spinning up: every inertial term is non-zero
     for (int i = 0; i < s.getNY(); ++i) s.updY()[i] += 1e-4 * std::sin(1.0 + i);
+    system.realize(s, SimTK::Stage::Time);
+    system.prescribe(s);  // the hub's prescribed angle and rate at t = 5 s
     system.realize(s, SimTK::Stage::Acceleration);
     const int evaluations = 200;
     const Timed t = timeMedian(
@@ -238,6 +242,11 @@ double compareAccuracyAndCost(const Settings& settings) {
     linear.linear = true;
     const Row linearRow = measureBeam(settings, linear, "linear FFR");
     for (int n : segmentCounts) chains.push_back(measureChain(settings, n, "rkmerson"));
+    // The chain in FlexBeam's recommended setting too: the same damping law (c = beta k on every
+    // joint) and CPodes, so that neither model is compared with a better integrator setting.
+    std::vector<Row> dampedChains;
+    for (int n : segmentCounts)
+        if (n <= 64) dampedChains.push_back(measureChain(settings, n, "cpodes", 1e-6, 1e-3));
 
     // Reference: Richardson extrapolation of the two finest chains, error O(1/N^2).
     const std::size_t c = chains.size();
@@ -257,7 +266,8 @@ double compareAccuracyAndCost(const Settings& settings) {
                     segmentCounts[c - 3], int(n1), int(n2), ratio);
     }
     std::printf("\n");
-    printRows(join(join(join(beams, recommended), {linearRow}), chains), reference);
+    printRows(join(join(join(join(beams, recommended), {linearRow}), chains), dampedChains),
+              reference);
 
     // Each model at its cheapest: the integrator accuracy loosened while the error stays in the
     // band. The beam is tried in the recommended setting, the chain with Runge-Kutta-Merson (its
@@ -292,9 +302,13 @@ double compareAccuracyAndCost(const Settings& settings) {
                         bestBeam ? "rigid chain" : "FlexBeam case");
     };
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time):\n");
-    printRatio(0.005, "both undamped, Runge-Kutta-Merson, accuracy 1e-6", beams, chains);
+    for (double tolerance : {0.005, 0.002, 0.0005})
+        printRatio(tolerance, "both undamped, Runge-Kutta-Merson, accuracy 1e-6", beams, chains);
+    for (double tolerance : {0.005, 0.002, 0.0005})
+        printRatio(tolerance, "both cpodes, beta = 1e-3, accuracy 1e-6", recommended,
+                   dampedChains);
     const std::vector<Row> allBeams = join(join(beams, recommended), looseBeams);
-    const std::vector<Row> allChains = join(chains, looseChains);
+    const std::vector<Row> allChains = join(join(chains, dampedChains), looseChains);
     for (double tolerance : {0.005, 0.002, 0.0005})
         printRatio(tolerance, "each model's cheapest row", allBeams, allChains);
     return reference;

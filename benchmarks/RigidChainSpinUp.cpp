@@ -1,7 +1,6 @@
 #include "RigidChainSpinUp.h"
 
-#include <cmath>
-#include <memory>
+#include <limits>
 #include <stdexcept>
 
 namespace flexbeam {
@@ -73,32 +72,17 @@ RigidChainResult runRigidChainSpinUp(
         addRigidChain(forces, hub, o.segments, o.youngsModulus, o.stiffnessDamping);
     const MobilizedBody& tip = chain.segments.back();
 
-    State state = system.realizeTopology();
-    system.realizeModel(state);
-    const std::unique_ptr<Integrator> integratorPtr = examples::makeIntegrator(o.integrator, system);
-    Integrator& integrator = *integratorPtr;
-    integrator.setAccuracy(o.accuracy);
-    integrator.initialize(state);
-
-    RigidChainResult result;
-    result.states = state.getNY();
-    const int reports = int(std::lround(o.duration / o.reportInterval));
-    for (int i = 0; i <= reports; ++i) {
-        const double t = i * o.reportInterval;
-        while (integrator.getTime() < t) integrator.stepTo(t);
-        const State& s = integrator.getState();
-        system.realize(s, Stage::Report);
-        // Tip point in the hub (root) frame, which rotates with the prescribed angle.
-        const Vec3 tipInHub = tip.findStationLocationInAnotherBody(s, chain.tipStation, hub);
-        const examples::SpinUpSample sample{s.getTime(), tipInHub[1], tipInHub[0] - kLength,
-                                            hub.getOneQ(s, 0)};
-        result.samples.push_back(sample);
-        if (onSample) onSample(sample);
-        if (std::abs(sample.tipTransverse) > std::abs(result.maxDeflection))
-            result.maxDeflection = sample.tipTransverse, result.timeOfMax = sample.time;
-    }
-    result.steps = integrator.getNumStepsTaken();
-    return result;
+    examples::SpinUpRun run{o.integrator, o.accuracy, o.duration, o.reportInterval,
+                            std::numeric_limits<double>::infinity()};
+    return examples::integrateSpinUp(
+        system, run,
+        [&](const State& s) {
+            // Tip point in the hub (root) frame, which rotates with the prescribed angle.
+            const Vec3 tipInHub = tip.findStationLocationInAnotherBody(s, chain.tipStation, hub);
+            return examples::SpinUpSample{s.getTime(), tipInHub[1], tipInHub[0] - kLength,
+                                          hub.getOneQ(s, 0)};
+        },
+        onSample);
 }
 
 }  // namespace benchmarks

@@ -47,13 +47,8 @@ struct RigidChainOptions {
     double stiffnessDamping = 0;
 };
 
-struct RigidChainResult {
-    std::vector<examples::SpinUpSample> samples;
-    double maxDeflection = 0;  ///< signed value of largest |tip transverse deflection| [m]
-    double timeOfMax = 0;
-    int states = 0;  ///< state.getNY()
-    int steps = 0;   ///< integrator steps taken
-};
+/** The flexible beam's result (SpinUp.h); the chain never diverges, so `diverged` stays false. */
+using RigidChainResult = examples::SpinUpResult;
 
 /** The chain as built on a hub: its segments, root to tip, and the tip point on the last. */
 struct RigidChain {

@@ -92,6 +92,39 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, MultibodySys
     throw std::invalid_argument("integrator must be rkmerson or cpodes; got '" + name + "'");
 }
 
+SpinUpResult integrateSpinUp(MultibodySystem& system, const SpinUpRun& run,
+                             const std::function<SpinUpSample(const State&)>& sample,
+                             const std::function<void(const SpinUpSample&)>& onSample) {
+    State state = system.realizeTopology();
+    system.realizeModel(state);
+    const std::unique_ptr<Integrator> integrator = makeIntegrator(run.integrator, system);
+    integrator->setAccuracy(run.accuracy);
+    integrator->initialize(state);
+
+    SpinUpResult result;
+    result.states = state.getNY();
+    const int reports = int(std::lround(run.duration / run.reportInterval));
+    for (int i = 0; i <= reports; ++i) {
+        const double t = i * run.reportInterval;
+        while (integrator->getTime() < t) integrator->stepTo(t);
+        const State& s = integrator->getState();
+        system.realize(s, Stage::Report);  // the accepted state: the validity check runs here
+        const SpinUpSample report = sample(s);
+        result.samples.push_back(report);
+        if (onSample) onSample(report);
+        if (std::abs(report.tipTransverse) > std::abs(result.maxDeflection))
+            result.maxDeflection = report.tipTransverse, result.timeOfMax = report.time;
+        if (std::isfinite(run.divergenceLimit) &&
+            (!std::isfinite(report.tipTransverse) ||
+             std::abs(report.tipTransverse) > run.divergenceLimit)) {
+            result.diverged = true;
+            break;
+        }
+    }
+    result.steps = integrator->getNumStepsTaken();
+    return result;
+}
+
 SpinUpResult runSpinUp(const SpinUpOptions& o,
                        const std::function<void(const SpinUpSample&)>& onSample) {
     SpinUpModel model(o);
@@ -101,33 +134,10 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
         visualizer.reset(new Visualizer(system));
         system.addEventReporter(new Visualizer::Reporter(*visualizer, 1.0 / 30));
     }
-    State state = system.realizeTopology();
-    system.realizeModel(state);
-    const std::unique_ptr<Integrator> integrator = makeIntegrator(o.integrator, system);
-    integrator->setAccuracy(o.accuracy);
-    integrator->initialize(state);
-
-    SpinUpResult result;
-    result.states = state.getNY();
-    const int reports = int(std::lround(o.duration / o.reportInterval));
-    for (int i = 0; i <= reports; ++i) {
-        const double t = i * o.reportInterval;
-        while (integrator->getTime() < t) integrator->stepTo(t);
-        const State& s = integrator->getState();
-        system.realize(s, Stage::Report);  // the accepted state: the validity check runs here
-        const SpinUpSample sample = model.sample(s);
-        result.samples.push_back(sample);
-        if (onSample) onSample(sample);
-        if (std::abs(sample.tipTransverse) > std::abs(result.maxDeflection))
-            result.maxDeflection = sample.tipTransverse, result.timeOfMax = sample.time;
-        if (!std::isfinite(sample.tipTransverse) ||
-            std::abs(sample.tipTransverse) > o.divergenceLimit) {
-            result.diverged = true;
-            break;
-        }
-    }
-    result.steps = integrator->getNumStepsTaken();
-    return result;
+    const SpinUpRun run{o.integrator, o.accuracy, o.duration, o.reportInterval,
+                        o.divergenceLimit};
+    return integrateSpinUp(system, run, [&](const State& s) { return model.sample(s); },
+                           onSample);
 }
 
 }  // namespace examples

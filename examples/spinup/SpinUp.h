@@ -91,6 +91,25 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
 /** The hub's prescribed angle (eq. 36) as a Simbody Motion on `pin`. */
 void prescribeSpinUp(SimTK::MobilizedBody::Pin& pin, double omega, double T);
 
+/** How a spin-up is integrated and reported, whatever models the beam. */
+struct SpinUpRun {
+    std::string integrator = "rkmerson";  ///< as makeIntegrator()
+    double accuracy = 1e-6;
+    double duration = 20.0;
+    double reportInterval = 0.01;
+    /** Stop (and report divergence) when the deflection is not finite or exceeds this [m];
+    infinity: never stop. */
+    double divergenceLimit = 8.0;
+};
+
+/** Integrates `system` from its default state and reports every `run.reportInterval`: each
+accepted state is realized through Report, turned into a sample by `sample`, passed to
+`onSample` and tracked for the peak. Shared by the flexible beam and the benchmark's rigid chain,
+so that both do the same work per report. */
+SpinUpResult integrateSpinUp(SimTK::MultibodySystem& system, const SpinUpRun& run,
+                             const std::function<SpinUpSample(const SimTK::State&)>& sample,
+                             const std::function<void(const SpinUpSample&)>& onSample);
+
 /** Runs the benchmark; `onSample` sees each report as it is made. */
 SpinUpResult runSpinUp(const SpinUpOptions& options,
                        const std::function<void(const SpinUpSample&)>& onSample = nullptr);

@@ -143,37 +143,77 @@ void FlexibleBeamSubsystem::Guts::writeZDot(const State& s, const CouplingCache&
     }
 }
 
+void FlexibleBeamSubsystem::Guts::calcInterfaceResponse(const State& s, Eigen::VectorXd& acc0,
+                                                        Eigen::MatrixXd& Psi) const {
+    const SimTK::MultibodySystem& mbs = getMultibodySystem();
+    const SimTK::SimbodyMatterSubsystem& matter = mbs.getMatterSubsystem();
+    const int N = interfaceSize_;
+    const SimTK::Vector& otherMobility = mbs.getMobilityForces(s, Stage::Dynamics);
+    const SimTK::Vector_<SpatialVec>& otherBody = mbs.getRigidBodyForces(s, Stage::Dynamics);
+    bool constrained = false;
+    for (SimTK::ConstraintIndex c(0); c < matter.getNumConstraints(); ++c)
+        constrained = constrained || !matter.getConstraint(c).isDisabled(s);
+
+    SimTK::Vector udot;
+    SimTK::Vector_<SpatialVec> A_GB;
+    if (constrained) {
+        // Psi column by column: Simbody's constrained solve with one unit interface force.
+        matter.calcAcceleration(s, otherMobility, otherBody, udot, A_GB);
+        acc0 = gatherAccelerations(udot, A_GB);
+        Psi.resize(N, N);
+        for (int j = 0; j < N; ++j) {
+            SimTK::Vector mobility = otherMobility;
+            SimTK::Vector_<SpatialVec> body = otherBody;
+            scatterForces(Eigen::VectorXd::Unit(N, j), mobility, body);
+            matter.calcAcceleration(s, mobility, body, udot, A_GB);
+            Psi.col(j) = gatherAccelerations(udot, A_GB) - acc0;
+        }
+        return;
+    }
+    // A tree: Psi = J M^-1 J^T with J the interface Jacobian (frame Jacobians of the interface
+    // bodies at their origins, unit rows for the interface mobilities). M^-1 acts on the free
+    // mobilities only, which is exactly Simbody's response with prescribed motion. One solve
+    // for acc0, then N O(n) products instead of N full solves (docs/simbody.md §2.2).
+    matter.calcAccelerationIgnoringConstraints(s, otherMobility, otherBody, udot, A_GB);
+    acc0 = gatherAccelerations(udot, A_GB);
+    const int nu = matter.getNumMobilities();
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N, nu);
+    SimTK::Matrix frameJacobian;
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        const internal::ElementInterface& in = elements_[e]->getInterface();
+        int k = interfaceStart_[e];
+        for (SimTK::MobilizedBodyIndex b : in.bodies) {
+            matter.calcFrameJacobian(s, b, SimTK::Vec3(0), frameJacobian);  // 6 x nu
+            for (int i = 0; i < 6; ++i, ++k)
+                for (int u = 0; u < nu; ++u) J(k, u) = frameJacobian(i, u);
+        }
+        for (SimTK::UIndex u : in.mobilities) J(k++, int(u)) = 1;
+    }
+    // M^-1 by columns: of J^T (N products), or of the identity when the tree has fewer
+    // mobilities than the interface (nu products, then Psi = J (M^-1) J^T).
+    const bool byMobility = nu < N;
+    const int columns = byMobility ? nu : N;
+    SimTK::Vector force(nu, 0.0), response(nu);
+    Eigen::MatrixXd product(nu, columns);
+    for (int j = 0; j < columns; ++j) {
+        for (int u = 0; u < nu; ++u) force[u] = byMobility ? double(u == j) : J(j, u);
+        matter.multiplyByMInv(s, force, response);
+        for (int u = 0; u < nu; ++u) product(u, j) = response[u];
+    }
+    if (byMobility) Psi.noalias() = J * product * J.transpose();
+    else Psi.noalias() = J * product;
+}
+
 int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     if (elements_.empty()) return 0;
     const SimTK::MultibodySystem& mbs = getMultibodySystem();
-    const SimTK::SimbodyMatterSubsystem& matter = mbs.getMatterSubsystem();
     const int N = interfaceSize_;
 
     // Simbody's response to forces is affine: acc = acc0 + Psi * forces (docs/simbody.md §2.2).
     // acc0 includes every other applied force, constraints and prescribed motion.
-    const SimTK::Vector otherMobility = mbs.getMobilityForces(s, Stage::Dynamics);
-    const SimTK::Vector_<SpatialVec> otherBody = mbs.getRigidBodyForces(s, Stage::Dynamics);
-    // Without enabled constraints the O(n) tree solve is the same operator, and cheaper.
-    bool constrained = false;
-    for (SimTK::ConstraintIndex c(0); c < matter.getNumConstraints(); ++c)
-        constrained = constrained || !matter.getConstraint(c).isDisabled(s);
-    const auto solve = [&](const SimTK::Vector& mobility, const SimTK::Vector_<SpatialVec>& body,
-                           SimTK::Vector& udot, SimTK::Vector_<SpatialVec>& A_GB) {
-        if (constrained) matter.calcAcceleration(s, mobility, body, udot, A_GB);
-        else matter.calcAccelerationIgnoringConstraints(s, mobility, body, udot, A_GB);
-    };
-    SimTK::Vector udot;
-    SimTK::Vector_<SpatialVec> A_GB;
-    solve(otherMobility, otherBody, udot, A_GB);
-    const Eigen::VectorXd acc0 = gatherAccelerations(udot, A_GB);
-    Eigen::MatrixXd Psi(N, N);
-    for (int j = 0; j < N; ++j) {
-        SimTK::Vector mobility = otherMobility;
-        SimTK::Vector_<SpatialVec> body = otherBody;
-        scatterForces(Eigen::VectorXd::Unit(N, j), mobility, body);
-        solve(mobility, body, udot, A_GB);
-        Psi.col(j) = gatherAccelerations(udot, A_GB) - acc0;
-    }
+    Eigen::VectorXd acc0;
+    Eigen::MatrixXd Psi;
+    calcInterfaceResponse(s, acc0, Psi);
 
     // Every element: forces = rhs - inertia * acc. Jointly: (I + D Psi) F = rhs - D acc0, where
     // D is block diagonal (one block per element): the products are formed block by block, so

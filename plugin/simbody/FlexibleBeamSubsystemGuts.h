@@ -46,6 +46,10 @@ private:
     /** Interface accelerations of every element, stacked, from Simbody's results. */
     Eigen::VectorXd gatherAccelerations(const SimTK::Vector& udot,
                                         const SimTK::Vector_<SimTK::SpatialVec>& A_GB) const;
+    /** Simbody's interface accelerations under every other force (acc0) and their response
+    to unit interface forces (Psi): acc = acc0 + Psi forces. */
+    void calcInterfaceResponse(const SimTK::State& s, Eigen::VectorXd& acc0,
+                               Eigen::MatrixXd& Psi) const;
     /** Adds stacked interface forces into Simbody's force arrays. */
     void scatterForces(const Eigen::VectorXd& forces, SimTK::Vector& mobilityForces,
                        SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;

@@ -70,6 +70,7 @@ SpinUpModel::SpinUpModel(const SpinUpOptions& o)
     reduction.normalModes = o.modes;
     reduction.variant = BeamVariant::Planar;
     reduction.secondOrder = !o.linear;
+    reduction.axial = o.axial;
     series_.reset(new FlexibleBeamSeries(
         beams_, BeamDefinition::uniform(kLength, section, damping), o.beams, reduction,
         [&](const Body& hub) {

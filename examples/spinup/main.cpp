@@ -21,6 +21,7 @@ const char* kUsage =
     "  --beams N      beams in series (default 1)\n"
     "  --modes K      normal modes per beam (default 2)\n"
     "  --linear       classical linear floating-frame model (no second-order terms)\n"
+    "  --axial MODE   inextensible (default: no axial vibration) or dynamic (the paper's model)\n"
     "  --E VALUE      Young's modulus [Pa] (default 6.8952e10, the classic benchmark)\n"
     "  --omega VALUE  final spin rate [rad/s] (default 4)\n"
     "  --T VALUE      spin-up time [s] (default 15)\n"
@@ -65,6 +66,12 @@ int main(int argc, char** argv) {
             else if (flag == "--beams") options.beams = parseCount(flag, value(), 1);
             else if (flag == "--modes") options.modes = parseCount(flag, value(), 0);
             else if (flag == "--linear") options.linear = true;
+            else if (flag == "--axial") {
+                const std::string mode = value();
+                if (mode == "inextensible") options.axial = flexbeam::AxialModel::Inextensible;
+                else if (mode == "dynamic") options.axial = flexbeam::AxialModel::Dynamic;
+                else throw std::invalid_argument("--axial must be inextensible or dynamic; got '" + mode + "'");
+            }
             else if (flag == "--E") options.youngsModulus = parseNumber(flag, value(), true);
             else if (flag == "--omega") options.omega = parseNumber(flag, value(), false);
             else if (flag == "--T") options.spinUpTime = parseNumber(flag, value(), true);
@@ -107,6 +114,7 @@ int main(int argc, char** argv) {
     try {
         std::cout << "FlexBeam planar spin-up: " << options.beams << " beam(s) x "
                   << options.modes << " mode(s), " << (options.linear ? "linear FFR" : "second order")
+                  << (options.axial == flexbeam::AxialModel::Inextensible ? ", inextensible axis" : ", dynamic axial")
                   << ", E = " << options.youngsModulus << " Pa, Omega = " << options.omega
                   << " rad/s, T = " << options.spinUpTime << " s, " << options.duration
                   << " s simulated\n";

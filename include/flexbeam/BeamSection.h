@@ -62,6 +62,18 @@ enum class BeamVariant {
     Planar    ///< u, v in the b1-b2 plane: 3 tip boundary coordinates (axial, transverse, rotation)
 };
 
+/** How the beam's axial stretch is treated (docs/theory.md §9). */
+enum class AxialModel {
+    /** The paper's model: the axial stretch ubar is a coordinate with its own (stiff) dynamics;
+    its vibration, near pi/2 sqrt(EA/m)/L, sets an explicit integrator's time step. */
+    Dynamic,
+    /** The same model on the subspace ubar = 0 (an inextensible axis): the axial boundary
+    coordinate is held at zero and the normal modes have no axial content. The tip still
+    moves along the axis by the field's foreshortening, and centrifugal stiffening is kept; only
+    the axial strain (of order N/EA) is neglected. Its axial vibration leaves the state. */
+    Inextensible
+};
+
 /** How the beam is discretized and reduced. */
 struct ReductionOptions {
     int elements = 8;      ///< finite elements along the whole beam, >= 1 (>= 1 per segment)
@@ -70,6 +82,7 @@ struct ReductionOptions {
     /** true: the paper's second-order field (eq. 14); false: the classical linear FFR model,
     the same equations with every second-order term of the field set to zero. */
     bool secondOrder = true;
+    AxialModel axial = AxialModel::Dynamic;
 };
 
 /** Everything that defines a beam before reduction. */

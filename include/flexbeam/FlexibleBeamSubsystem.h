@@ -44,6 +44,11 @@ public:
     Dynamics stage and those Simbody computed at Acceleration stage: round-off when all is well
     (Acceleration stage). */
     SimTK::Real getCouplingResidual(const SimTK::State& state) const;
+    /** Makes a state you set by hand consistent with the beams' constraints: each inextensible
+    beam's tip axial mobility (and its rate) is set from the other tip mobilities and the normal
+    modes so that the axial stretch is zero (Model stage; docs/simbody.md §3.5). The integrators
+    keep it so; call this after changing q, u or Z yourself. */
+    void projectConstraints(SimTK::State& state) const;
 
     /** Internal: adds an element; returns its index. Topology changes until realizeTopology. */
     int adoptElement(std::shared_ptr<internal::FlexibleElement> element);

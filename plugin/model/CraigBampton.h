@@ -22,7 +22,11 @@ struct CraigBamptonBasis {
     Eigen::VectorXd normalModeFrequencies;   ///< fixed-interface modes [rad/s]
 };
 
-CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalModes);
+/** With `inextensible`, the fixed-interface modes are those of the mesh with every axial
+coordinate held at zero, so no normal mode has axial content (theory §9); the boundary
+coordinates are the same. */
+CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalModes,
+                                     bool inextensible = false);
 
 }  // namespace model
 }  // namespace flexbeam

@@ -21,6 +21,8 @@ const ReductionOptions& validated(const ReductionOptions& options) {
                                     std::to_string(options.normalModes));
     if (options.variant != BeamVariant::Spatial && options.variant != BeamVariant::Planar)
         throw std::invalid_argument("ReductionOptions.variant must be Spatial or Planar");
+    if (options.axial != AxialModel::Dynamic && options.axial != AxialModel::Inextensible)
+        throw std::invalid_argument("ReductionOptions.axial must be Dynamic or Inextensible");
     return options;
 }
 
@@ -37,7 +39,8 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
     : options(validated(opts)),
       definition(beam),
       mesh(beam, opts.elements, opts.variant),
-      basis(model::reduceCraigBampton(mesh, opts.normalModes)),
+      basis(model::reduceCraigBampton(mesh, opts.normalModes,
+                                      opts.axial == AxialModel::Inextensible)),
       field(mesh, basis.transformation, opts.secondOrder),
       monomials(int(basis.mass.rows()), opts.secondOrder),
       invariants(model::computeInertiaInvariants(mesh, field, monomials)),

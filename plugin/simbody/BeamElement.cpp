@@ -28,7 +28,11 @@ BeamElement::BeamElement(const ReducedBeam& model, const SimTK::MobilizedBody& f
                          const SimTK::Transform& X_FB, bool frameBodyIsShare, double shareMass,
                          double shareInertia)
     : model_(model), impl_(model_.getImpl()), frame_(frameBody), X_FB_(X_FB),
-      shareMass_(shareMass), shareInertia_(shareInertia) {
+      shareMass_(shareMass), shareInertia_(shareInertia),
+      inextensible_(model.getOptions().axial == AxialModel::Inextensible) {
+    // Drift of the inextensibility constraint decays at the beam's own slowest rate, so the
+    // stabilization adds nothing faster than the dynamics it accompanies (simbody.md §3.5).
+    if (inextensible_) stabilizationRate_ = model_.calcClampedFrequencies(1)(0);
     if (frameBodyIsShare) shareBodies_.push_back(0);
     shareBodies_.push_back(1);  // the tip body
 }
@@ -210,7 +214,77 @@ InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
         lin.zdotBias << z.tail(k), r.modalMass.solve(r.modalForce - r.modalCoupling * r.e0);
         lin.zdotGain.bottomRows(k) = -r.modalMass.solve(r.modalCoupling * r.E);
     }
+    if (inextensible_) addAxialConstraint(r, lin);
     return foldTipBody(state, lin);
+}
+
+void BeamElement::addAxialConstraint(const Reduced& r, InterfaceLinearization& lin) const {
+    // C = ubar_b(y) = 0 with y = (p, qbar_n); its gradient is Gamma's first row, g = (g_p, g_n),
+    // and Cddot = g yddot + gamma_0. The multiplier mu acts as -g^T mu on y. Eliminating the
+    // modes (theory §9.2):
+    //   forces on x_I = b - dI x_I + beta mu,  beta = Mt_In Mnn^-1 g_n^T - (0, g_p)^T,
+    //   0 = -beta^T x_I - s mu + c,  s = g_n Mnn^-1 g_n^T,
+    //   c = g_n Mnn^-1 ft_n + gamma_0 + 2 alpha Cdot + alpha^2 C.
+    const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
+    const int nI = 6 + nb;
+    const Eigen::RowVectorXd g = r.elastic.Gamma.row(0);
+    Eigen::VectorXd beta = Eigen::VectorXd::Zero(nI);
+    beta.tail(nb) = -g.head(nb).transpose();
+    double self = 0, bias = r.elastic.gamma(0);
+    Eigen::VectorXd modalGain = Eigen::VectorXd::Zero(k);  // Mnn^-1 g_n^T
+    if (k > 0) {
+        modalGain = r.modalMass.solve(g.tail(k).transpose());
+        beta += r.modalCoupling.transpose() * modalGain;
+        self = g.tail(k).dot(modalGain);
+        bias += modalGain.dot(r.modalForce);
+    }
+    const double alpha = stabilizationRate_;
+    bias += 2 * alpha * r.elastic.qdot(0) + alpha * alpha * r.elastic.q(0);
+    lin.constraintForce = r.E.transpose() * beta;
+    lin.constraintRow = -(beta.transpose() * r.E);
+    lin.constraintSelf = Eigen::MatrixXd::Constant(1, 1, -self);
+    lin.constraintBias = Eigen::VectorXd::Constant(1, bias - beta.dot(r.e0));
+    lin.zdotConstraintGain = Eigen::MatrixXd::Zero(2 * k, 1);
+    lin.zdotConstraintGain.bottomRows(k) = -modalGain;
+}
+
+int BeamElement::getAxialMobility() const {
+    // MobilizedBody::Planar (angle, x, y); MobilizedBody::Bushing (3 angles, x, y, z).
+    return model_.getOptions().variant == BeamVariant::Planar ? 1 : 3;
+}
+
+std::vector<SimTK::QIndex> BeamElement::getDependentQ(const SimTK::State& state) const {
+    if (!inextensible_) return {};
+    return {SimTK::QIndex(tip_.getFirstQIndex(state) + getAxialMobility())};
+}
+
+void BeamElement::projectConstraints(SimTK::State& state, const Eigen::VectorXd& z) const {
+    if (!inextensible_) return;
+    // Newton on the axial mobility alone: ubar_b(p) = 0, dubar_b/dp_axial = (Jb^-1)(0, axial).
+    const model::TipPoseMap& map = impl_.mobilizerTipPose;
+    const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
+    const int axial = getAxialMobility();
+    Eigen::VectorXd p = toEigen(tip_.getQAsVector(state)), q(nb + k);
+    q.tail(k) = z.head(k);
+    for (int iteration = 0;; ++iteration) {
+        q.head(nb) = map.solveBoundary(p, z.head(k));
+        if (std::abs(q(0)) <= 1e-15 * model_.getLength()) break;
+        if (iteration == 50)
+            throw std::runtime_error("FlexibleBeam: the inextensible beam's tip cannot be placed "
+                                     "on its axis (deformation far outside the model's range)");
+        const Eigen::MatrixXd JbInverse = map.jacobian(q).leftCols(nb).inverse();
+        p(axial) -= q(0) / JbInverse(0, axial);
+    }
+    // Rates: Cdot = Gamma_0 ydot is linear in the axial rate.
+    const Eigen::MatrixXd J = map.jacobian(q);
+    const Eigen::MatrixXd JbInverse = J.leftCols(nb).inverse();
+    Eigen::VectorXd pdot = toEigen(tip_.getUAsVector(state));
+    const Eigen::VectorXd qbdot = JbInverse * (pdot - J.rightCols(k) * z.tail(k));
+    pdot(axial) -= qbdot(0) / JbInverse(0, axial);
+    SimTK::Vector pS(nb), pdotS(nb);
+    for (int i = 0; i < nb; ++i) pS[i] = p(i), pdotS[i] = pdot(i);
+    tip_.setQFromVector(state, pS);
+    tip_.setUFromVector(state, pdotS);
 }
 
 InterfaceLinearization BeamElement::foldTipBody(const SimTK::State& state,
@@ -250,6 +324,13 @@ InterfaceLinearization BeamElement::foldTipBody(const SimTK::State& state,
     folded.rhs = G.transpose() * (full.rhs - full.inertia * g0);
     folded.zdotBias = full.zdotBias + full.zdotGain * g0;
     folded.zdotGain = full.zdotGain * G;
+    if (full.constraintRow.rows() > 0) {
+        folded.constraintForce = G.transpose() * full.constraintForce;
+        folded.constraintRow = full.constraintRow * G;
+        folded.constraintSelf = full.constraintSelf;
+        folded.constraintBias = full.constraintBias + full.constraintRow * g0;
+        folded.zdotConstraintGain = full.zdotConstraintGain;
+    }
     return folded;
 }
 

@@ -45,6 +45,10 @@ public:
     void resolveInterface(const SimTK::State& state) override;
     const ElementInterface& getInterface() const override { return interface_; }
     int getNumZ() const override { return 2 * model_.getNumNormalModes(); }
+    /** Inextensible: one constraint, the axial boundary coordinate ubar_b = 0 (theory §9). */
+    int getNumConstraints() const override { return inextensible_ ? 1 : 0; }
+    std::vector<SimTK::QIndex> getDependentQ(const SimTK::State& state) const override;
+    void projectConstraints(SimTK::State& state, const Eigen::VectorXd& z) const override;
 
     InterfaceLinearization linearize(const SimTK::State& state, const ElementContext& context,
                                      const Eigen::VectorXd& z) const override;
@@ -93,6 +97,10 @@ private:
     static int kFullInterface(int nb) { return 12 + nb; }
     InterfaceLinearization foldTipBody(const SimTK::State& state,
                                        const InterfaceLinearization& full) const;
+    /** The inextensibility constraint's terms of `lin` (before folding). */
+    void addAxialConstraint(const Reduced& r, InterfaceLinearization& lin) const;
+    /** Index, among the tip mobilities, of the translation along the beam axis. */
+    int getAxialMobility() const;
     Reduced reduce(const SimTK::State& state, const ElementContext& context,
                    const Eigen::VectorXd& z) const;
     /** Simbody bodies carrying a mass share: their index within the interface bodies. */
@@ -106,6 +114,9 @@ private:
     SimTK::Vec3 uniformLoad_{0};
     std::function<SimTK::Vec3(double, double)> load_;
     mutable bool warnedOutOfRange_ = false;
+    bool inextensible_;
+    /** alpha of the constraint's drift stabilization Cddot + 2 alpha Cdot + alpha^2 C = 0. */
+    double stabilizationRate_ = 0;
     ElementInterface interface_;
 };
 

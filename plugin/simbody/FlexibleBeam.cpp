@@ -125,6 +125,10 @@ void FlexibleBeam::setElasticState(SimTK::State& state, const Eigen::VectorXd& q
     if (q.size() != n || qdot.size() != n)
         throw std::invalid_argument("FlexibleBeam::setElasticState: q and qdot must have " +
                                     std::to_string(n) + " entries");
+    if (getModel().getOptions().axial == AxialModel::Inextensible && (q(0) != 0 || qdot(0) != 0))
+        throw std::invalid_argument(
+            "FlexibleBeam::setElasticState: the beam is inextensible (AxialModel::Inextensible), "
+            "so its axial boundary coordinate q(0) and rate qdot(0) must be 0");
     SimTK::Vector p, pdot;
     Eigen::VectorXd z;
     element_->calcMobilities(q, qdot, p, pdot, z);

@@ -102,6 +102,12 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemModelImpl(State& s) const {
         interface += elements_[e]->getInterface().size();
     }
     interfaceSize_ = interface;
+    constraintStart_.assign(elements_.size(), 0);
+    numConstraints_ = 0;
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        constraintStart_[e] = numConstraints_;
+        numConstraints_ += elements_[e]->getNumConstraints();
+    }
     return 0;
 }
 
@@ -132,13 +138,21 @@ void FlexibleBeamSubsystem::Guts::scatterForces(const Eigen::VectorXd& forces,
     }
 }
 
+void FlexibleBeamSubsystem::Guts::projectConstraints(State& s) const {
+    for (std::size_t e = 0; e < elements_.size(); ++e)
+        elements_[e]->projectConstraints(s, getElementZ(s, int(e)));
+}
+
 void FlexibleBeamSubsystem::Guts::writeZDot(const State& s, const CouplingCache& cache,
                                             const Eigen::VectorXd& acc) const {
     SimTK::Vector& zdot = updZDot(s);
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         const internal::InterfaceLinearization& lin = cache.elements[e];
-        const Eigen::VectorXd ze =
+        Eigen::VectorXd ze =
             lin.zdotBias + lin.zdotGain * acc.segment(interfaceStart_[e], lin.zdotGain.cols());
+        const int mc = elements_[e]->getNumConstraints();
+        if (mc > 0)
+            ze += lin.zdotConstraintGain * cache.multipliers.segment(constraintStart_[e], mc);
         for (int i = 0; i < ze.size(); ++i) zdot[zStart_[e] + i] = ze(i);
     }
 }
@@ -215,23 +229,35 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
     Eigen::MatrixXd Psi;
     calcInterfaceResponse(s, acc0, Psi);
 
-    // Every element: forces = rhs - inertia * acc. Jointly: (I + D Psi) F = rhs - D acc0, where
+    // Every element: forces = rhs - inertia * acc + B mu, with its constraints
+    // 0 = C acc + S mu + c. Jointly, with acc = acc0 + Psi F (docs/simbody.md §2.3):
+    //   [I + D Psi  -B] [F ]   [rhs - D acc0]
+    //   [  C Psi     S] [mu] = [-c - C acc0 ]
     // D is block diagonal (one block per element): the products are formed block by block, so
     // their cost grows with N^2, not N^3, in the number of beams.
     const internal::ElementContext context = makeContext(s);
     CouplingCache& cache =
         SimTK::Value<CouplingCache>::updDowncast(updCacheEntry(s, couplingIndex_)).upd();
     cache.elements.resize(elements_.size());
-    Eigen::MatrixXd A = Eigen::MatrixXd::Identity(N, N);
-    Eigen::VectorXd b(N);
+    const int m = numConstraints_;
+    Eigen::MatrixXd A = Eigen::MatrixXd::Identity(N + m, N + m);
+    Eigen::VectorXd b(N + m);
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
         cache.elements[e] = elements_[e]->linearize(s, context, getElementZ(s, int(e)));
-        const Eigen::MatrixXd& D = cache.elements[e].inertia;
-        A.middleRows(k, n).noalias() += D * Psi.middleRows(k, n);
-        b.segment(k, n) = cache.elements[e].rhs - D * acc0.segment(k, n);
+        const internal::InterfaceLinearization& lin = cache.elements[e];
+        A.block(k, 0, n, N).noalias() += lin.inertia * Psi.middleRows(k, n);
+        b.segment(k, n) = lin.rhs - lin.inertia * acc0.segment(k, n);
+        const int mc = elements_[e]->getNumConstraints(), c = N + constraintStart_[e];
+        if (mc == 0) continue;
+        A.block(k, c, n, mc) = -lin.constraintForce;
+        A.block(c, 0, mc, N).noalias() = lin.constraintRow * Psi.middleRows(k, n);
+        A.block(c, c, mc, mc) = lin.constraintSelf;
+        b.segment(c, mc) = -lin.constraintBias - lin.constraintRow * acc0.segment(k, n);
     }
-    const Eigen::VectorXd forces = A.partialPivLu().solve(b);
+    const Eigen::VectorXd solution = A.partialPivLu().solve(b);
+    const Eigen::VectorXd forces = solution.head(N);
+    cache.multipliers = solution.tail(m);
 
     scatterForces(forces, mbs.updMobilityForces(s, Stage::Dynamics),
                   mbs.updRigidBodyForces(s, Stage::Dynamics));
@@ -337,5 +363,6 @@ SimTK::Real FlexibleBeamSubsystem::calcEnergy(const State& s) const {
 SimTK::Real FlexibleBeamSubsystem::getCouplingResidual(const State& s) const {
     return getGuts().getCouplingResidual(s);
 }
+void FlexibleBeamSubsystem::projectConstraints(State& s) const { getGuts().projectConstraints(s); }
 
 }  // namespace flexbeam

@@ -32,6 +32,8 @@ public:
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
     SimTK::Real calcElementKineticEnergy(const SimTK::State& s) const;
     SimTK::Real getCouplingResidual(const SimTK::State& s) const;
+    /** Every element's dependent coordinates and rates set so its constraints hold. */
+    void projectConstraints(SimTK::State& s) const;
 
     int realizeSubsystemTopologyImpl(SimTK::State& s) const override;
     int realizeSubsystemModelImpl(SimTK::State& s) const override;
@@ -62,9 +64,13 @@ private:
     // Topology-stage results.
     mutable std::vector<int> zStart_, interfaceStart_;
     mutable int interfaceSize_ = 0;
+    // Model-stage results: where each element's constraint multipliers start.
+    mutable std::vector<int> constraintStart_;
+    mutable int numConstraints_ = 0;
     struct CouplingCache {  // Dynamics stage
         std::vector<internal::InterfaceLinearization> elements;
         Eigen::VectorXd predicted;  // interface accelerations the coupling predicts
+        Eigen::VectorXd multipliers;  // of the elements' constraints, stacked
     };
     mutable SimTK::CacheEntryIndex couplingIndex_, residualIndex_;
 };

@@ -36,11 +36,21 @@ struct ElementContext {
     SimTK::Vec3 gravity;  ///< sum of the enabled Force::Gravity vectors, in Ground
 };
 
+/** An element's coupling at one state, affine in the interface accelerations `acc` and in the
+multipliers `mu` of the element's own constraints (none for most elements):
+    forces on the interface = rhs - inertia acc + constraintForce mu,
+    0 = constraintRow acc + constraintSelf mu + constraintBias   (one row per constraint),
+    zdot = zdotBias + zdotGain acc + zdotConstraintGain mu. */
 struct InterfaceLinearization {
     Eigen::MatrixXd inertia;
     Eigen::VectorXd rhs;
     Eigen::VectorXd zdotBias;
     Eigen::MatrixXd zdotGain;
+    Eigen::MatrixXd constraintForce;     ///< interface size x constraints
+    Eigen::MatrixXd constraintRow;       ///< constraints x interface size
+    Eigen::MatrixXd constraintSelf;      ///< constraints x constraints
+    Eigen::VectorXd constraintBias;      ///< constraints
+    Eigen::MatrixXd zdotConstraintGain;  ///< numZ x constraints
 };
 
 class FlexibleElement {
@@ -56,6 +66,14 @@ public:
     virtual const ElementInterface& getInterface() const = 0;
     virtual int getNumZ() const = 0;
     virtual Eigen::VectorXd getDefaultZ() const { return Eigen::VectorXd::Zero(getNumZ()); }
+    /** Constraints the element imposes between its interface and its Z (e.g. an inextensible
+    beam's axis); their multipliers are solved jointly with Simbody's accelerations. */
+    virtual int getNumConstraints() const { return 0; }
+    /** Simbody coordinates the element's constraints determine from the others and Z (Model
+    stage). */
+    virtual std::vector<SimTK::QIndex> getDependentQ(const SimTK::State&) const { return {}; }
+    /** Sets the dependent coordinates and their rates so the constraints hold exactly. */
+    virtual void projectConstraints(SimTK::State&, const Eigen::VectorXd& /*z*/) const {}
 
     /** The element's coupling at this state (Velocity stage): forces on the interface =
     rhs - inertia * accelerations, and zdot = zdotBias + zdotGain * accelerations, with the

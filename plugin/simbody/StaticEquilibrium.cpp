@@ -22,8 +22,15 @@ public:
                 throw std::invalid_argument(
                     "solveStaticEquilibrium: quaternion mobilizers are not supported; use "
                     "Euler-angle mobilizers (e.g. Bushing, Gimbal)");
-        nq_ = state.getNQ();
+        // Coordinates the beams' constraints determine (an inextensible tip's axial mobility)
+        // are not varied: set() places them from the others (projectConstraints).
         const auto& guts = beams.getGuts();
+        std::vector<bool> dependent(state.getNQ(), false);
+        for (int e = 0; e < guts.getNumElements(); ++e)
+            for (SimTK::QIndex q : guts.getElement(e).getDependentQ(state)) dependent[q] = true;
+        for (int q = 0; q < state.getNQ(); ++q)
+            if (!dependent[q]) qSlots_.push_back(q);
+        nq_ = int(qSlots_.size());
         for (int e = 0; e < guts.getNumElements(); ++e) {
             const int half = guts.getElement(e).getNumZ() / 2;  // (modes, rates)
             for (int i = 0; i < half; ++i) zSlots_.push_back(guts.getElementZStart(e) + i);
@@ -32,22 +39,23 @@ public:
     int size() const { return nq_ + int(zSlots_.size()); }
     Eigen::VectorXd get() const {
         Eigen::VectorXd x(size());
-        for (int i = 0; i < nq_; ++i) x(i) = state_.getQ()[i];
+        for (int i = 0; i < nq_; ++i) x(i) = state_.getQ()[qSlots_[i]];
         const SimTK::Vector& z = state_.getZ(beams_.getMySubsystemIndex());
         for (std::size_t i = 0; i < zSlots_.size(); ++i) x(nq_ + i) = z[zSlots_[i]];
         return x;
     }
     void set(const Eigen::VectorXd& x) {
-        for (int i = 0; i < nq_; ++i) state_.updQ()[i] = x(i);
+        for (int i = 0; i < nq_; ++i) state_.updQ()[qSlots_[i]] = x(i);
         SimTK::Vector& z = state_.updZ(beams_.getMySubsystemIndex());
         for (std::size_t i = 0; i < zSlots_.size(); ++i) z[zSlots_[i]] = x(nq_ + i);
+        beams_.projectConstraints(state_);
     }
 
 private:
     const FlexibleBeamSubsystem& beams_;
     State& state_;
     int nq_ = 0;
-    std::vector<int> zSlots_;
+    std::vector<int> qSlots_, zSlots_;
 };
 
 }  // namespace

@@ -41,6 +41,7 @@ endfunction()
 
 flexbeam_simbody_test(test_coupling_equivalence)
 flexbeam_simbody_test(test_flexible_beam)
+flexbeam_simbody_test(test_inextensible)
 
 add_executable(test_spinup test_spinup.cpp)
 target_link_libraries(test_spinup PRIVATE flexbeam_spinup GTest::gtest_main)

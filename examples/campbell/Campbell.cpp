@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 
@@ -42,6 +43,7 @@ public:
         reduction.normalModes = o.modes;
         reduction.variant =
             direction == CampbellDirection::Flap ? BeamVariant::Spatial : BeamVariant::Planar;
+        reduction.axial = o.axial;
         series_.reset(new FlexibleBeamSeries(
             beams_, BeamDefinition::uniform(1.0, unitSection(direction)), o.beams, reduction,
             [&](const Body& hubBody) {
@@ -126,11 +128,14 @@ std::vector<double> calcCampbellFrequencies(CampbellDirection direction, double 
         y -= J.partialPivLu().solve(f);
         J = system.calcJacobian(y);
     }
-    // About it, y' = J (y - y*): the eigenvalues are +-i omega (Coriolis keeps them imaginary).
+    // About it, y' = J (y - y*): the vibration eigenvalues are +-i omega (undamped; Coriolis
+    // keeps them imaginary). An inextensible beam's constraint stabilization adds two real
+    // decaying ones, which are not vibrations: only eigenvalues on the imaginary axis count.
     const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(J).eigenvalues();
     std::vector<double> omegas;
     for (int i = 0; i < lambda.size(); ++i)
-        if (lambda(i).imag() > 1e-6) omegas.push_back(lambda(i).imag());
+        if (lambda(i).imag() > 1e-6 && std::abs(lambda(i).real()) < 1e-4 * lambda(i).imag())
+            omegas.push_back(lambda(i).imag());
     std::sort(omegas.begin(), omegas.end());
     if (omegas.size() < 2)
         throw std::runtime_error("campbell: fewer than two vibration modes found");

@@ -20,6 +20,8 @@ planar beam: the two families then never mix through the Omega = 0 degeneracy. *
 #include <string>
 #include <vector>
 
+#include "flexbeam/BeamSection.h"
+
 namespace flexbeam {
 namespace examples {
 
@@ -29,6 +31,9 @@ struct CampbellOptions {
     int beams = 1;      ///< in series, >= 1
     int modes = 4;      ///< fixed-interface normal modes per beam, >= 2
     int elements = 16;  ///< finite elements per beam used to build its invariants, >= 2
+    /** The references assume an inextensible blade; Dynamic keeps the (very stiff) axial
+    vibration in the linearization. */
+    AxialModel axial = AxialModel::Inextensible;
     void validate() const;  ///< throws std::invalid_argument naming the bad option
 };
 

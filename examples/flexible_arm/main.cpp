@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
         flexbeam::BeamSection::rectangle(7.0e10, 2.6e10, 2700, /*width*/ 0.04, /*height*/ 0.008);
     flexbeam::ReductionOptions options;
     options.normalModes = 3, options.variant = flexbeam::BeamVariant::Planar;
+    options.axial = flexbeam::AxialModel::Inextensible;  // the examples' default
     const flexbeam::ReducedBeam link(1.2, strip, options);
 
     MobilizedBody::Pin hub(matter.Ground(), Transform(),

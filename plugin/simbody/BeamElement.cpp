@@ -224,7 +224,7 @@ void BeamElement::addAxialConstraint(const Reduced& r, InterfaceLinearization& l
     // modes (theory §9.2):
     //   forces on x_I = b - dI x_I + beta mu,  beta = Mt_In Mnn^-1 g_n^T - (0, g_p)^T,
     //   0 = -beta^T x_I - s mu + c,  s = g_n Mnn^-1 g_n^T,
-    //   c = g_n Mnn^-1 ft_n + gamma_0 + 2 alpha Cdot + alpha^2 C.
+    //   c = g_n Mnn^-1 ft_n + gamma_0 + 3 alpha Cdot + 2 alpha^2 C.
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
     const int nI = 6 + nb;
     const Eigen::RowVectorXd g = r.elastic.Gamma.row(0);
@@ -239,7 +239,9 @@ void BeamElement::addAxialConstraint(const Reduced& r, InterfaceLinearization& l
         bias += modalGain.dot(r.modalForce);
     }
     const double alpha = stabilizationRate_;
-    bias += 2 * alpha * r.elastic.qdot(0) + alpha * alpha * r.elastic.q(0);
+    // Drift stabilization Cddot + 3 alpha Cdot + 2 alpha^2 C = 0: C decays at the distinct real
+    // rates alpha and 2 alpha (no oscillation, and no defective double root in a linearization).
+    bias += 3 * alpha * r.elastic.qdot(0) + 2 * alpha * alpha * r.elastic.q(0);
     lin.constraintForce = r.E.transpose() * beta;
     lin.constraintRow = -(beta.transpose() * r.E);
     lin.constraintSelf = Eigen::MatrixXd::Constant(1, 1, -self);

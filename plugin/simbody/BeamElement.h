@@ -115,7 +115,7 @@ private:
     std::function<SimTK::Vec3(double, double)> load_;
     mutable bool warnedOutOfRange_ = false;
     bool inextensible_;
-    /** alpha of the constraint's drift stabilization Cddot + 2 alpha Cdot + alpha^2 C = 0. */
+    /** alpha of the constraint's drift stabilization Cddot + 3 alpha Cdot + 2 alpha^2 C = 0. */
     double stabilizationRate_ = 0;
     ElementInterface interface_;
 };

@@ -46,7 +46,8 @@ const char* const kUsage =
     "  --max-segments N  finest rigid chain: 4, 8, 16, ... segments up to N (default 128)\n"
     "  --quick         smoke run: 2 s simulated, few cases, one run each (numbers not meaningful)\n"
     "  --section S     only one part: accuracy (the models, the reference and the speed ratio),\n"
-    "                  linear, series, flexibility or integrators (default all)\n"
+    "                  linear, series, flexibility or integrators (default all); headline: the\n"
+    "                  headline ratios in a few minutes (not part of all)\n"
     "  --help          this text\n";
 
 struct Settings {
@@ -81,6 +82,9 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
                                 std::to_string(options.modes) + " modes, " + options.integrator;
     if (options.stiffnessDamping > 0) configuration += ", beta=" + shortNumber(options.stiffnessDamping);
     if (options.accuracy != 1e-6) configuration += ", acc=" + shortNumber(options.accuracy);
+    if (options.axial == flexbeam::AxialModel::Dynamic) configuration += ", dynamic axial";
+    if (options.elementsPerBeam != SpinUpOptions().elementsPerBeam)
+        configuration += ", " + std::to_string(options.elementsPerBeam) + " elements";
     return Row{model, configuration,
                result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
                result.timeOfMax, result.diverged};
@@ -386,7 +390,68 @@ void compareIntegrators(const Settings& settings, double reference) {
     printRows(rows, reference);
 }
 
+/** The headline figures in a few minutes: steps with and without the axial vibration, the cost
+of one evaluation against one rigid body, mesh independence, and the speed ratio against the
+rigid chain at equal accuracy, each model in its cheapest setting measured here. */
+void printHeadline(const Settings& settings) {
+    // Reference: Richardson extrapolation of the 16- and 32-segment chains (error O(1/N^2)).
+    std::vector<Row> chains;
+    for (int n : {8, 16, 32}) chains.push_back(measureChain(settings, n, "rkmerson"));
+    for (int n : {8, 16, 32, 64}) chains.push_back(measureChain(settings, n, "cpodes", 1e-6, 1e-3));
+    const double d16 = chains[1].maxDeflection, d32 = chains[2].maxDeflection;
+    const double reference = (32.0 * 32 * d32 - 16.0 * 16 * d16) / (32.0 * 32 - 16.0 * 16);
+
+    std::vector<Row> beams;
+    SpinUpOptions dynamic = beamOptions(1, 2);
+    dynamic.axial = flexbeam::AxialModel::Dynamic;
+    beams.push_back(measureBeam(settings, dynamic, "FlexBeam"));
+    for (int b : {1, 2, 4})
+        for (int m : {1, 2}) beams.push_back(measureBeam(settings, beamOptions(b, m), "FlexBeam"));
+    for (int b : {1, 2, 4}) {
+        SpinUpOptions o = beamOptions(b, 1);
+        o.integrator = "cpodes";
+        beams.push_back(measureBeam(settings, o, "FlexBeam"));
+        o.accuracy = 1e-4;
+        beams.push_back(measureBeam(settings, o, "FlexBeam"));
+    }
+    std::printf("Headline: spin-up, %.0f s simulated; accuracy 1e-6 unless acc; inextensible axis "
+                "unless 'dynamic axial'; undamped unless beta.\n", settings.duration);
+    std::printf("Reference (Richardson, rkmerson chains of 16 and 32 segments): %.6f m\n\n",
+                reference);
+    printRows(join(beams, chains), reference);
+
+    RigidBodyOnPin rigidModel;
+    const double rigid = secondsPerEvaluation(rigidModel.system, settings);
+    std::printf("\nOne derivative evaluation against one rigid body on the same prescribed pin:\n");
+    for (int elements : {8, 64}) {
+        SpinUpOptions o = beamOptions(1, 2);
+        o.elementsPerBeam = elements;
+        const double e = beamSecondsPerEvaluation(o, settings);
+        std::printf("  1 beam x 2 modes, built from %2d elements: %.1f us vs %.1f us: ratio %.1f\n",
+                    elements, 1e6 * e, 1e6 * rigid, e / rigid);
+    }
+    dynamic.elementsPerBeam = 8;
+    const double e = beamSecondsPerEvaluation(dynamic, settings);
+    std::printf("  1 beam x 2 modes, dynamic axial, 8 elements: %.1f us: ratio %.1f\n", 1e6 * e,
+                e / rigid);
+
+    std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
+                "model's cheapest row above:\n");
+    for (double tolerance : {0.005, 0.002, 0.0005}) {
+        const Row* beam = cheapestWithin(beams, reference, tolerance);
+        const Row* chain = cheapestWithin(chains, reference, tolerance);
+        std::printf("error <= %.2f %%: ", 100 * tolerance);
+        if (beam && chain)
+            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.1f\n",
+                        beam->configuration.c_str(), beam->seconds, chain->configuration.c_str(),
+                        chain->seconds, chain->seconds / beam->seconds);
+        else
+            std::printf("no row of %s within the band\n", beam ? "the chain" : "FlexBeam");
+    }
+}
+
 void run(const Settings& settings) {
+    if (settings.section == "headline") return printHeadline(settings);
     const bool all = settings.section == "all";
     double reference = std::nan("");
     if (all || settings.section == "accuracy") reference = compareAccuracyAndCost(settings);
@@ -423,9 +488,11 @@ Settings parse(int argc, char** argv) {
         else if (flag == "--section") {
             s.section = value();
             if (s.section != "all" && s.section != "accuracy" && s.section != "linear" &&
-                s.section != "series" && s.section != "flexibility" && s.section != "integrators")
+                s.section != "series" && s.section != "flexibility" &&
+                s.section != "integrators" && s.section != "headline")
                 throw std::invalid_argument("--section must be all, accuracy, linear, series, "
-                                            "flexibility or integrators; got '" + s.section + "'");
+                                            "flexibility, integrators or headline; got '" +
+                                            s.section + "'");
         }
         else throw std::invalid_argument("unknown option '" + flag + "' (see --help)");
     }

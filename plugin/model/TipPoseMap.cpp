@@ -61,6 +61,12 @@ Eigen::MatrixXd TipPoseMap::jacobian(const Eigen::VectorXd& q) const {
     return J;
 }
 
+Eigen::VectorXd TipPoseMap::curvature(const Eigen::VectorXd& qdot) const {
+    Eigen::VectorXd c(getNumBoundary());
+    for (int j = 0; j < getNumBoundary(); ++j) c(j) = 2 * qdot.dot(quadratic_[j] * qdot);
+    return c;
+}
+
 Eigen::VectorXd TipPoseMap::solveBoundary(const Eigen::VectorXd& pose,
                                           const Eigen::VectorXd& modes) const {
     const int nb = getNumBoundary();

@@ -29,6 +29,8 @@ public:
     Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const;
     /** d^2 P_j/dq^2 = 2 Q_j. */
     Eigen::MatrixXd hessian(int j) const { return 2 * quadratic_[j]; }
+    /** (qdot^T H_j qdot)_j: the second derivative of P along a motion with qddot = 0. */
+    Eigen::VectorXd curvature(const Eigen::VectorXd& qdot) const;
     /** qbar_b with P(qbar_b, qbar_n) = pose (Newton). */
     Eigen::VectorXd solveBoundary(const Eigen::VectorXd& pose, const Eigen::VectorXd& modes) const;
 

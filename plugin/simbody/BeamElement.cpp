@@ -28,19 +28,17 @@ BeamElement::BeamElement(const ReducedBeam& model, const SimTK::MobilizedBody& f
                          const SimTK::Transform& X_FB, bool frameBodyIsShare, double shareMass,
                          double shareInertia)
     : model_(model), impl_(model_.getImpl()), frame_(frameBody), X_FB_(X_FB),
-      shareMass_(shareMass), shareInertia_(shareInertia),
+      shareMass_(shareMass), shareInertia_(shareInertia), frameBodyIsShare_(frameBodyIsShare),
       inextensible_(model.getOptions().axial == AxialModel::Inextensible) {
     // Drift of the inextensibility constraint decays at the beam's own slowest rate, so the
     // stabilization adds nothing faster than the dynamics it accompanies (simbody.md §3.5).
     if (inextensible_) stabilizationRate_ = model_.calcClampedFrequencies(1)(0);
-    if (frameBodyIsShare) shareBodies_.push_back(0);
-    shareBodies_.push_back(1);  // the tip body
 }
 
 void BeamElement::setTipBody(const SimTK::MobilizedBody& tip) {
     tip_ = tip;
-    // The tip body's share is folded into F and the tip mobilities (linearize), so the
-    // interface is F's acceleration and the tip mobilities only.
+    // The tip body's share is expressed through F and the tip mobilities (addMassShares), so
+    // the interface is F's acceleration and the tip mobilities only.
     interface_.bodies = {frame_.getMobilizedBodyIndex()};
 }
 
@@ -98,8 +96,7 @@ BeamElement::Elastic BeamElement::calcElastic(const SimTK::State& state,
     Eigen::VectorXd ydot(n);
     ydot << toEigen(tip_.getUAsVector(state)), z.tail(k);
     e.qdot = e.Gamma * ydot;
-    Eigen::VectorXd curvature(nb);  // d^2 p/dt^2 at fixed yddot = 0: qdot^T H_j qdot
-    for (int j = 0; j < nb; ++j) curvature(j) = e.qdot.dot(map.hessian(j) * e.qdot);
+    const Eigen::VectorXd curvature = map.curvature(e.qdot);  // d^2 p/dt^2 at yddot = 0
     e.gamma = Eigen::VectorXd::Zero(n);
     e.gamma.head(nb) = -JbInverse * curvature;
     return e;
@@ -119,7 +116,7 @@ void BeamElement::calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd
 BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const ElementContext& context,
                                          const Eigen::VectorXd& z) const {
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
-    const int n = nb + k, nI = 6 + nb, N = kFullInterface(nb);
+    const int n = nb + k, nI = 6 + nb;
     Reduced r;
     r.elastic = calcElastic(state, z, SimTK::Stage::Velocity);
 
@@ -141,13 +138,19 @@ BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const Elemen
         });
     }
 
-    // To y = (p, qbar_n) coordinates.
-    Eigen::MatrixXd Lambda = Eigen::MatrixXd::Identity(6 + n, 6 + n);
-    Lambda.bottomRightCorner(n, n) = r.elastic.Gamma;
+    // To y = (p, qbar_n) coordinates: Mt = Lambda^T M Lambda, ft = Lambda^T (f - M_q gamma),
+    // Lambda = diag(I6, Gamma), formed by blocks (gamma is zero on the modes).
     const Eigen::MatrixXd& M = r.dynamics.massMatrix;
-    const Eigen::MatrixXd Mt = Lambda.transpose() * M * Lambda;
-    const Eigen::VectorXd ft =
-        Lambda.transpose() * (r.dynamics.force - M.rightCols(n) * r.elastic.gamma);
+    const Eigen::MatrixXd& Gamma = r.elastic.Gamma;
+    Eigen::MatrixXd Mt(6 + n, 6 + n);
+    Mt.topLeftCorner<6, 6>() = M.topLeftCorner<6, 6>();
+    Mt.topRightCorner(6, n).noalias() = M.topRightCorner(6, n) * Gamma;
+    Mt.bottomLeftCorner(n, 6) = Mt.topRightCorner(6, n).transpose();
+    Mt.bottomRightCorner(n, n).noalias() =
+        Gamma.transpose() * (M.bottomRightCorner(n, n) * Gamma);
+    Eigen::VectorXd ft = r.dynamics.force;
+    ft.noalias() -= M.middleCols(6, nb) * r.elastic.gamma.head(nb);
+    ft.tail(n) = Gamma.transpose() * ft.tail(n).eval();
 
     // Eliminate the normal modes.
     r.interfaceInertia = Mt.topLeftCorner(nI, nI);
@@ -160,12 +163,13 @@ BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const Elemen
         r.interfaceForce -= r.modalCoupling.transpose() * r.modalMass.solve(r.modalForce);
     }
 
-    // x_I = E acc + e0, acc = (A_F, A_T, pddot).
-    r.E = Eigen::MatrixXd::Zero(nI, N);
+    // x_I = E acc + e0 on the interface acc = (A_F, pddot): the tip body's acceleration A_T
+    // does not enter the beam frame's motion, only the tip body's share (addMassShares).
+    r.E = Eigen::MatrixXd::Zero(nI, nI);
     r.E.block<3, 3>(0, 0) = R_GB.transpose();
     r.E.block<3, 3>(3, 0) = -R_GB.transpose() * skew(r_FB);
     r.E.block<3, 3>(3, 3) = R_GB.transpose();
-    r.E.block(6, 12, nb, nb).setIdentity();
+    r.E.bottomRightCorner(nb, nb).setIdentity();
     r.e0 = Eigen::VectorXd::Zero(nI);
     r.e0.segment<3>(3) = R_GB.transpose() * w.cross(w.cross(r_FB));
     return r;
@@ -193,29 +197,23 @@ void BeamElement::checkValidity(const SimTK::State& state, const Eigen::VectorXd
 InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
                                              const ElementContext& context,
                                              const Eigen::VectorXd& z) const {
-    // First on the full interface (A_F, A_T, pddot), then folded onto (A_F, pddot).
     const Reduced r = reduce(state, context, z);
     InterfaceLinearization lin;
-    lin.inertia = r.E.transpose() * r.interfaceInertia * r.E;
-    lin.rhs = r.E.transpose() * (r.interfaceForce - r.interfaceInertia * r.e0);
-    // Cancel the share each Simbody body carries: apply M_S A_S - m_S g to it.
-    for (int body : shareBodies_) {
-        for (int i = 0; i < 3; ++i) {
-            lin.inertia(6 * body + i, 6 * body + i) -= shareInertia_;
-            lin.inertia(6 * body + 3 + i, 6 * body + 3 + i) -= shareMass_;
-            lin.rhs(6 * body + 3 + i) -= shareMass_ * context.gravity[i];
-        }
-    }
+    const Eigen::MatrixXd ETdI = r.E.transpose() * r.interfaceInertia;
+    lin.inertia.noalias() = ETdI * r.E;
+    lin.rhs = r.E.transpose() * r.interfaceForce;
+    lin.rhs.noalias() -= ETdI * r.e0;
+    addMassShares(state, context, lin);
     // Modes: yddot_n = Mnn^-1 (f_n - M_nI (E acc + e0)).
     const int k = model_.getNumNormalModes();
     lin.zdotBias.resize(2 * k);
-    lin.zdotGain = Eigen::MatrixXd::Zero(2 * k, kFullInterface(model_.getNumBoundaryCoordinates()));
+    lin.zdotGain = Eigen::MatrixXd::Zero(2 * k, r.E.cols());
     if (k > 0) {
         lin.zdotBias << z.tail(k), r.modalMass.solve(r.modalForce - r.modalCoupling * r.e0);
         lin.zdotGain.bottomRows(k) = -r.modalMass.solve(r.modalCoupling * r.E);
     }
     if (inextensible_) addAxialConstraint(r, lin);
-    return foldTipBody(state, lin);
+    return lin;
 }
 
 void BeamElement::addAxialConstraint(const Reduced& r, InterfaceLinearization& lin) const {
@@ -289,51 +287,49 @@ void BeamElement::projectConstraints(SimTK::State& state, const Eigen::VectorXd&
     tip_.setUFromVector(state, pdotS);
 }
 
-InterfaceLinearization BeamElement::foldTipBody(const SimTK::State& state,
-                                                const InterfaceLinearization& full) const {
-    // A_T = Phi^T A_F + H_T pddot + b_T exactly (T rides on F through its mobilizer):
-    // Phi^T shifts F's acceleration to T's origin, H_T is T's velocity per unit tip mobility,
-    // and b_T = (Jdot u)_T - Phi^T (Jdot u)_F collects the velocity terms. Forces map back
-    // with G^T (virtual work), G = [I 0; Phi^T H_T; 0 I].
+std::vector<const SimTK::MobilizedBody*> BeamElement::getShareBodies() const {
+    if (frameBodyIsShare_) return {&frame_, &tip_};
+    return {&tip_};
+}
+
+void BeamElement::addMassShares(const SimTK::State& state, const ElementContext& context,
+                                InterfaceLinearization& lin) const {
+    // Each Simbody body the beam created carries a spherical share (m_S, j_S); the element
+    // applies M_S A_S - m_S g to it, cancelling its inertia and its Force::Gravity weight.
+    // The frame body's A_F is interface; the tip body's A_T = G_T acc + b_T exactly (T rides on
+    // F through its mobilizer): G_T = [I 0 H_w; -r_FT~ I H_v], H_T = (H_w; H_v) T's velocity
+    // per unit tip mobility, b_T = (Jdot u)_T - shift of (Jdot u)_F. Its force maps back with
+    // G_T^T (virtual work).
     const SimTK::SimbodyMatterSubsystem& matter = frame_.getMatterSubsystem();
     const int nb = model_.getNumBoundaryCoordinates(), N = 6 + nb;
+    const Eigen::Vector3d g = toEigen(context.gravity);
+    if (frameBodyIsShare_) {
+        lin.inertia.topLeftCorner<3, 3>().diagonal().array() -= shareInertia_;
+        lin.inertia.block<3, 3>(3, 3).diagonal().array() -= shareMass_;
+        lin.rhs.segment<3>(3) -= shareMass_ * g;
+    }
+    const SimTK::MobilizedBodyIndex tip = tip_.getMobilizedBodyIndex();
     const Eigen::Vector3d r_FT =
         toEigen(tip_.getBodyOriginLocation(state) - frame_.getBodyOriginLocation(state));
-    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(kFullInterface(nb), N);
-    G.topLeftCorner<6, 6>().setIdentity();
-    G.block<3, 3>(6, 0).setIdentity();
-    G.block<3, 3>(9, 0) = -skew(r_FT);
-    G.block<3, 3>(9, 3).setIdentity();
-    G.bottomRightCorner(nb, nb).setIdentity();
-    SimTK::Vector unit(matter.getNumMobilities(), 0.0);
-    for (int j = 0; j < nb; ++j) {
-        const SimTK::UIndex u = interface_.mobilities[j];
-        unit[u] = 1;
-        const SimTK::SpatialVec H = matter.multiplyByFrameJacobian(
-            state, tip_.getMobilizedBodyIndex(), Vec3(0), unit);
-        unit[u] = 0;
-        G.block<3, 1>(6, 6 + j) = toEigen(H[0]);
-        G.block<3, 1>(9, 6 + j) = toEigen(H[1]);
-    }
-    const SimTK::SpatialVec biasT = matter.calcBiasForFrameJacobian(state, tip_.getMobilizedBodyIndex(), Vec3(0));
-    const SimTK::SpatialVec biasF = matter.calcBiasForFrameJacobian(state, frame_.getMobilizedBodyIndex(), Vec3(0));
-    Eigen::VectorXd g0 = Eigen::VectorXd::Zero(kFullInterface(nb));
-    g0.segment<3>(6) = toEigen(biasT[0] - biasF[0]);
-    g0.segment<3>(9) = toEigen(biasT[1] - biasF[1] - biasF[0] % toVec3(r_FT));
-
-    InterfaceLinearization folded;
-    folded.inertia = G.transpose() * full.inertia * G;
-    folded.rhs = G.transpose() * (full.rhs - full.inertia * g0);
-    folded.zdotBias = full.zdotBias + full.zdotGain * g0;
-    folded.zdotGain = full.zdotGain * G;
-    if (full.constraintRow.rows() > 0) {
-        folded.constraintForce = G.transpose() * full.constraintForce;
-        folded.constraintRow = full.constraintRow * G;
-        folded.constraintSelf = full.constraintSelf;
-        folded.constraintBias = full.constraintBias + full.constraintRow * g0;
-        folded.zdotConstraintGain = full.zdotConstraintGain;
-    }
-    return folded;
+    Eigen::MatrixXd G_T = Eigen::MatrixXd::Zero(6, N);
+    G_T.topLeftCorner<3, 3>().setIdentity();
+    G_T.block<3, 3>(3, 0) = -skew(r_FT);
+    G_T.block<3, 3>(3, 3).setIdentity();
+    SimTK::Matrix jacobian;  // 6 x nu
+    matter.calcFrameJacobian(state, tip, Vec3(0), jacobian);
+    for (int j = 0; j < nb; ++j)
+        for (int i = 0; i < 6; ++i) G_T(i, 6 + j) = jacobian(i, int(interface_.mobilities[j]));
+    const SimTK::SpatialVec biasT = matter.calcBiasForFrameJacobian(state, tip, Vec3(0));
+    const SimTK::SpatialVec biasF =
+        matter.calcBiasForFrameJacobian(state, frame_.getMobilizedBodyIndex(), Vec3(0));
+    Eigen::Matrix<double, 6, 1> b_T, shareForce;  // shareForce = S_T b_T - (0, m_S g)
+    b_T << toEigen(biasT[0] - biasF[0]), toEigen(biasT[1] - biasF[1] - biasF[0] % toVec3(r_FT));
+    Eigen::Matrix<double, 6, 1> S_T;
+    S_T << Eigen::Vector3d::Constant(shareInertia_), Eigen::Vector3d::Constant(shareMass_);
+    shareForce = S_T.cwiseProduct(b_T);
+    shareForce.tail<3>() -= shareMass_ * g;
+    lin.inertia.noalias() -= G_T.transpose() * S_T.asDiagonal() * G_T;
+    lin.rhs.noalias() += G_T.transpose() * shareForce;
 }
 
 SimTK::Real BeamElement::calcKineticEnergy(const SimTK::State& state,
@@ -341,8 +337,8 @@ SimTK::Real BeamElement::calcKineticEnergy(const SimTK::State& state,
     const Elastic e = calcElastic(state, z, SimTK::Stage::Velocity);
     const Eigen::VectorXd w = generalizedVelocity(state, e);
     SimTK::Real energy = 0.5 * w.dot(model_.calcMassMatrix(e.q) * w);
-    for (int body : shareBodies_) {  // what Simbody already reports for the shares
-        const SimTK::SpatialVec& V = (body == 0 ? frame_ : tip_).getBodyVelocity(state);
+    for (const SimTK::MobilizedBody* body : getShareBodies()) {  // what Simbody already reports
+        const SimTK::SpatialVec& V = body->getBodyVelocity(state);
         energy -= 0.5 * (shareInertia_ * V[0].normSqr() + shareMass_ * V[1].normSqr());
     }
     return energy;
@@ -372,8 +368,8 @@ SimTK::Real BeamElement::calcPotentialEnergy(const SimTK::State& state,
     if (uniformLoad_ != Vec3(0))  // -f . ∫ p dx over the axis
         energy -= ~uniformLoad_ * (model_.getLength() * X_GB.p() +
                                    X_GB.R() * toVec3(model_.calcAxisFirstMoment(e.q)));
-    for (int body : shareBodies_)  // Force::Gravity's share: -m_S g . p_S (up to a constant)
-        energy += shareMass_ * g.dot(toEigen((body == 0 ? frame_ : tip_).getBodyOriginLocation(state)));
+    for (const SimTK::MobilizedBody* body : getShareBodies())  // Force::Gravity's: -m_S g . p_S
+        energy += shareMass_ * g.dot(toEigen(body->getBodyOriginLocation(state)));
     return energy;
 }
 

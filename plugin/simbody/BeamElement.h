@@ -14,7 +14,7 @@ The model's equations M [alpha; a; qbar ddot] = f + Q become, with Lambda = diag
 the same physics in other coordinates (energy still conserved).
 
 Interface. F's spatial acceleration and T's mobilities p (T's own acceleration, needed to cancel
-its mass share, is folded in: BeamElement::foldTipBody). The beam frame's (alpha_B, a_B) follow from F's
+its mass share, is expressed through them: BeamElement::addMassShares). The beam frame's (alpha_B, a_B) follow from F's
 spatial acceleration, x_I = E acc + e0; the normal modes are eliminated (Schur complement), so
 the beam's force on Simbody is E^T (b - dI (E acc + e0)). Every Simbody body the beam created
 (the tip body, and the frame body if it made it) carries a spherical mass share centred at its
@@ -93,24 +93,25 @@ public:
 
 private:
     struct Reduced;  // the beam's equations with the modes eliminated, at one state
-    /** Before folding: (A_F, A_T, tip mobilities). */
-    static int kFullInterface(int nb) { return 12 + nb; }
-    InterfaceLinearization foldTipBody(const SimTK::State& state,
-                                       const InterfaceLinearization& full) const;
+    /** Cancels the mass shares of the Simbody bodies the beam created (simbody.md §3.4). */
+    void addMassShares(const SimTK::State& state, const ElementContext& context,
+                       InterfaceLinearization& lin) const;
+    /** The Simbody bodies carrying a mass share: the tip body, and the frame body if the beam
+    created it. */
+    std::vector<const SimTK::MobilizedBody*> getShareBodies() const;
     /** The inextensibility constraint's terms of `lin` (before folding). */
     void addAxialConstraint(const Reduced& r, InterfaceLinearization& lin) const;
     /** Index, among the tip mobilities, of the translation along the beam axis. */
     int getAxialMobility() const;
     Reduced reduce(const SimTK::State& state, const ElementContext& context,
                    const Eigen::VectorXd& z) const;
-    /** Simbody bodies carrying a mass share: their index within the interface bodies. */
-    std::vector<int> shareBodies_;
 
     ReducedBeam model_;
     const ReducedBeam::Impl& impl_;
     SimTK::MobilizedBody frame_, tip_;
     SimTK::Transform X_FB_;
     double shareMass_, shareInertia_;
+    bool frameBodyIsShare_;
     SimTK::Vec3 uniformLoad_{0};
     std::function<SimTK::Vec3(double, double)> load_;
     mutable bool warnedOutOfRange_ = false;

@@ -38,11 +38,11 @@ Eigen::VectorXd FlexibleBeamSubsystem::Guts::getElementZ(const State& s, int e) 
     return slice(getZ(s), zStart_[e], elements_[e]->getNumZ());
 }
 
-internal::ElementContext FlexibleBeamSubsystem::Guts::makeContext(const State& s) const {
+void FlexibleBeamSubsystem::Guts::findGravityForces() const {
+    // Gravity acts on the elements' own mass (not Simbody bodies): every Force::Gravity of
+    // every GeneralForceSubsystem. Found once per topology, read per evaluation.
+    gravityForces_.clear();
     const SimTK::MultibodySystem& system = getMultibodySystem();
-    SimTK::Vec3 gravity(0);
-    // Gravity acts on the elements' own mass (not Simbody bodies): sum every enabled
-    // Force::Gravity of every GeneralForceSubsystem.
     for (SimTK::SubsystemIndex i(0); i < system.getNumSubsystems(); ++i) {
         const SimTK::Subsystem& sub = system.getSubsystem(i);
         // Simbody 3.7's GeneralForceSubsystem::isInstanceOf() accepts any force subsystem, so
@@ -52,11 +52,22 @@ internal::ElementContext FlexibleBeamSubsystem::Guts::makeContext(const State& s
             continue;
         const auto& forces =
             SimTK::GeneralForceSubsystem::downcast(SimTK::ForceSubsystem::downcast(sub));
-        for (SimTK::ForceIndex f(0); f < forces.getNumForces(); ++f) {
-            const SimTK::Force& force = forces.getForce(f);
-            if (SimTK::Force::Gravity::isInstanceOf(force) && !forces.isForceDisabled(s, f))
-                gravity += SimTK::Force::Gravity::downcast(force).getGravityVector(s);
-        }
+        for (SimTK::ForceIndex f(0); f < forces.getNumForces(); ++f)
+            if (SimTK::Force::Gravity::isInstanceOf(forces.getForce(f)))
+                gravityForces_.push_back({i, f});
+    }
+}
+
+internal::ElementContext FlexibleBeamSubsystem::Guts::makeContext(const State& s) const {
+    const SimTK::MultibodySystem& system = getMultibodySystem();
+    SimTK::Vec3 gravity(0);
+    for (const GravityForce& g : gravityForces_) {
+        // Recognized at Topology stage; a handle downcast needs no check here.
+        const auto& forces =
+            static_cast<const SimTK::GeneralForceSubsystem&>(system.getSubsystem(g.subsystem));
+        if (!forces.isForceDisabled(s, g.index))
+            gravity += static_cast<const SimTK::Force::Gravity&>(forces.getForce(g.index))
+                           .getGravityVector(s);
     }
     return {system, gravity};
 }
@@ -74,6 +85,7 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
                 "subsystem (e.g. after GeneralForceSubsystem).");
 
     const SimTK::MultibodySystem& mbs = getMultibodySystem();
+    findGravityForces();
     zStart_.assign(elements_.size(), 0);
     int z = 0;
     for (std::size_t e = 0; e < elements_.size(); ++e) {

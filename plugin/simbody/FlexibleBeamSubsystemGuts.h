@@ -60,6 +60,14 @@ private:
     void writeZDot(const SimTK::State& s, const CouplingCache& cache,
                    const Eigen::VectorXd& accelerations) const;
 
+    /** Every Force::Gravity of the system's GeneralForceSubsystems (Topology stage). */
+    void findGravityForces() const;
+    struct GravityForce {
+        SimTK::SubsystemIndex subsystem;  // a GeneralForceSubsystem
+        SimTK::ForceIndex index;
+    };
+    mutable std::vector<GravityForce> gravityForces_;
+
     std::vector<std::shared_ptr<internal::FlexibleElement>> elements_;
     // Topology-stage results.
     mutable std::vector<int> zStart_, interfaceStart_;

@@ -315,13 +315,15 @@ void BeamElement::addMassShares(const SimTK::State& state, const ElementContext&
     G_T.topLeftCorner<3, 3>().setIdentity();
     G_T.block<3, 3>(3, 0) = -skew(r_FT);
     G_T.block<3, 3>(3, 3).setIdentity();
-    SimTK::Matrix jacobian;  // 6 x nu
-    matter.calcFrameJacobian(state, tip, Vec3(0), jacobian);
-    for (int j = 0; j < nb; ++j)
-        for (int i = 0; i < 6; ++i) G_T(i, 6 + j) = jacobian(i, int(interface_.mobilities[j]));
-    const SimTK::SpatialVec biasT = matter.calcBiasForFrameJacobian(state, tip, Vec3(0));
-    const SimTK::SpatialVec biasF =
-        matter.calcBiasForFrameJacobian(state, frame_.getMobilizedBodyIndex(), Vec3(0));
+    for (int j = 0; j < nb; ++j) {  // T's hinge columns, in Ground, at T's origin
+        const SimTK::SpatialVec H = tip_.getHCol(state, SimTK::MobilizerUIndex(j));
+        G_T.block<3, 1>(0, 6 + j) = toEigen(H[0]);
+        G_T.block<3, 1>(3, 6 + j) = toEigen(H[1]);
+    }
+    // Jdot u of T and of F (Simbody's total Coriolis accelerations, Velocity stage).
+    const SimTK::SpatialVec& biasT = matter.getTotalCoriolisAcceleration(state, tip);
+    const SimTK::SpatialVec& biasF =
+        matter.getTotalCoriolisAcceleration(state, frame_.getMobilizedBodyIndex());
     Eigen::Matrix<double, 6, 1> b_T, shareForce;  // shareForce = S_T b_T - (0, m_S g)
     b_T << toEigen(biasT[0] - biasF[0]), toEigen(biasT[1] - biasF[1] - biasF[0] % toVec3(r_FT));
     Eigen::Matrix<double, 6, 1> S_T;

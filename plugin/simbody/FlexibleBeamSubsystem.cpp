@@ -169,6 +169,24 @@ void FlexibleBeamSubsystem::Guts::writeZDot(const State& s, const CouplingCache&
     }
 }
 
+void FlexibleBeamSubsystem::Guts::addFrameJacobianRows(const State& s,
+                                                       const SimTK::MobilizedBody& body,
+                                                       Eigen::MatrixXd& J, int row) const {
+    // V_GB at B's origin = sum over B and its ancestors A of A's hinge columns (H_PA_G, at A's
+    // origin, in Ground) shifted rigidly to B's origin: the frame Jacobian from Position-stage
+    // cache entries, without Simbody's general (allocating) calcFrameJacobian.
+    const SimTK::Vec3& p_GB = body.getBodyOriginLocation(s);
+    for (const SimTK::MobilizedBody* a = &body; !a->isGround(); a = &a->getParentMobilizedBody()) {
+        const SimTK::Vec3 r = p_GB - a->getBodyOriginLocation(s);
+        const int first = a->getFirstUIndex(s);
+        for (int ux = 0; ux < a->getNumU(s); ++ux) {
+            const SimTK::SpatialVec H = a->getHCol(s, SimTK::MobilizerUIndex(ux));
+            const SimTK::Vec3 v = H[1] + H[0] % r;
+            for (int i = 0; i < 3; ++i) J(row + i, first + ux) = H[0][i], J(row + 3 + i, first + ux) = v[i];
+        }
+    }
+}
+
 void FlexibleBeamSubsystem::Guts::calcInterfaceResponse(const State& s, Eigen::VectorXd& acc0,
                                                         Eigen::MatrixXd& Psi) const {
     const SimTK::MultibodySystem& mbs = getMultibodySystem();
@@ -204,14 +222,12 @@ void FlexibleBeamSubsystem::Guts::calcInterfaceResponse(const State& s, Eigen::V
     acc0 = gatherAccelerations(udot, A_GB);
     const int nu = matter.getNumMobilities();
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N, nu);
-    SimTK::Matrix frameJacobian;
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         const internal::ElementInterface& in = elements_[e]->getInterface();
         int k = interfaceStart_[e];
         for (SimTK::MobilizedBodyIndex b : in.bodies) {
-            matter.calcFrameJacobian(s, b, SimTK::Vec3(0), frameJacobian);  // 6 x nu
-            for (int i = 0; i < 6; ++i, ++k)
-                for (int u = 0; u < nu; ++u) J(k, u) = frameJacobian(i, u);
+            addFrameJacobianRows(s, matter.getMobilizedBody(b), J, k);
+            k += 6;
         }
         for (SimTK::UIndex u : in.mobilities) J(k++, int(u)) = 1;
     }

@@ -52,6 +52,10 @@ private:
     to unit interface forces (Psi): acc = acc0 + Psi forces. */
     void calcInterfaceResponse(const SimTK::State& s, Eigen::VectorXd& acc0,
                                Eigen::MatrixXd& Psi) const;
+    /** Writes the frame Jacobian of `body` at its origin (6 x nu, (angular, linear) in
+    Ground) into rows [row, row + 6) of J. */
+    void addFrameJacobianRows(const SimTK::State& s, const SimTK::MobilizedBody& body,
+                              Eigen::MatrixXd& J, int row) const;
     /** Adds stacked interface forces into Simbody's force arrays. */
     void scatterForces(const Eigen::VectorXd& forces, SimTK::Vector& mobilityForces,
                        SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;

@@ -21,8 +21,12 @@ InertiaEvaluation::InertiaEvaluation(const InertiaInvariants& invariants,
     sddotVelocity_ = basis.velocityProduct(qdot);
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
-            Ps_[i][j] = inv_.secondMoment[i][j] * s_;
-            Psdot_[i][j] = inv_.secondMoment[i][j] * sdot_;
+            if (inv_.secondMomentIsZero[i][j]) {
+                Ps_[i][j].setZero(s_.size()), Psdot_[i][j].setZero(s_.size());
+                continue;
+            }
+            Ps_[i][j].noalias() = inv_.secondMoment[i][j] * s_;
+            Psdot_[i][j].noalias() = inv_.secondMoment[i][j] * sdot_;
         }
 }
 
@@ -50,7 +54,8 @@ Eigen::MatrixXd InertiaEvaluation::massMatrix() const {
     M.block(3, 6, 3, n) = translationCoupling;
     M.block(6, 3, n, 3) = translationCoupling.transpose();
     Eigen::MatrixXd modal = Eigen::MatrixXd::Zero(n, n);  // ∫rho Shat^T Shat
-    for (int i = 0; i < 3; ++i) modal += S_.transpose() * (inv_.secondMoment[i][i] * S_);
+    for (int i = 0; i < 3; ++i)
+        if (!inv_.secondMomentIsZero[i][i]) modal.noalias() += S_.transpose() * (inv_.secondMoment[i][i] * S_);
     M.bottomRightCorner(n, n) = 0.5 * (modal + modal.transpose());
     return M;
 }
@@ -82,7 +87,7 @@ Eigen::VectorXd InertiaEvaluation::velocityForces(const Eigen::Vector3d& omega) 
     // Elastic: Shat^T ∫rho Phi_i^T b_i, b_i = sum_j (W2_ij Phi_j s + 2 W_ij Phi_j sdot) + Phi_i sddot_v.
     Eigen::VectorXd projected = Eigen::VectorXd::Zero(s_.size());
     for (int i = 0; i < 3; ++i) {
-        projected += inv_.secondMoment[i][i] * sddotVelocity_;
+        if (!inv_.secondMomentIsZero[i][i]) projected.noalias() += inv_.secondMoment[i][i] * sddotVelocity_;
         for (int j = 0; j < 3; ++j) projected += W2(i, j) * Ps_[i][j] + 2 * W(i, j) * Psdot_[i][j];
     }
     b.tail(n) = S_.transpose() * projected;

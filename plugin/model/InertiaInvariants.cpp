@@ -87,6 +87,8 @@ InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
                 addSecondMoment(basis.coefficients(k.sectionAxis(2)), dx * s.rotaryInertia2);
         }
     }
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) inv.secondMomentIsZero[a][b] = inv.secondMoment[a][b].isZero(0);
     return inv;
 }
 

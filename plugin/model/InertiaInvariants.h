@@ -56,6 +56,9 @@ struct InertiaInvariants {
     double mass = 0;
     Eigen::Matrix<double, 3, Eigen::Dynamic> firstMoment;  ///< f (3 x N_s)
     std::array<std::array<Eigen::MatrixXd, 3>, 3> secondMoment;  ///< P_ij (N_s x N_s)
+    /** P_ij identically zero (e.g. the out-of-plane ones of a planar beam's axis terms): the
+    run-time evaluation skips its products. */
+    std::array<std::array<bool, 3>, 3> secondMomentIsZero{};
 };
 
 InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,

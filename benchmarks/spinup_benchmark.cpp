@@ -401,21 +401,24 @@ void printHeadline(const Settings& settings) {
     const double d16 = chains[1].maxDeflection, d32 = chains[2].maxDeflection;
     const double reference = (32.0 * 32 * d32 - 16.0 * 16 * d16) / (32.0 * 32 - 16.0 * 16);
 
+    // FlexBeam: undamped Runge-Kutta-Merson (the dynamic axial model for comparison), and the
+    // chain's best setting, CPodes with the same stiffness-proportional damping beta = 1e-3.
     std::vector<Row> beams;
     SpinUpOptions dynamic = beamOptions(1, 2);
     dynamic.axial = flexbeam::AxialModel::Dynamic;
     beams.push_back(measureBeam(settings, dynamic, "FlexBeam"));
-    for (int b : {1, 2, 4})
-        for (int m : {1, 2}) beams.push_back(measureBeam(settings, beamOptions(b, m), "FlexBeam"));
-    for (int b : {1, 2, 4}) {
-        SpinUpOptions o = beamOptions(b, 1);
-        o.integrator = "cpodes";
-        beams.push_back(measureBeam(settings, o, "FlexBeam"));
+    for (const auto& bm : std::vector<std::pair<int, int>>{{1, 1}, {1, 2}, {2, 1}})
+        beams.push_back(measureBeam(settings, beamOptions(bm.first, bm.second), "FlexBeam"));
+    for (const auto& bm : std::vector<std::pair<int, int>>{{1, 1}, {1, 2}, {2, 1}, {2, 2}, {4, 1}, {4, 2}})
+        beams.push_back(measureBeam(settings, recommendedOptions(bm.first, bm.second), "FlexBeam"));
+    for (int b : {1, 2}) {
+        SpinUpOptions o = recommendedOptions(b, 1);
         o.accuracy = 1e-4;
         beams.push_back(measureBeam(settings, o, "FlexBeam"));
     }
     std::printf("Headline: spin-up, %.0f s simulated; accuracy 1e-6 unless acc; inextensible axis "
-                "unless 'dynamic axial'; undamped unless beta.\n", settings.duration);
+                "unless 'dynamic axial'; undamped unless beta (D = beta K, joints c = beta k).\n",
+                settings.duration);
     std::printf("Reference (Richardson, rkmerson chains of 16 and 32 segments): %.6f m\n\n",
                 reference);
     printRows(join(beams, chains), reference);

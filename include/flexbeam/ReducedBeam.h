@@ -104,6 +104,25 @@ public:
     Eigen::VectorXd solveBoundaryCoordinates(const Eigen::VectorXd& tipPose,
                                              const Eigen::VectorXd& normalModes) const;
 
+    /** The tip pose in the coordinates of the Simbody mobilizer that carries a tip body
+    (theory §4.4): Planar (vartheta3, t1, t2) for MobilizedBody::Planar; Spatial body-fixed
+    X-Y-Z angles then translation for MobilizedBody::Bushing. Quadratic in q. */
+    Eigen::VectorXd calcMobilizerTipPose(const Eigen::VectorXd& q) const;
+    /** Its Jacobian (nb x n). */
+    Eigen::MatrixXd calcMobilizerTipPoseJacobian(const Eigen::VectorXd& q) const;
+    /** Its Hessian d^2 p_j / dq^2 (n x n, constant). */
+    Eigen::MatrixXd getMobilizerTipPoseHessian(int j) const;
+    /** (qdot^T H_j qdot)_j: d^2 p/dt^2 along a motion with qddot = 0. */
+    Eigen::VectorXd calcMobilizerTipPoseCurvature(const Eigen::VectorXd& qdot) const;
+    /** Solves calcMobilizerTipPose(qbar_b, qbar_n) = mobilizerPose for qbar_b (Newton, to
+    round-off); throws std::runtime_error when the deformation is too large to invert. */
+    Eigen::VectorXd solveBoundaryFromMobilizerTipPose(const Eigen::VectorXd& mobilizerPose,
+                                                      const Eigen::VectorXd& normalModes) const;
+    /** m c(q): the first mass moment about the beam frame's origin, in the beam frame. */
+    Eigen::Vector3d calcFirstMassMoment(const Eigen::VectorXd& q) const;
+    /** The beam this model was reduced from. */
+    const BeamDefinition& getDefinition() const;
+
     /** M(q) only (cheaper than calcDynamics). */
     Eigen::MatrixXd calcMassMatrix(const Eigen::VectorXd& q) const;
     /** M and f (see file comment) with energies. */

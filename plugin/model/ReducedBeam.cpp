@@ -152,6 +152,43 @@ Eigen::VectorXd ReducedBeam::solveBoundaryCoordinates(const Eigen::VectorXd& tip
     return impl_->tipPose.solveBoundary(tipPose, normalModes);
 }
 
+Eigen::VectorXd ReducedBeam::calcMobilizerTipPose(const Eigen::VectorXd& q) const {
+    requireSize(q, getNumCoordinates(), "calcMobilizerTipPose: q");
+    return impl_->mobilizerTipPose.evaluate(q);
+}
+
+Eigen::MatrixXd ReducedBeam::calcMobilizerTipPoseJacobian(const Eigen::VectorXd& q) const {
+    requireSize(q, getNumCoordinates(), "calcMobilizerTipPoseJacobian: q");
+    return impl_->mobilizerTipPose.jacobian(q);
+}
+
+Eigen::MatrixXd ReducedBeam::getMobilizerTipPoseHessian(int j) const {
+    if (j < 0 || j >= getNumBoundaryCoordinates())
+        throw std::invalid_argument("getMobilizerTipPoseHessian: j must be in [0, " +
+                                    std::to_string(getNumBoundaryCoordinates()) + ")");
+    return impl_->mobilizerTipPose.hessian(j);
+}
+
+Eigen::VectorXd ReducedBeam::calcMobilizerTipPoseCurvature(const Eigen::VectorXd& qdot) const {
+    requireSize(qdot, getNumCoordinates(), "calcMobilizerTipPoseCurvature: qdot");
+    return impl_->mobilizerTipPose.curvature(qdot);
+}
+
+Eigen::VectorXd ReducedBeam::solveBoundaryFromMobilizerTipPose(
+    const Eigen::VectorXd& mobilizerPose, const Eigen::VectorXd& normalModes) const {
+    requireSize(mobilizerPose, getNumBoundaryCoordinates(),
+                "solveBoundaryFromMobilizerTipPose: mobilizerPose");
+    requireSize(normalModes, getNumNormalModes(), "solveBoundaryFromMobilizerTipPose: normalModes");
+    return impl_->mobilizerTipPose.solveBoundary(mobilizerPose, normalModes);
+}
+
+Eigen::Vector3d ReducedBeam::calcFirstMassMoment(const Eigen::VectorXd& q) const {
+    requireSize(q, getNumCoordinates(), "calcFirstMassMoment: q");
+    return impl_->invariants.firstMoment * impl_->monomials.value(q);
+}
+
+const BeamDefinition& ReducedBeam::getDefinition() const { return impl_->definition; }
+
 namespace {
 
 /** (r x f, f, (dr/dq)^T f) for a force f at a point r = Phi s(q). */

@@ -13,7 +13,7 @@ namespace internal {
 using SimTK::Vec3;
 
 struct BeamElement::Reduced {
-    Elastic elastic;
+    const Elastic* elastic = nullptr;  // the cached one (calcElastic)
     BeamDynamics dynamics;
     Eigen::MatrixXd E;           // x_I = E acc + e0, x_I = (alpha_B, a_B, pddot)
     Eigen::VectorXd e0;
@@ -27,7 +27,7 @@ struct BeamElement::Reduced {
 BeamElement::BeamElement(const ReducedBeam& model, const SimTK::MobilizedBody& frameBody,
                          const SimTK::Transform& X_FB, bool frameBodyIsShare, double shareMass,
                          double shareInertia)
-    : model_(model), impl_(model_.getImpl()), frame_(frameBody), X_FB_(X_FB),
+    : model_(model), frame_(frameBody), X_FB_(X_FB),
       shareMass_(shareMass), shareInertia_(shareInertia), frameBodyIsShare_(frameBodyIsShare),
       inextensible_(model.getOptions().axial == AxialModel::Inextensible) {
     // Drift of the inextensibility constraint decays at the beam's own slowest rate, so the
@@ -77,17 +77,44 @@ Eigen::VectorXd BeamElement::generalizedVelocity(const SimTK::State& state, cons
     return w;
 }
 
-BeamElement::Elastic BeamElement::calcElastic(const SimTK::State& state,
-                                              const Eigen::VectorXd& z, SimTK::Stage stage) const {
-    const model::TipPoseMap& map = impl_.mobilizerTipPose;
+void BeamElement::allocateCache(SimTK::State& state, SimTK::SubsystemIndex subsystem) const {
+    cacheSubsystem_ = subsystem;
+    positionCache_ = state.allocateLazyCacheEntry(subsystem, SimTK::Stage::Position,
+                                                  new SimTK::Value<ElasticCache>());
+    velocityCache_ = state.allocateLazyCacheEntry(subsystem, SimTK::Stage::Velocity,
+                                                  new SimTK::Value<ElasticCache>());
+}
+
+const BeamElement::Elastic& BeamElement::calcElastic(const SimTK::State& state,
+                                                     const Eigen::VectorXd& z,
+                                                     SimTK::Stage stage) const {
+    const bool velocity = stage >= SimTK::Stage::Velocity;
+    const SimTK::CacheEntryIndex index = velocity ? velocityCache_ : positionCache_;
+    // The positions need z's modes only, the rates all of z.
+    const Eigen::VectorXd used = velocity ? z : Eigen::VectorXd(z.head(model_.getNumNormalModes()));
+    if (state.isCacheValueRealized(cacheSubsystem_, index)) {
+        const ElasticCache& cached =
+            SimTK::Value<ElasticCache>::downcast(state.getCacheEntry(cacheSubsystem_, index)).get();
+        if (cached.z == used) return cached.elastic;
+    }
+    ElasticCache& entry =
+        SimTK::Value<ElasticCache>::updDowncast(state.updCacheEntry(cacheSubsystem_, index)).upd();
+    entry.elastic = computeElastic(state, z, stage);
+    entry.z = used;
+    state.markCacheValueRealized(cacheSubsystem_, index);
+    return entry.elastic;
+}
+
+BeamElement::Elastic BeamElement::computeElastic(const SimTK::State& state,
+                                                 const Eigen::VectorXd& z, SimTK::Stage stage) const {
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes(),
               n = nb + k;
     Elastic e;
     e.q.resize(n);
     e.q.tail(k) = z.head(k);
-    e.q.head(nb) = map.solveBoundary(toEigen(tip_.getQAsVector(state)), z.head(k));
+    e.q.head(nb) = model_.solveBoundaryFromMobilizerTipPose(toEigen(tip_.getQAsVector(state)), z.head(k));
     if (stage < SimTK::Stage::Velocity) return e;
-    const Eigen::MatrixXd J = map.jacobian(e.q);
+    const Eigen::MatrixXd J = model_.calcMobilizerTipPoseJacobian(e.q);
     const Eigen::MatrixXd JbInverse = J.leftCols(nb).inverse();
     e.Gamma = Eigen::MatrixXd::Zero(n, n);
     e.Gamma.topLeftCorner(nb, nb) = JbInverse;
@@ -96,7 +123,7 @@ BeamElement::Elastic BeamElement::calcElastic(const SimTK::State& state,
     Eigen::VectorXd ydot(n);
     ydot << toEigen(tip_.getUAsVector(state)), z.tail(k);
     e.qdot = e.Gamma * ydot;
-    const Eigen::VectorXd curvature = map.curvature(e.qdot);  // d^2 p/dt^2 at yddot = 0
+    const Eigen::VectorXd curvature = model_.calcMobilizerTipPoseCurvature(e.qdot);  // d^2 p/dt^2 at yddot = 0
     e.gamma = Eigen::VectorXd::Zero(n);
     e.gamma.head(nb) = -JbInverse * curvature;
     return e;
@@ -104,8 +131,7 @@ BeamElement::Elastic BeamElement::calcElastic(const SimTK::State& state,
 
 void BeamElement::calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                                  SimTK::Vector& p, SimTK::Vector& pdot, Eigen::VectorXd& z) const {
-    const model::TipPoseMap& map = impl_.mobilizerTipPose;
-    const Eigen::VectorXd pose = map.evaluate(q), rate = map.jacobian(q) * qdot;
+    const Eigen::VectorXd pose = model_.calcMobilizerTipPose(q), rate = model_.calcMobilizerTipPoseJacobian(q) * qdot;
     p.resize(int(pose.size())), pdot.resize(int(pose.size()));
     for (int i = 0; i < pose.size(); ++i) p[i] = pose(i), pdot[i] = rate(i);
     const int k = model_.getNumNormalModes();
@@ -118,7 +144,7 @@ BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const Elemen
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
     const int n = nb + k, nI = 6 + nb;
     Reduced r;
-    r.elastic = calcElastic(state, z, SimTK::Stage::Velocity);
+    r.elastic = &calcElastic(state, z, SimTK::Stage::Velocity);
 
     // Beam frame motion from the frame body F's (Ground frame).
     const SimTK::Transform& X_GF = frame_.getBodyTransform(state);
@@ -127,13 +153,13 @@ BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const Elemen
     const Eigen::Vector3d w = toEigen(frame_.getBodyVelocity(state)[0]);
     FrameMotion frame = calcFrameMotion(state);
     frame.gravity = R_GB.transpose() * toEigen(context.gravity);
-    r.dynamics = model_.calcDynamics(r.elastic.q, r.elastic.qdot, frame);
+    r.dynamics = model_.calcDynamics(r.elastic->q, r.elastic->qdot, frame);
     if (uniformLoad_ != Vec3(0))
         r.dynamics.force += model_.calcUniformLoadForces(
-            r.elastic.q, R_GB.transpose() * toEigen(uniformLoad_));
+            r.elastic->q, R_GB.transpose() * toEigen(uniformLoad_));
     if (load_) {
         const double t = state.getTime();
-        r.dynamics.force += model_.calcDistributedLoadForces(r.elastic.q, [&](double x) {
+        r.dynamics.force += model_.calcDistributedLoadForces(r.elastic->q, [&](double x) {
             return Eigen::Vector3d(R_GB.transpose() * toEigen(load_(x, t)));
         });
     }
@@ -141,7 +167,7 @@ BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const Elemen
     // To y = (p, qbar_n) coordinates: Mt = Lambda^T M Lambda, ft = Lambda^T (f - M_q gamma),
     // Lambda = diag(I6, Gamma), formed by blocks (gamma is zero on the modes).
     const Eigen::MatrixXd& M = r.dynamics.massMatrix;
-    const Eigen::MatrixXd& Gamma = r.elastic.Gamma;
+    const Eigen::MatrixXd& Gamma = r.elastic->Gamma;
     Eigen::MatrixXd Mt(6 + n, 6 + n);
     Mt.topLeftCorner<6, 6>() = M.topLeftCorner<6, 6>();
     Mt.topRightCorner(6, n).noalias() = M.topRightCorner(6, n) * Gamma;
@@ -149,7 +175,7 @@ BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const Elemen
     Mt.bottomRightCorner(n, n).noalias() =
         Gamma.transpose() * (M.bottomRightCorner(n, n) * Gamma);
     Eigen::VectorXd ft = r.dynamics.force;
-    ft.noalias() -= M.middleCols(6, nb) * r.elastic.gamma.head(nb);
+    ft.noalias() -= M.middleCols(6, nb) * r.elastic->gamma.head(nb);
     ft.tail(n) = Gamma.transpose() * ft.tail(n).eval();
 
     // Eliminate the normal modes.
@@ -225,10 +251,10 @@ void BeamElement::addAxialConstraint(const Reduced& r, InterfaceLinearization& l
     //   c = g_n Mnn^-1 ft_n + gamma_0 + 3 alpha Cdot + 2 alpha^2 C.
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
     const int nI = 6 + nb;
-    const Eigen::RowVectorXd g = r.elastic.Gamma.row(0);
+    const Eigen::RowVectorXd g = r.elastic->Gamma.row(0);
     Eigen::VectorXd beta = Eigen::VectorXd::Zero(nI);
     beta.tail(nb) = -g.head(nb).transpose();
-    double self = 0, bias = r.elastic.gamma(0);
+    double self = 0, bias = r.elastic->gamma(0);
     Eigen::VectorXd modalGain = Eigen::VectorXd::Zero(k);  // Mnn^-1 g_n^T
     if (k > 0) {
         modalGain = r.modalMass.solve(g.tail(k).transpose());
@@ -239,7 +265,7 @@ void BeamElement::addAxialConstraint(const Reduced& r, InterfaceLinearization& l
     const double alpha = stabilizationRate_;
     // Drift stabilization Cddot + 3 alpha Cdot + 2 alpha^2 C = 0: C decays at the distinct real
     // rates alpha and 2 alpha (no oscillation, and no defective double root in a linearization).
-    bias += 3 * alpha * r.elastic.qdot(0) + 2 * alpha * alpha * r.elastic.q(0);
+    bias += 3 * alpha * r.elastic->qdot(0) + 2 * alpha * alpha * r.elastic->q(0);
     lin.constraintForce = r.E.transpose() * beta;
     lin.constraintRow = -(beta.transpose() * r.E);
     lin.constraintSelf = Eigen::MatrixXd::Constant(1, 1, -self);
@@ -261,22 +287,21 @@ std::vector<SimTK::QIndex> BeamElement::getDependentQ(const SimTK::State& state)
 void BeamElement::projectConstraints(SimTK::State& state, const Eigen::VectorXd& z) const {
     if (!inextensible_) return;
     // Newton on the axial mobility alone: ubar_b(p) = 0, dubar_b/dp_axial = (Jb^-1)(0, axial).
-    const model::TipPoseMap& map = impl_.mobilizerTipPose;
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
     const int axial = getAxialMobility();
     Eigen::VectorXd p = toEigen(tip_.getQAsVector(state)), q(nb + k);
     q.tail(k) = z.head(k);
     for (int iteration = 0;; ++iteration) {
-        q.head(nb) = map.solveBoundary(p, z.head(k));
+        q.head(nb) = model_.solveBoundaryFromMobilizerTipPose(p, z.head(k));
         if (std::abs(q(0)) <= 1e-15 * model_.getLength()) break;
         if (iteration == 50)
             throw std::runtime_error("FlexibleBeam: the inextensible beam's tip cannot be placed "
                                      "on its axis (deformation far outside the model's range)");
-        const Eigen::MatrixXd JbInverse = map.jacobian(q).leftCols(nb).inverse();
+        const Eigen::MatrixXd JbInverse = model_.calcMobilizerTipPoseJacobian(q).leftCols(nb).inverse();
         p(axial) -= q(0) / JbInverse(0, axial);
     }
     // Rates: Cdot = Gamma_0 ydot is linear in the axial rate.
-    const Eigen::MatrixXd J = map.jacobian(q);
+    const Eigen::MatrixXd J = model_.calcMobilizerTipPoseJacobian(q);
     const Eigen::MatrixXd JbInverse = J.leftCols(nb).inverse();
     Eigen::VectorXd pdot = toEigen(tip_.getUAsVector(state));
     const Eigen::VectorXd qbdot = JbInverse * (pdot - J.rightCols(k) * z.tail(k));
@@ -336,7 +361,7 @@ void BeamElement::addMassShares(const SimTK::State& state, const ElementContext&
 
 SimTK::Real BeamElement::calcKineticEnergy(const SimTK::State& state,
                                            const Eigen::VectorXd& z) const {
-    const Elastic e = calcElastic(state, z, SimTK::Stage::Velocity);
+    const Elastic& e = calcElastic(state, z, SimTK::Stage::Velocity);
     const Eigen::VectorXd w = generalizedVelocity(state, e);
     SimTK::Real energy = 0.5 * w.dot(model_.calcMassMatrix(e.q) * w);
     for (const SimTK::MobilizedBody* body : getShareBodies()) {  // what Simbody already reports
@@ -348,7 +373,7 @@ SimTK::Real BeamElement::calcKineticEnergy(const SimTK::State& state,
 
 SimTK::SpatialVec BeamElement::calcMomentum(const SimTK::State& state,
                                             const Eigen::VectorXd& z) const {
-    const Elastic e = calcElastic(state, z, SimTK::Stage::Velocity);
+    const Elastic& e = calcElastic(state, z, SimTK::Stage::Velocity);
     const SimTK::Transform X_GB = calcBeamFrame(state);
     // (about B's origin, linear), in B
     const Eigen::VectorXd h = model_.calcMassMatrix(e.q) * generalizedVelocity(state, e);
@@ -360,11 +385,11 @@ SimTK::SpatialVec BeamElement::calcMomentum(const SimTK::State& state,
 SimTK::Real BeamElement::calcPotentialEnergy(const SimTK::State& state,
                                              const ElementContext& context,
                                              const Eigen::VectorXd& z) const {
-    const Elastic e = calcElastic(state, z, SimTK::Stage::Position);
+    const Elastic& e = calcElastic(state, z, SimTK::Stage::Position);
     const SimTK::Transform X_GB = calcBeamFrame(state);
     const Eigen::Vector3d g = toEigen(context.gravity);
     const Eigen::Vector3d firstMoment = toEigen(X_GB.R() * toVec3(
-        impl_.invariants.firstMoment * impl_.monomials.value(e.q)));
+        model_.calcFirstMassMoment(e.q)));
     SimTK::Real energy = 0.5 * e.q.dot(model_.getStiffnessMatrix() * e.q) -
                          g.dot(model_.getMass() * toEigen(X_GB.p()) + firstMoment);
     if (uniformLoad_ != Vec3(0))  // -f . ∫ p dx over the axis
@@ -377,7 +402,7 @@ SimTK::Real BeamElement::calcPotentialEnergy(const SimTK::State& state,
 
 void BeamElement::appendDecorations(const SimTK::State& state, const Eigen::VectorXd& z,
                                     SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const {
-    const Elastic e = calcElastic(state, z, SimTK::Stage::Position);
+    const Elastic& e = calcElastic(state, z, SimTK::Stage::Position);
     const SimTK::Transform X_GB = calcBeamFrame(state);
     const int segments = 24;
     Vec3 previous = X_GB.p();

@@ -26,7 +26,6 @@ Force::Gravity weight Simbody gives that share. */
 #include <vector>
 
 #include "FlexibleElement.h"
-#include "ReducedBeamImpl.h"
 #include "flexbeam/ReducedBeam.h"
 
 namespace flexbeam {
@@ -72,8 +71,13 @@ public:
         Eigen::MatrixXd Gamma;  // qdot = Gamma ydot
         Eigen::VectorXd gamma;  // qddot = Gamma yddot + gamma
     };
-    Elastic calcElastic(const SimTK::State& state, const Eigen::VectorXd& z,
-                        SimTK::Stage stage) const;
+    /** Solved once per state (Newton through the tip map) and kept in a lazy cache entry,
+    Position or Velocity stage, that every accessor reads; recomputed when q (or u) or this
+    element's z changed (a z change invalidates only Dynamics in Simbody, so the entry records
+    the z it was computed from). */
+    const Elastic& calcElastic(const SimTK::State& state, const Eigen::VectorXd& z,
+                               SimTK::Stage stage) const;
+    void allocateCache(SimTK::State& state, SimTK::SubsystemIndex subsystem) const override;
     /** Tip mobilities and z that give elastic coordinates q, rates qdot. */
     void calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, SimTK::Vector& p,
                         SimTK::Vector& pdot, Eigen::VectorXd& z) const;
@@ -107,7 +111,6 @@ private:
                    const Eigen::VectorXd& z) const;
 
     ReducedBeam model_;
-    const ReducedBeam::Impl& impl_;
     SimTK::MobilizedBody frame_, tip_;
     SimTK::Transform X_FB_;
     double shareMass_, shareInertia_;
@@ -116,6 +119,14 @@ private:
     std::function<SimTK::Vec3(double, double)> load_;
     mutable bool warnedOutOfRange_ = false;
     bool inextensible_;
+    struct ElasticCache {
+        Elastic elastic;
+        Eigen::VectorXd z;  // the element's z the entry was computed from
+    };
+    Elastic computeElastic(const SimTK::State& state, const Eigen::VectorXd& z,
+                           SimTK::Stage stage) const;
+    mutable SimTK::SubsystemIndex cacheSubsystem_;
+    mutable SimTK::CacheEntryIndex positionCache_, velocityCache_;  // Topology stage
     /** alpha of the constraint's drift stabilization Cddot + 3 alpha Cdot + 2 alpha^2 C = 0. */
     double stabilizationRate_ = 0;
     ElementInterface interface_;

@@ -14,7 +14,7 @@ namespace {
 beam's mass matrix singular (docs/theory.md §8). */
 void validate(const ReducedBeam& model) {
     if (model.getOptions().variant != BeamVariant::Spatial) return;
-    for (const BeamSegment& segment : model.getImpl().definition.segments)
+    for (const BeamSegment& segment : model.getDefinition().segments)
         if (!(segment.section.getPolarRotaryInertia() > 0))
             throw std::invalid_argument(
                 "FlexibleBeam: a spatial beam needs torsional inertia; BeamSection.rotaryInertia2 "

@@ -99,6 +99,7 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
         for (int i = 0; i < d.size(); ++i) zInit[zStart_[e] + i] = d(i);
     }
     if (z > 0) allocateZ(s, zInit);
+    for (const auto& element : elements_) element->allocateCache(s, getMySubsystemIndex());
     couplingIndex_ = allocateCacheEntry(s, Stage::Dynamics, new SimTK::Value<CouplingCache>());
     residualIndex_ = allocateCacheEntry(s, Stage::Acceleration, new SimTK::Value<SimTK::Real>(0));
     return 0;

@@ -64,7 +64,13 @@ public:
     virtual void resolveInterface(const SimTK::State& /*state*/) {}
     /** Valid from Model stage on. */
     virtual const ElementInterface& getInterface() const = 0;
+    /** The element's Z state is (positions, rates): getNumZPositions() coordinates, then their
+    time derivatives (statics varies the positions and zeroes the rates). */
     virtual int getNumZ() const = 0;
+    int getNumZPositions() const { return getNumZ() / 2; }
+    /** Called at Topology stage: the element may allocate cache entries of its own in
+    `subsystem` (e.g. lazily computed coordinates). */
+    virtual void allocateCache(SimTK::State& /*state*/, SimTK::SubsystemIndex /*subsystem*/) const {}
     virtual Eigen::VectorXd getDefaultZ() const { return Eigen::VectorXd::Zero(getNumZ()); }
     /** Constraints the element imposes between its interface and its Z (e.g. an inextensible
     beam's axis); their multipliers are solved jointly with Simbody's accelerations. */

@@ -32,8 +32,8 @@ public:
             if (!dependent[q]) qSlots_.push_back(q);
         nq_ = int(qSlots_.size());
         for (int e = 0; e < guts.getNumElements(); ++e) {
-            const int half = guts.getElement(e).getNumZ() / 2;  // (modes, rates)
-            for (int i = 0; i < half; ++i) zSlots_.push_back(guts.getElementZStart(e) + i);
+            const int positions = guts.getElement(e).getNumZPositions();
+            for (int i = 0; i < positions; ++i) zSlots_.push_back(guts.getElementZStart(e) + i);
         }
     }
     int size() const { return nq_ + int(zSlots_.size()); }
@@ -71,8 +71,9 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
     Coordinates coords(beams, state);
     // Rates to zero: the potential energy does not depend on them.
     for (int e = 0; e < beams.getNumElements(); ++e) {
-        const int nz = beams.getGuts().getElement(e).getNumZ(), start = beams.getElementZStart(e);
-        for (int i = nz / 2; i < nz; ++i) zAll[start + i] = 0;
+        const internal::FlexibleElement& element = beams.getGuts().getElement(e);
+        const int start = beams.getElementZStart(e);
+        for (int i = element.getNumZPositions(); i < element.getNumZ(); ++i) zAll[start + i] = 0;
     }
 
     const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();

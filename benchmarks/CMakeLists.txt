@@ -1,6 +1,6 @@
 # Benchmarks: run on demand (README, "Benchmarks"); a smoke run is part of the tests.
 
-add_library(flexbeam_rigid_chain STATIC RigidChainSpinUp.cpp)
+add_library(flexbeam_rigid_chain STATIC RigidChainSpinUp.cpp SpatialBladeSpinUp.cpp)
 target_include_directories(flexbeam_rigid_chain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexbeam_rigid_chain PUBLIC flexbeam_spinup)
 flexbeam_set_warnings(flexbeam_rigid_chain)
@@ -17,6 +17,10 @@ if(FLEXBEAM_BUILD_TESTS)
   target_link_libraries(test_rigid_chain PRIVATE flexbeam_rigid_chain GTest::gtest_main)
   flexbeam_set_warnings(test_rigid_chain)
   gtest_discover_tests(test_rigid_chain DISCOVERY_TIMEOUT 60)
+  add_executable(test_spatial_blade ${PROJECT_SOURCE_DIR}/tests/test_spatial_blade.cpp)
+  target_link_libraries(test_spatial_blade PRIVATE flexbeam_rigid_chain GTest::gtest_main)
+  flexbeam_set_warnings(test_spatial_blade)
+  gtest_discover_tests(test_spatial_blade DISCOVERY_TIMEOUT 60)
 
   # A smoke run: every section of the benchmark runs on reduced cases and exits 0 (its numbers
   # are not checked; timing belongs to the benchmark, not to the tests).

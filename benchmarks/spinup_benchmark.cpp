@@ -18,6 +18,7 @@ rho Omega^2 L^2 / E = 4e-5 of the length's effect: far below the 0.5 % accuracy 
 
 #include <Simbody.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +28,7 @@ rho Omega^2 L^2 / E = 4e-5 of the length's effect: far below the 0.5 % accuracy 
 #include <vector>
 
 #include "RigidChainSpinUp.h"
+#include "SpatialBladeSpinUp.h"
 #include "SpinUp.h"
 #include "Timing.h"
 
@@ -46,7 +48,8 @@ const char* const kUsage =
     "  --max-segments N  finest rigid chain: 4, 8, 16, ... segments up to N (default 128)\n"
     "  --quick         smoke run: 2 s simulated, few cases, one run each (numbers not meaningful)\n"
     "  --section S     only one part: accuracy (the models, the reference and the speed ratio),\n"
-    "                  linear, series, flexibility or integrators (default all); headline: the\n"
+    "                  linear, series, flexibility, integrators or spatial (the 3D blade)\n"
+    "                  (default all); headline: the\n"
     "                  headline ratios in a few minutes (not part of all)\n"
     "  --help          this text\n";
 
@@ -207,10 +210,12 @@ SpinUpOptions beamOptions(int beams, int modes) {
     return o;
 }
 
-/** The recommended setting for stiff beams: implicit CPodes, with stiffness-proportional damping
-that nearly critically damps the axial mode (omega = 980 rad/s for one 8 m beam, zeta = 0.49)
-and leaves the first bending mode at zeta = 0.0015. Undamped, the axial vibration the spin-up
-excites must be followed by any integrator held to accuracy. */
+/** The chain's best setting, for both models: implicit CPodes with stiffness-proportional
+damping beta = 1e-3 s, which damps the fastest modes each keeps (the chain's stiff joint modes;
+the beam's highest bending modes, 208 rad/s with 2 modes at zeta = 0.10, or its axial mode,
+980 rad/s for one 8 m beam, with the dynamic axial model) and leaves the first bending mode at
+zeta = 0.0015. Undamped, those fast modes must be followed by any integrator held to
+accuracy. */
 SpinUpOptions recommendedOptions(int beams, int modes) {
     SpinUpOptions o = beamOptions(beams, modes);
     o.integrator = "cpodes";
@@ -342,7 +347,7 @@ void measureSeriesScaling(const Settings& settings) {
     std::printf("%6s %7s %14s %12s %14s\n", "beams", "states", "us_per_eval", "vs_1_beam",
                 "vs_1_beam/N");
     double single = 0;
-    for (int n : settings.quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 5, 10, 20}) {
+    for (int n : settings.quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 5, 10, 20, 50}) {
         SpinUpModel model(beamOptions(n, 2));
         const int states = model.updSystem().realizeTopology().getNY();
         const double e = secondsPerEvaluation(model.updSystem(), settings);
@@ -453,8 +458,118 @@ void printHeadline(const Settings& settings) {
     }
 }
 
+/** One run of the spatial blade (SpatialBladeSpinUp.h). */
+struct BladeRow {
+    std::string model, configuration;
+    flexbeam::benchmarks::SpatialBladeResult result;
+    int runs = 0;
+    double seconds = 0;
+    /** The larger relative error of the flap and lag peaks against the reference. */
+    double error(double flap, double lag) const {
+        return std::max(std::abs(result.maxFlap - flap) / std::abs(flap),
+                        std::abs(result.maxLag - lag) / std::abs(lag));
+    }
+};
+
+BladeRow measureBlade(const Settings& settings, const flexbeam::benchmarks::SpatialBladeOptions& o) {
+    BladeRow row;
+    const Timed t = timeMedian([&] { row.result = flexbeam::benchmarks::runSpatialBladeSpinUp(o); },
+                               settings.runs, settings.budget);
+    row.runs = t.runs, row.seconds = t.medianSeconds;
+    row.model = o.segments > 0 ? "rigid chain" : "FlexBeam";
+    row.configuration = o.segments > 0 ? std::to_string(o.segments) + " segments"
+                                       : std::to_string(o.beams) + " beam(s) x " +
+                                             std::to_string(o.modes) + " modes";
+    row.configuration += ", " + o.integrator;
+    if (o.stiffnessDamping > 0) row.configuration += ", beta=" + shortNumber(o.stiffnessDamping);
+    if (o.accuracy != 1e-6) row.configuration += ", acc=" + shortNumber(o.accuracy);
+    return row;
+}
+
+/** The spatial blade: FlexBeam against the Gimbal chain, accuracy per cost and speed ratios. */
+void compareSpatialBlade(const Settings& settings) {
+    using flexbeam::benchmarks::SpatialBladeOptions;
+    const double duration = settings.quick ? 0.2 : 3.0;
+    const auto chain = [&](int segments, const std::string& integrator, double beta) {
+        SpatialBladeOptions o;
+        o.segments = segments, o.integrator = integrator, o.stiffnessDamping = beta;
+        o.duration = duration;
+        return measureBlade(settings, o);
+    };
+    const auto beam = [&](int beams, int modes, const std::string& integrator, double beta,
+                          double accuracy) {
+        SpatialBladeOptions o;
+        o.beams = beams, o.modes = modes, o.integrator = integrator, o.stiffnessDamping = beta;
+        o.accuracy = accuracy, o.duration = duration;
+        return measureBlade(settings, o);
+    };
+    // beta = 1e-4 s damps the stiffest (torsion, ~3400 rad/s) modes at zeta ~ 0.17 and the first
+    // flap mode (26 rad/s) at 0.0013.
+    const double beta = 1e-4;
+    std::vector<BladeRow> chains, beams;
+    const std::vector<int> undamped = settings.quick ? std::vector<int>{2, 4} : std::vector<int>{4, 8, 16};
+    for (int n : undamped) chains.push_back(chain(n, "rkmerson", 0));
+    for (int n : settings.quick ? std::vector<int>{4} : std::vector<int>{4, 8, 16, 32})
+        chains.push_back(chain(n, "cpodes", beta));
+    for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2})
+        beams.push_back(beam(b, 2, "rkmerson", 0, 1e-6));
+    beams.push_back(beam(1, 1, "rkmerson", 0, 1e-6));
+    for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2})
+        beams.push_back(beam(b, 2, "cpodes", beta, 1e-6));
+    beams.push_back(beam(1, 2, "rkmerson", 0, 1e-4));
+
+    // Reference: Richardson extrapolation of the two finest undamped chains (O(1/N^2)).
+    const std::size_t c = undamped.size();
+    const double n1 = undamped[c - 2], n2 = undamped[c - 1];
+    const auto extrapolate = [&](double d1, double d2) {
+        return (n2 * n2 * d2 - n1 * n1 * d1) / (n2 * n2 - n1 * n1);
+    };
+    const double flap = extrapolate(chains[c - 2].result.maxFlap, chains[c - 1].result.maxFlap);
+    const double lag = extrapolate(chains[c - 2].result.maxLag, chains[c - 1].result.maxLag);
+    std::printf("\nSpatial blade: 1 m, 50 x 5 mm aluminium, pitched 20 deg, hub spun up about the "
+                "vertical to %g rad/s in 2 s, gravity, %.1f s simulated; accuracy 1e-6 unless acc; "
+                "undamped unless beta.\n", 10.0, duration);
+    std::printf("Reference (Richardson, rkmerson chains of %d and %d segments): flap %.6f m, "
+                "lag %.6f m\n", int(n1), int(n2), flap, lag);
+    if (c >= 3) {
+        const auto ratio = [&](double a, double b, double d) { return (a - b) / (b - d); };
+        std::printf("Observed chain convergence ratio (%d, %d, %d segments): flap %.2f, lag %.2f "
+                    "(4 for O(1/N^2))\n", undamped[c - 3], int(n1), int(n2),
+                    ratio(chains[c - 3].result.maxFlap, chains[c - 2].result.maxFlap,
+                          chains[c - 1].result.maxFlap),
+                    ratio(chains[c - 3].result.maxLag, chains[c - 2].result.maxLag,
+                          chains[c - 1].result.maxLag));
+    }
+    std::printf("\n%-12s %-40s %6s %8s %10s %4s %11s %11s %9s\n", "model", "configuration",
+                "states", "steps", "wall_s", "runs", "max_flap_m", "max_lag_m", "error_%");
+    for (const std::vector<BladeRow>* rows : {&beams, &chains})
+        for (const BladeRow& r : *rows)
+            std::printf("%-12s %-40s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f\n", r.model.c_str(),
+                        r.configuration.c_str(), r.result.states, r.result.steps, r.seconds,
+                        r.runs, r.result.maxFlap, r.result.maxLag, 100 * r.error(flap, lag));
+    std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
+                "model's cheapest row above:\n");
+    for (double tolerance : {0.02, 0.005, 0.002}) {
+        const auto cheapest = [&](const std::vector<BladeRow>& rows) {
+            const BladeRow* best = nullptr;
+            for (const BladeRow& r : rows)
+                if (r.error(flap, lag) <= tolerance && (!best || r.seconds < best->seconds)) best = &r;
+            return best;
+        };
+        const BladeRow *b = cheapest(beams), *ch = cheapest(chains);
+        std::printf("error <= %.1f %%: ", 100 * tolerance);
+        if (b && ch)
+            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.1f\n",
+                        b->configuration.c_str(), b->seconds, ch->configuration.c_str(),
+                        ch->seconds, ch->seconds / b->seconds);
+        else
+            std::printf("no row of %s within the band\n", b ? "the chain" : "FlexBeam");
+    }
+}
+
 void run(const Settings& settings) {
     if (settings.section == "headline") return printHeadline(settings);
+    if (settings.section == "spatial") return compareSpatialBlade(settings);
     const bool all = settings.section == "all";
     double reference = std::nan("");
     if (all || settings.section == "accuracy") reference = compareAccuracyAndCost(settings);
@@ -462,6 +577,7 @@ void run(const Settings& settings) {
     if (all || settings.section == "series") measureSeriesScaling(settings);
     if (all || settings.section == "flexibility") measurePriceOfFlexibility(settings);
     if (all || settings.section == "integrators") compareIntegrators(settings, reference);
+    if (all) compareSpatialBlade(settings);
 }
 
 Settings parse(int argc, char** argv) {
@@ -492,9 +608,9 @@ Settings parse(int argc, char** argv) {
             s.section = value();
             if (s.section != "all" && s.section != "accuracy" && s.section != "linear" &&
                 s.section != "series" && s.section != "flexibility" &&
-                s.section != "integrators" && s.section != "headline")
+                s.section != "integrators" && s.section != "headline" && s.section != "spatial")
                 throw std::invalid_argument("--section must be all, accuracy, linear, series, "
-                                            "flexibility, integrators or headline; got '" +
+                                            "flexibility, integrators, spatial or headline; got '" +
                                             s.section + "'");
         }
         else throw std::invalid_argument("unknown option '" + flag + "' (see --help)");

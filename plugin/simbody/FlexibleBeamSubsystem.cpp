@@ -188,8 +188,10 @@ void FlexibleBeamSubsystem::Guts::addFrameJacobianRows(const State& s,
     }
 }
 
-void FlexibleBeamSubsystem::Guts::calcInterfaceResponse(const State& s, Eigen::VectorXd& acc0,
-                                                        Eigen::MatrixXd& Psi) const {
+void FlexibleBeamSubsystem::Guts::calcInterfaceResponse(const State& s,
+                                                        CouplingCache& work) const {
+    Eigen::VectorXd& acc0 = work.acc0;
+    Eigen::MatrixXd& Psi = work.Psi;
     const SimTK::MultibodySystem& mbs = getMultibodySystem();
     const SimTK::SimbodyMatterSubsystem& matter = mbs.getMatterSubsystem();
     const int N = interfaceSize_;
@@ -222,7 +224,8 @@ void FlexibleBeamSubsystem::Guts::calcInterfaceResponse(const State& s, Eigen::V
     matter.calcAccelerationIgnoringConstraints(s, otherMobility, otherBody, udot, A_GB);
     acc0 = gatherAccelerations(udot, A_GB);
     const int nu = matter.getNumMobilities();
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N, nu);
+    Eigen::MatrixXd& J = work.J;
+    J.setZero(N, nu);
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         const internal::ElementInterface& in = elements_[e]->getInterface();
         int k = interfaceStart_[e];
@@ -237,14 +240,19 @@ void FlexibleBeamSubsystem::Guts::calcInterfaceResponse(const State& s, Eigen::V
     const bool byMobility = nu < N;
     const int columns = byMobility ? nu : N;
     SimTK::Vector force(nu, 0.0), response(nu);
-    Eigen::MatrixXd product(nu, columns);
+    Eigen::MatrixXd& product = work.MInvProduct;
+    product.resize(nu, columns);
     for (int j = 0; j < columns; ++j) {
         for (int u = 0; u < nu; ++u) force[u] = byMobility ? double(u == j) : J(j, u);
         matter.multiplyByMInv(s, force, response);
         for (int u = 0; u < nu; ++u) product(u, j) = response[u];
     }
-    if (byMobility) Psi.noalias() = J * product * J.transpose();
-    else Psi.noalias() = J * product;
+    if (byMobility) {
+        work.JMInv.noalias() = J * product;
+        Psi.noalias() = work.JMInv * J.transpose();
+    } else {
+        Psi.noalias() = J * product;
+    }
 }
 
 int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
@@ -254,9 +262,13 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
 
     // Simbody's response to forces is affine: acc = acc0 + Psi * forces (docs/simbody.md §2.2).
     // acc0 includes every other applied force, constraints and prescribed motion.
-    Eigen::VectorXd acc0;
-    Eigen::MatrixXd Psi;
-    calcInterfaceResponse(s, acc0, Psi);
+    // Every work array lives in the Dynamics cache entry: an evaluation reuses its storage
+    // (large temporaries allocated and freed per evaluation cost page faults for long series).
+    CouplingCache& cache =
+        SimTK::Value<CouplingCache>::updDowncast(updCacheEntry(s, couplingIndex_)).upd();
+    calcInterfaceResponse(s, cache);
+    const Eigen::VectorXd& acc0 = cache.acc0;
+    const Eigen::MatrixXd& Psi = cache.Psi;
 
     // Every element: forces = rhs - inertia * acc + B mu, with its constraints
     // 0 = C acc + S mu + c. Jointly, with acc = acc0 + Psi F (docs/simbody.md §2.3):
@@ -265,12 +277,12 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
     // D is block diagonal (one block per element): the products are formed block by block, so
     // their cost grows with N^2, not N^3, in the number of beams.
     const internal::ElementContext context = makeContext(s);
-    CouplingCache& cache =
-        SimTK::Value<CouplingCache>::updDowncast(updCacheEntry(s, couplingIndex_)).upd();
     cache.elements.resize(elements_.size());
     const int m = numConstraints_;
-    Eigen::MatrixXd A = Eigen::MatrixXd::Identity(N + m, N + m);
-    Eigen::VectorXd b(N + m);
+    Eigen::MatrixXd& A = cache.A;
+    Eigen::VectorXd& b = cache.b;
+    A.setIdentity(N + m, N + m);
+    b.resize(N + m);
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
         cache.elements[e] = elements_[e]->linearize(s, context, getElementZ(s, int(e)));
@@ -284,9 +296,10 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
         A.block(c, c, mc, mc) = lin.constraintSelf;
         b.segment(c, mc) = -lin.constraintBias - lin.constraintRow * acc0.segment(k, n);
     }
-    const Eigen::VectorXd solution = A.partialPivLu().solve(b);
-    const Eigen::VectorXd forces = solution.head(N);
-    cache.multipliers = solution.tail(m);
+    cache.lu.compute(A);
+    cache.solution = cache.lu.solve(b);
+    const auto forces = cache.solution.head(N);
+    cache.multipliers = cache.solution.tail(m);
 
     scatterForces(forces, mbs.updMobilityForces(s, Stage::Dynamics),
                   mbs.updRigidBodyForces(s, Stage::Dynamics));

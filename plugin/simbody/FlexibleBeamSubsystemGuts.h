@@ -50,8 +50,8 @@ private:
                                         const SimTK::Vector_<SimTK::SpatialVec>& A_GB) const;
     /** Simbody's interface accelerations under every other force (acc0) and their response
     to unit interface forces (Psi): acc = acc0 + Psi forces. */
-    void calcInterfaceResponse(const SimTK::State& s, Eigen::VectorXd& acc0,
-                               Eigen::MatrixXd& Psi) const;
+    struct CouplingCache;
+    void calcInterfaceResponse(const SimTK::State& s, CouplingCache& work) const;
     /** Writes the frame Jacobian of `body` at its origin (6 x nu, (angular, linear) in
     Ground) into rows [row, row + 6) of J. */
     void addFrameJacobianRows(const SimTK::State& s, const SimTK::MobilizedBody& body,
@@ -60,7 +60,6 @@ private:
     void scatterForces(const Eigen::VectorXd& forces, SimTK::Vector& mobilityForces,
                        SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
     /** zdot = bias + gain * acc of each element, from the Dynamics-stage linearizations. */
-    struct CouplingCache;
     void writeZDot(const SimTK::State& s, const CouplingCache& cache,
                    const Eigen::VectorXd& accelerations) const;
 
@@ -83,6 +82,10 @@ private:
         std::vector<internal::InterfaceLinearization> elements;
         Eigen::VectorXd predicted;  // interface accelerations the coupling predicts
         Eigen::VectorXd multipliers;  // of the elements' constraints, stacked
+        // Work arrays of the joint solve, kept so that evaluations reuse their storage.
+        Eigen::VectorXd acc0, b, solution;
+        Eigen::MatrixXd Psi, J, MInvProduct, JMInv, A;
+        Eigen::PartialPivLU<Eigen::MatrixXd> lu;
     };
     mutable SimTK::CacheEntryIndex couplingIndex_, residualIndex_;
 };

@@ -1,0 +1,117 @@
+#include "SpatialBladeSpinUp.h"
+
+#include <Simbody.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "SpinUp.h"
+#include "flexbeam/FlexibleBeam.h"
+
+namespace flexbeam {
+namespace benchmarks {
+namespace {
+
+using namespace SimTK;
+
+const double kLength = 1.0, kChord = 0.05, kThickness = 0.005, kPitch = 20 * Pi / 180;
+const double kOmega = 10.0, kSpinUpTime = 2.0, kReportInterval = 0.005;
+
+BeamSection bladeSection() {
+    return BeamSection::rectangle(/*E*/ 7.0e10, /*G*/ 2.6e10, /*rho*/ 2700, kChord, kThickness);
+}
+
+/** The rigid chain: segment j on a Gimbal from the end of segment j-1 (or the pitched root
+frame on the hub), its three angles on springs by the trapezoidal rule (file comment). */
+MobilizedBody addChain(GeneralForceSubsystem& forces, MobilizedBody& hub, const Transform& X_HB,
+                       int segments, double beta, Vec3& tipStation) {
+    const BeamSection s = bladeSection();
+    const double h = kLength / segments, m = s.massPerLength * h;
+    const Vec3 p_BC(h / 2, 0, 0);
+    const Inertia centroidal(s.getPolarRotaryInertia() * h, m * h * h / 12 + s.rotaryInertia2 * h,
+                             m * h * h / 12 + s.rotaryInertia3 * h);
+    const Body::Rigid body(MassProperties(m, p_BC, centroidal.shiftFromMassCenter(-p_BC, m)));
+    const Vec3 stiffness(s.torsionalStiffness / h, s.bendingStiffness2 / h, s.bendingStiffness3 / h);
+    MobilizedBody parent = hub;
+    for (int j = 0; j < segments; ++j) {
+        const Transform X_PF = j == 0 ? X_HB : Transform(Vec3(h, 0, 0));
+        MobilizedBody::Gimbal segment(parent, X_PF, body, Transform());
+        for (int axis = 0; axis < 3; ++axis) {
+            const double k = (j == 0 ? 2 : 1) * stiffness[axis];
+            Force::MobilityLinearSpring(forces, segment, axis, k, 0);
+            if (beta > 0) Force::MobilityLinearDamper(forces, segment, axis, beta * k);
+        }
+        parent = segment;
+    }
+    tipStation = Vec3(h, 0, 0);
+    return parent;
+}
+
+}  // namespace
+
+SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
+    if (o.segments < 0) throw std::invalid_argument("segments must be >= 0 (0: FlexBeam)");
+    if (o.beams < 1) throw std::invalid_argument("beams must be at least 1");
+    if (o.modes < 0) throw std::invalid_argument("modes must be >= 0");
+    if (!(o.accuracy > 0 && o.accuracy < 1)) throw std::invalid_argument("accuracy must be in (0, 1)");
+    if (!(o.stiffnessDamping >= 0)) throw std::invalid_argument("stiffnessDamping must be >= 0");
+    if (!(o.duration > 0)) throw std::invalid_argument("duration must be positive");
+
+    MultibodySystem system;
+    SimbodyMatterSubsystem matter(system);
+    GeneralForceSubsystem forces(system);
+    Force::Gravity(forces, matter, -YAxis, 9.81);
+    FlexibleBeamSubsystem beams(system);
+    // Hub on a pin about Ground y: its frame has z up (Ground y), x along the blade, y = -Ground z.
+    const double hubMass = 1.0;
+    MobilizedBody::Pin hub(matter.Ground(), Transform(Rotation(-Pi / 2, XAxis)),
+                           Body::Rigid(MassProperties(hubMass, Vec3(0), Inertia(0.1))),
+                           Transform());
+    examples::prescribeSpinUp(hub, kOmega, kSpinUpTime);
+    const Transform X_HB(Rotation(kPitch, XAxis));  // the blade's root section, pitched
+
+    std::unique_ptr<FlexibleBeamSeries> series;
+    MobilizedBody tip;
+    Vec3 tipStation(0);
+    if (o.segments > 0) {
+        tip = addChain(forces, hub, X_HB, o.segments, o.stiffnessDamping, tipStation);
+    } else {
+        ReductionOptions reduction;
+        reduction.normalModes = o.modes;
+        reduction.variant = BeamVariant::Spatial;
+        reduction.axial = AxialModel::Inextensible;
+        BeamDamping damping;
+        damping.stiffnessProportional = o.stiffnessDamping;
+        series.reset(new FlexibleBeamSeries(beams, hub, X_HB,
+                                            BeamDefinition::uniform(kLength, bladeSection(), damping),
+                                            o.beams, reduction));
+        tip = series->getTipBody();
+    }
+
+    State state = system.realizeTopology();
+    SpatialBladeResult result;
+    result.states = state.getNY();
+    const std::unique_ptr<Integrator> integrator = examples::makeIntegrator(o.integrator, system);
+    integrator->setAccuracy(o.accuracy);
+    integrator->initialize(state);
+    const int reports = int(std::lround(o.duration / kReportInterval));
+    // Peaks while spinning at full speed (after the spin-up; the second half of a shorter run).
+    const double window = std::min(kSpinUpTime, o.duration / 2);
+    for (int i = 0; i <= reports; ++i) {
+        const double t = i * kReportInterval;
+        while (integrator->getTime() < t) integrator->stepTo(t);
+        if (t < window) continue;
+        const State& s = integrator->getState();
+        system.realize(s, Stage::Report);
+        const Vec3 p_H = ~hub.getBodyTransform(s) * tip.findStationLocationInGround(s, tipStation);
+        if (std::abs(p_H[2]) > std::abs(result.maxFlap)) result.maxFlap = p_H[2], result.timeOfMaxFlap = t;
+        if (std::abs(p_H[1]) > std::abs(result.maxLag)) result.maxLag = p_H[1];
+    }
+    result.steps = integrator->getNumStepsTaken();
+    return result;
+}
+
+}  // namespace benchmarks
+}  // namespace flexbeam

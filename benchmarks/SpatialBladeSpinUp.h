@@ -1,0 +1,55 @@
+#ifndef FLEXBEAM_BENCHMARKS_SPATIAL_BLADE_SPIN_UP_H_
+#define FLEXBEAM_BENCHMARKS_SPATIAL_BLADE_SPIN_UP_H_
+
+/** @file
+A spatial benchmark in which bending and torsion couple dynamically: a 1 m aluminium blade of
+rectangular section (chord 50 mm, thickness 5 mm) pitched 20 degrees about its axis, clamped to
+a hub that spins up about the vertical (Ground y) with the profile of eq. 36 (Omega = 10 rad/s
+reached at T = 2 s), under gravity, 3 s simulated from rest, undeformed. With the pitch, the
+flap (out of the rotation plane) and lag (in it) bending of the blade mix, and the section's
+offset of centrifugal load from its principal axes twists it.
+
+Two models of the same mechanics:
+- FlexBeam: `beams` spatial beams in series, each reduced with `modes` normal modes;
+- the rigid chain a Simbody user would build: N rigid segments on Gimbal (X-Y-Z angle)
+  mobilizers, each angle carrying a linear spring, the same trapezoidal rule as the planar chain
+  (RigidChainSpinUp.h): GJ/h (torsion), EI2/h and EI3/h (bending about the section axes) at the
+  interior joints and twice that at the root, segment inertia that of its piece of beam. Its
+  tip station is the end of the last segment.
+
+The output is the tip position in the hub frame: flap (hub z, vertical) and lag (hub y); the
+accuracy measures are the largest |flap| and |lag| once the hub spins at full speed (t >= T; the
+second half of a run shorter than 2T): the blade, dropped undeformed into gravity at t = 0,
+vibrates about its centrifugally stiffened, pitch-coupled equilibrium. */
+
+#include <string>
+
+#include "flexbeam/BuildCheck.h"
+
+namespace flexbeam {
+namespace benchmarks {
+
+struct SpatialBladeOptions {
+    int segments = 0;  ///< > 0: the rigid chain of that many segments; 0: FlexBeam
+    int beams = 1;     ///< FlexBeam: beams in series
+    int modes = 2;     ///< FlexBeam: normal modes per beam
+    std::string integrator = "rkmerson";  ///< or "cpodes"
+    double accuracy = 1e-6;
+    /** beta [s]: D = beta K for the beam, c = beta k on every chain spring; 0: undamped. */
+    double stiffnessDamping = 0;
+    double duration = 3.0;  ///< simulated time [s]
+};
+
+struct SpatialBladeResult {
+    /** Signed values of the largest |flap| and |lag| at full speed [m], time of the flap's [s]. */
+    double maxFlap = 0, timeOfMaxFlap = 0, maxLag = 0;
+    int steps = 0, states = 0;
+};
+
+/** Runs one model; throws std::invalid_argument naming a bad option. */
+SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& options);
+
+}  // namespace benchmarks
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_BENCHMARKS_SPATIAL_BLADE_SPIN_UP_H_

@@ -1,0 +1,51 @@
+// The spatial benchmark (benchmarks/SpatialBladeSpinUp.h) checked before it is trusted: the
+// native Gimbal chain converges as 1/N^2 (the assumption behind its Richardson reference), and
+// one FlexBeam agrees with the extrapolated chain, an independent discretization of the same
+// pitched, spinning, gravity-loaded blade built from Simbody's own bodies and springs.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "SpatialBladeSpinUp.h"
+
+namespace flexbeam {
+namespace {
+
+using benchmarks::SpatialBladeOptions;
+using benchmarks::SpatialBladeResult;
+
+SpatialBladeResult run(int segments, int beams = 1) {
+    SpatialBladeOptions o;
+    o.segments = segments, o.beams = beams, o.modes = 2;
+    o.duration = 0.3;  // the first flap swing: peaks over 0.15-0.3 s
+    return benchmarks::runSpatialBladeSpinUp(o);
+}
+
+TEST(SpatialBlade, ChainConvergesAsOneOverNSquaredAndFlexBeamMatchesItsLimit) {
+    const SpatialBladeResult c4 = run(4), c8 = run(8), c16 = run(16);
+    const double flapRatio = (c4.maxFlap - c8.maxFlap) / (c8.maxFlap - c16.maxFlap);
+    const double lagRatio = (c4.maxLag - c8.maxLag) / (c8.maxLag - c16.maxLag);
+    EXPECT_NEAR(flapRatio, 4, 1) << "flap";
+    EXPECT_NEAR(lagRatio, 4, 1) << "lag";
+    const double flap = (16 * 16 * c16.maxFlap - 8 * 8 * c8.maxFlap) / (16 * 16 - 8 * 8);
+    const double lag = (16 * 16 * c16.maxLag - 8 * 8 * c8.maxLag) / (16 * 16 - 8 * 8);
+    const SpatialBladeResult beam = run(0);
+    EXPECT_NEAR(beam.maxFlap / flap, 1, 3e-3);
+    EXPECT_NEAR(beam.maxLag / lag, 1, 3e-3);
+    // The 16-segment chain itself is much further off than the beam (it is what is replaced).
+    EXPECT_GT(std::abs(c16.maxFlap / flap - 1), 2 * std::abs(beam.maxFlap / flap - 1));
+}
+
+TEST(SpatialBlade, RejectsBadOptions) {
+    SpatialBladeOptions o;
+    o.segments = -1;
+    EXPECT_THROW(benchmarks::runSpatialBladeSpinUp(o), std::invalid_argument);
+    o = SpatialBladeOptions();
+    o.accuracy = 0;
+    EXPECT_THROW(benchmarks::runSpatialBladeSpinUp(o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace flexbeam

@@ -188,42 +188,82 @@ void FlexibleBeamSubsystem::Guts::addFrameJacobianRows(const State& s,
     }
 }
 
-void FlexibleBeamSubsystem::Guts::calcInterfaceResponse(const State& s,
-                                                        CouplingCache& work) const {
-    Eigen::VectorXd& acc0 = work.acc0;
-    Eigen::MatrixXd& Psi = work.Psi;
+bool FlexibleBeamSubsystem::Guts::hasEnabledConstraints(const State& s) const {
+    const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
+    for (SimTK::ConstraintIndex c(0); c < matter.getNumConstraints(); ++c)
+        if (!matter.getConstraint(c).isDisabled(s)) return true;
+    return false;
+}
+
+void FlexibleBeamSubsystem::Guts::solveByProbes(const State& s, CouplingCache& work) const {
+    // Simbody's constrained response to forces is affine: acc = acc0 + Psi F, with acc0 from
+    // every other applied force (constraints and prescribed motion included) and Psi column by
+    // column, one constrained solve per unit interface force. Every element states
+    // F = rhs - D acc + B mu and 0 = C acc + S mu + c; jointly (docs/simbody.md §2.2-2.3):
+    //   [I + D Psi  -B] [F ]   [rhs - D acc0]
+    //   [  C Psi     S] [mu] = [-c - C acc0 ]
+    // D is block diagonal, so D Psi is formed block by block.
     const SimTK::MultibodySystem& mbs = getMultibodySystem();
     const SimTK::SimbodyMatterSubsystem& matter = mbs.getMatterSubsystem();
-    const int N = interfaceSize_;
+    const int N = interfaceSize_, m = numConstraints_;
     const SimTK::Vector& otherMobility = mbs.getMobilityForces(s, Stage::Dynamics);
     const SimTK::Vector_<SpatialVec>& otherBody = mbs.getRigidBodyForces(s, Stage::Dynamics);
-    bool constrained = false;
-    for (SimTK::ConstraintIndex c(0); c < matter.getNumConstraints(); ++c)
-        constrained = constrained || !matter.getConstraint(c).isDisabled(s);
-
     SimTK::Vector udot;
     SimTK::Vector_<SpatialVec> A_GB;
-    if (constrained) {
-        // Psi column by column: Simbody's constrained solve with one unit interface force.
-        matter.calcAcceleration(s, otherMobility, otherBody, udot, A_GB);
-        acc0 = gatherAccelerations(udot, A_GB);
-        Psi.resize(N, N);
-        for (int j = 0; j < N; ++j) {
-            SimTK::Vector mobility = otherMobility;
-            SimTK::Vector_<SpatialVec> body = otherBody;
-            scatterForces(Eigen::VectorXd::Unit(N, j), mobility, body);
-            matter.calcAcceleration(s, mobility, body, udot, A_GB);
-            Psi.col(j) = gatherAccelerations(udot, A_GB) - acc0;
-        }
-        return;
+    matter.calcAcceleration(s, otherMobility, otherBody, udot, A_GB);
+    work.acc0 = gatherAccelerations(udot, A_GB);
+    work.Psi.resize(N, N);
+    for (int j = 0; j < N; ++j) {
+        SimTK::Vector mobility = otherMobility;
+        SimTK::Vector_<SpatialVec> body = otherBody;
+        scatterForces(Eigen::VectorXd::Unit(N, j), mobility, body);
+        matter.calcAcceleration(s, mobility, body, udot, A_GB);
+        work.Psi.col(j) = gatherAccelerations(udot, A_GB) - work.acc0;
     }
-    // A tree: Psi = J M^-1 J^T with J the interface Jacobian (frame Jacobians of the interface
-    // bodies at their origins, unit rows for the interface mobilities). M^-1 acts on the free
-    // mobilities only, which is exactly Simbody's response with prescribed motion. One solve
-    // for acc0, then N O(n) products instead of N full solves (docs/simbody.md §2.2).
-    matter.calcAccelerationIgnoringConstraints(s, otherMobility, otherBody, udot, A_GB);
-    acc0 = gatherAccelerations(udot, A_GB);
-    const int nu = matter.getNumMobilities();
+    const Eigen::VectorXd& acc0 = work.acc0;
+    const Eigen::MatrixXd& Psi = work.Psi;
+    Eigen::MatrixXd& A = work.A;
+    Eigen::VectorXd& b = work.b;
+    A.setIdentity(N + m, N + m);
+    b.resize(N + m);
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
+        const internal::InterfaceLinearization& lin = work.elements[e];
+        A.block(k, 0, n, N).noalias() += lin.inertia * Psi.middleRows(k, n);
+        b.segment(k, n) = lin.rhs - lin.inertia * acc0.segment(k, n);
+        const int mc = elements_[e]->getNumConstraints(), c = N + constraintStart_[e];
+        if (mc == 0) continue;
+        A.block(k, c, n, mc) = -lin.constraintForce;
+        A.block(c, 0, mc, N).noalias() = lin.constraintRow * Psi.middleRows(k, n);
+        A.block(c, c, mc, mc) = lin.constraintSelf;
+        b.segment(c, mc) = -lin.constraintBias - lin.constraintRow * acc0.segment(k, n);
+    }
+    work.lu.compute(A);
+    work.solution = work.lu.solve(b);
+    work.forces = work.solution.head(N);
+    work.multipliers = work.solution.tail(m);
+    work.predicted = acc0 + Psi * work.forces;
+}
+
+void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingCache& work) const {
+    // A tree: acc = acc0 + J M^-1 J^T F, J the interface Jacobian (frame Jacobians of the
+    // interface bodies at their origins, unit rows for the interface mobilities); M^-1 acts on
+    // the free mobilities only, which is exactly Simbody's response under prescribed motion.
+    // With y = J^T F (a generalized force, nu entries) the joint equations become
+    //   [I + sum_e J_e^T D_e J_e M^-1   -sum_e J_e^T B_e] [y ]   [sum_e J_e^T (rhs_e - D_e acc0_e)]
+    //   [C_e J_e M^-1                    S_e            ] [mu] = [-c_e - C_e acc0_e              ]
+    // of size nu + constraints instead of N + constraints (docs/simbody.md §2.2): for beams in
+    // series nu = 3 or 6 per beam against 9 or 12 interface coordinates. Then
+    // acc = acc0 + J M^-1 y and F_e = rhs_e - D_e acc_e + B_e mu_e.
+    const SimTK::MultibodySystem& mbs = getMultibodySystem();
+    const SimTK::SimbodyMatterSubsystem& matter = mbs.getMatterSubsystem();
+    const int N = interfaceSize_, m = numConstraints_, nu = matter.getNumMobilities();
+    SimTK::Vector udot;
+    SimTK::Vector_<SpatialVec> A_GB;
+    matter.calcAccelerationIgnoringConstraints(s, mbs.getMobilityForces(s, Stage::Dynamics),
+                                               mbs.getRigidBodyForces(s, Stage::Dynamics), udot,
+                                               A_GB);
+    work.acc0 = gatherAccelerations(udot, A_GB);
     Eigen::MatrixXd& J = work.J;
     J.setZero(N, nu);
     for (std::size_t e = 0; e < elements_.size(); ++e) {
@@ -235,75 +275,68 @@ void FlexibleBeamSubsystem::Guts::calcInterfaceResponse(const State& s,
         }
         for (SimTK::UIndex u : in.mobilities) J(k++, int(u)) = 1;
     }
-    // M^-1 by columns: of J^T (N products), or of the identity when the tree has fewer
-    // mobilities than the interface (nu products, then Psi = J (M^-1) J^T).
-    const bool byMobility = nu < N;
-    const int columns = byMobility ? nu : N;
-    SimTK::Vector force(nu, 0.0), response(nu);
-    Eigen::MatrixXd& product = work.MInvProduct;
-    product.resize(nu, columns);
-    for (int j = 0; j < columns; ++j) {
-        for (int u = 0; u < nu; ++u) force[u] = byMobility ? double(u == j) : J(j, u);
-        matter.multiplyByMInv(s, force, response);
-        for (int u = 0; u < nu; ++u) product(u, j) = response[u];
+    // M^-1 column by column (zero rows and columns for prescribed mobilities), then J M^-1.
+    SimTK::Vector unit(nu, 0.0), column(nu);
+    Eigen::MatrixXd& MInv = work.MInvProduct;
+    MInv.resize(nu, nu);
+    for (int j = 0; j < nu; ++j) {
+        unit[j] = 1;
+        matter.multiplyByMInv(s, unit, column);
+        unit[j] = 0;
+        for (int u = 0; u < nu; ++u) MInv(u, j) = column[u];
     }
-    if (byMobility) {
-        work.JMInv.noalias() = J * product;
-        Psi.noalias() = work.JMInv * J.transpose();
-    } else {
-        Psi.noalias() = J * product;
+    work.JMInv.noalias() = J * MInv;
+
+    Eigen::MatrixXd& A = work.A;
+    Eigen::VectorXd& b = work.b;
+    A.setIdentity(nu + m, nu + m);
+    b.setZero(nu + m);
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
+        const internal::InterfaceLinearization& lin = work.elements[e];
+        const auto Je = J.middleRows(k, n);
+        A.topLeftCorner(nu, nu).noalias() +=
+            Je.transpose() * (lin.inertia * work.JMInv.middleRows(k, n));
+        b.head(nu).noalias() += Je.transpose() * (lin.rhs - lin.inertia * work.acc0.segment(k, n));
+        const int mc = elements_[e]->getNumConstraints(), c = nu + constraintStart_[e];
+        if (mc == 0) continue;
+        A.block(0, c, nu, mc).noalias() = -(Je.transpose() * lin.constraintForce);
+        A.block(c, 0, mc, nu).noalias() = lin.constraintRow * work.JMInv.middleRows(k, n);
+        A.block(c, c, mc, mc) = lin.constraintSelf;
+        b.segment(c, mc) = -lin.constraintBias - lin.constraintRow * work.acc0.segment(k, n);
+    }
+    work.lu.compute(A);
+    work.solution = work.lu.solve(b);
+    work.multipliers = work.solution.tail(m);
+    work.predicted = work.acc0;
+    work.predicted.noalias() += work.JMInv * work.solution.head(nu);
+    work.forces.resize(N);
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+        const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
+        const internal::InterfaceLinearization& lin = work.elements[e];
+        work.forces.segment(k, n) = lin.rhs - lin.inertia * work.predicted.segment(k, n);
+        const int mc = elements_[e]->getNumConstraints();
+        if (mc > 0)
+            work.forces.segment(k, n) +=
+                lin.constraintForce * work.multipliers.segment(constraintStart_[e], mc);
     }
 }
 
 int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     if (elements_.empty()) return 0;
     const SimTK::MultibodySystem& mbs = getMultibodySystem();
-    const int N = interfaceSize_;
-
-    // Simbody's response to forces is affine: acc = acc0 + Psi * forces (docs/simbody.md §2.2).
-    // acc0 includes every other applied force, constraints and prescribed motion.
-    // Every work array lives in the Dynamics cache entry: an evaluation reuses its storage
-    // (large temporaries allocated and freed per evaluation cost page faults for long series).
+    // Work arrays live in the Dynamics cache entry: an evaluation reuses their storage (large
+    // temporaries allocated and freed per evaluation cost page faults for long series).
     CouplingCache& cache =
         SimTK::Value<CouplingCache>::updDowncast(updCacheEntry(s, couplingIndex_)).upd();
-    calcInterfaceResponse(s, cache);
-    const Eigen::VectorXd& acc0 = cache.acc0;
-    const Eigen::MatrixXd& Psi = cache.Psi;
-
-    // Every element: forces = rhs - inertia * acc + B mu, with its constraints
-    // 0 = C acc + S mu + c. Jointly, with acc = acc0 + Psi F (docs/simbody.md §2.3):
-    //   [I + D Psi  -B] [F ]   [rhs - D acc0]
-    //   [  C Psi     S] [mu] = [-c - C acc0 ]
-    // D is block diagonal (one block per element): the products are formed block by block, so
-    // their cost grows with N^2, not N^3, in the number of beams.
     const internal::ElementContext context = makeContext(s);
     cache.elements.resize(elements_.size());
-    const int m = numConstraints_;
-    Eigen::MatrixXd& A = cache.A;
-    Eigen::VectorXd& b = cache.b;
-    A.setIdentity(N + m, N + m);
-    b.resize(N + m);
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
-        const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
+    for (std::size_t e = 0; e < elements_.size(); ++e)
         cache.elements[e] = elements_[e]->linearize(s, context, getElementZ(s, int(e)));
-        const internal::InterfaceLinearization& lin = cache.elements[e];
-        A.block(k, 0, n, N).noalias() += lin.inertia * Psi.middleRows(k, n);
-        b.segment(k, n) = lin.rhs - lin.inertia * acc0.segment(k, n);
-        const int mc = elements_[e]->getNumConstraints(), c = N + constraintStart_[e];
-        if (mc == 0) continue;
-        A.block(k, c, n, mc) = -lin.constraintForce;
-        A.block(c, 0, mc, N).noalias() = lin.constraintRow * Psi.middleRows(k, n);
-        A.block(c, c, mc, mc) = lin.constraintSelf;
-        b.segment(c, mc) = -lin.constraintBias - lin.constraintRow * acc0.segment(k, n);
-    }
-    cache.lu.compute(A);
-    cache.solution = cache.lu.solve(b);
-    const auto forces = cache.solution.head(N);
-    cache.multipliers = cache.solution.tail(m);
-
-    scatterForces(forces, mbs.updMobilityForces(s, Stage::Dynamics),
+    if (hasEnabledConstraints(s)) solveByProbes(s, cache);
+    else solveInMobilitySpace(s, cache);
+    scatterForces(cache.forces, mbs.updMobilityForces(s, Stage::Dynamics),
                   mbs.updRigidBodyForces(s, Stage::Dynamics));
-    cache.predicted = acc0 + Psi * forces;
     markCacheValueRealized(s, couplingIndex_);
     writeZDot(s, cache, cache.predicted);  // zdot is valid from Dynamics; refreshed at Acceleration
     return 0;

@@ -48,10 +48,14 @@ private:
     /** Interface accelerations of every element, stacked, from Simbody's results. */
     Eigen::VectorXd gatherAccelerations(const SimTK::Vector& udot,
                                         const SimTK::Vector_<SimTK::SpatialVec>& A_GB) const;
-    /** Simbody's interface accelerations under every other force (acc0) and their response
-    to unit interface forces (Psi): acc = acc0 + Psi forces. */
+    /** The joint solve of every element's linearization with Simbody's accelerations: forces,
+    multipliers and predicted interface accelerations into `work`. By probes of Simbody's
+    constrained solve when constraints are enabled; otherwise in mobility space from Simbody's
+    operators (docs/simbody.md §2.2). */
     struct CouplingCache;
-    void calcInterfaceResponse(const SimTK::State& s, CouplingCache& work) const;
+    bool hasEnabledConstraints(const SimTK::State& s) const;
+    void solveByProbes(const SimTK::State& s, CouplingCache& work) const;
+    void solveInMobilitySpace(const SimTK::State& s, CouplingCache& work) const;
     /** Writes the frame Jacobian of `body` at its origin (6 x nu, (angular, linear) in
     Ground) into rows [row, row + 6) of J. */
     void addFrameJacobianRows(const SimTK::State& s, const SimTK::MobilizedBody& body,
@@ -83,7 +87,7 @@ private:
         Eigen::VectorXd predicted;  // interface accelerations the coupling predicts
         Eigen::VectorXd multipliers;  // of the elements' constraints, stacked
         // Work arrays of the joint solve, kept so that evaluations reuse their storage.
-        Eigen::VectorXd acc0, b, solution;
+        Eigen::VectorXd acc0, b, solution, forces;
         Eigen::MatrixXd Psi, J, MInvProduct, JMInv, A;
         Eigen::PartialPivLU<Eigen::MatrixXd> lu;
     };

@@ -46,6 +46,8 @@ const char* const kUsage =
     "                  repeating once it has used --budget seconds)\n"
     "  --budget S      wall-time budget per case [s] (default 30)\n"
     "  --max-segments N  finest rigid chain: 4, 8, 16, ... segments up to N (default 128)\n"
+    "  --spatial-max-segments N  finest undamped chain of the spatial section (default 16;\n"
+    "                  32 adds about 3 minutes)\n"
     "  --quick         smoke run: 2 s simulated, few cases, one run each (numbers not meaningful)\n"
     "  --section S     only one part: accuracy (the models, the reference and the speed ratio),\n"
     "                  linear, series, flexibility, integrators or spatial (the 3D blade)\n"
@@ -57,6 +59,7 @@ struct Settings {
     int runs = 3;
     double budget = 30;
     int maxSegments = 128;
+    int spatialMaxSegments = 16;  ///< finest undamped chain of the spatial section
     bool quick = false;
     double duration = 20;
     std::string section = "all";
@@ -507,7 +510,9 @@ void compareSpatialBlade(const Settings& settings) {
     // flap mode (26 rad/s) at 0.0013.
     const double beta = 1e-4;
     std::vector<BladeRow> chains, beams;
-    const std::vector<int> undamped = settings.quick ? std::vector<int>{2, 4} : std::vector<int>{4, 8, 16};
+    std::vector<int> undamped = settings.quick ? std::vector<int>{2, 4} : std::vector<int>{4, 8, 16};
+    while (!settings.quick && undamped.back() * 2 <= settings.spatialMaxSegments)
+        undamped.push_back(undamped.back() * 2);
     for (int n : undamped) chains.push_back(chain(n, "rkmerson", 0));
     for (int n : settings.quick ? std::vector<int>{4} : std::vector<int>{4, 8, 16, 32})
         chains.push_back(chain(n, "cpodes", beta));
@@ -549,7 +554,7 @@ void compareSpatialBlade(const Settings& settings) {
                         r.runs, r.result.maxFlap, r.result.maxLag, 100 * r.error(flap, lag));
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
                 "model's cheapest row above:\n");
-    for (double tolerance : {0.02, 0.005, 0.002}) {
+    for (double tolerance : {0.02, 0.01, 0.005}) {
         const auto cheapest = [&](const std::vector<BladeRow>& rows) {
             const BladeRow* best = nullptr;
             for (const BladeRow& r : rows)
@@ -603,6 +608,7 @@ Settings parse(int argc, char** argv) {
         } else if (flag == "--runs") s.runs = int(number(1));
         else if (flag == "--budget") s.budget = number(0);
         else if (flag == "--max-segments") s.maxSegments = int(number(8));
+        else if (flag == "--spatial-max-segments") s.spatialMaxSegments = int(number(16));
         else if (flag == "--quick") s.quick = true, s.runs = 1, s.duration = 2;
         else if (flag == "--section") {
             s.section = value();

@@ -18,10 +18,15 @@ echo "$out" | tail -1 | grep -Eq '^max_tip_deflection_m=-?[0-9.e+-]+ at_t_s=[0-9
 "$bin/spinup/spinup" --duration 0.1 > /dev/null && [ -f spinup.csv ] ||
   fail "spinup default output spinup.csv in the working directory"
 "$bin/spinup/spinup" --help | grep -q -- '--visualize' || fail "spinup --help lists the flags"
+# --axial: the default is the inextensible axis; dynamic is the paper's model.
+"$bin/spinup/spinup" --duration 0.1 --out a.csv | head -1 | grep -q "inextensible axis" ||
+  fail "spinup's default is not the inextensible axis"
+"$bin/spinup/spinup" --duration 0.1 --axial dynamic --out a.csv | head -1 | grep -q "dynamic axial" ||
+  fail "spinup --axial dynamic"
 
 # Bad flags: a message naming the flag and a non-zero exit.
 for args in "--beams 0" "--modes x" "--E -1" "--bogus" "--integrator euler" "--accuracy 0" \
-            "--stiffness-damping -1"; do
+            "--stiffness-damping -1" "--axial stretchy"; do
   # shellcheck disable=SC2086
   if err=$("$bin/spinup/spinup" $args 2>&1 > /dev/null); then fail "spinup $args succeeded"; fi
   flag=${args%% *}

@@ -136,6 +136,10 @@ TEST(ReducedBeam, RuntimeArgumentsChecked) {
     q(0) = kNaN;
     expectInvalid([&] { beam.calcMassMatrix(q); }, "finite");
     expectInvalid([&] { beam.calcSectionPose(1.5, Eigen::VectorXd::Zero(n)); }, "x");
+    // A negative or too large count of clamped frequencies is an error, not an assertion.
+    expectInvalid([&] { beam.calcClampedFrequencies(-1); }, "count");
+    expectInvalid([&] { beam.calcClampedFrequencies(n + 1); }, "count");
+    EXPECT_EQ(beam.calcClampedFrequencies(0).size(), 0);
 }
 
 }  // namespace

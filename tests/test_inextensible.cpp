@@ -6,7 +6,7 @@
 //  - statics: an axial tip load does not stretch it, a transverse one bends it as the
 //    cantilever formula says, alone and with two beams in series;
 //  - states set by hand are made consistent by projectConstraints, and setElasticState refuses
-//    an axial coordinate.
+//    an axial coordinate; statics refuses loads on foreign bodies and missing coordinates.
 
 #include <gtest/gtest.h>
 
@@ -184,6 +184,21 @@ TEST(Inextensible, SetElasticStateRefusesAnAxialCoordinate) {
     EXPECT_NO_THROW(p.beam->setElasticState(p.state, q, qdot));
     q(0) = 1e-6;
     EXPECT_THROW(p.beam->setElasticState(p.state, q, qdot), std::invalid_argument);
+}
+
+TEST(StaticEquilibriumInput, ForeignBodiesAndBadCoordinatesAreRefused) {
+    Cantilever c(1, AxialModel::Inextensible), other(1, AxialModel::Inextensible);
+    // A load on a body of another system (same index) must not be applied to this one's.
+    EXPECT_THROW(solveStaticEquilibrium(c.beams, c.state,
+                                        {{other.series->updTipBody(), Vec3(0), Vec3(0, 1, 0)}}),
+                 std::invalid_argument);
+    // A moment on a coordinate the mobilizer does not have (the tip Bushing has 6).
+    EXPECT_THROW(solveStaticEquilibrium(c.beams, c.state, {},
+                                        {{c.series->updTipBody(), 6, 1.0}}),
+                 std::invalid_argument);
+    EXPECT_THROW(solveStaticEquilibrium(c.beams, c.state, {},
+                                        {{c.series->updTipBody(), -1, 1.0}}),
+                 std::invalid_argument);
 }
 
 }  // namespace

@@ -90,6 +90,10 @@ const Eigen::VectorXd& ReducedBeam::getNormalModeFrequencies() const {
 }
 
 Eigen::VectorXd ReducedBeam::calcClampedFrequencies(int count) const {
+    if (count < 0 || count > getNumCoordinates())
+        throw std::invalid_argument("calcClampedFrequencies: count must be in [0, " +
+                                    std::to_string(getNumCoordinates()) +
+                                    "] (the reduced coordinates); got " + std::to_string(count));
     return model::lowestModes(getModalMassMatrix(), getStiffnessMatrix(), count,
                               "calcClampedFrequencies count")
         .frequencies;

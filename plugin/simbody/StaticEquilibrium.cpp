@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "FlexibleBeamSubsystemGuts.h"
 
@@ -66,6 +67,23 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
                                                const StaticEquilibriumOptions& options) {
     const SimTK::MultibodySystem& system = beams.getMultibodySystem();
     system.realize(state, SimTK::Stage::Position);
+    for (const DeadForce& f : forces)
+        if (!f.body.isInSubsystem() || &f.body.getMatterSubsystem().getSystem() != &system)
+            throw std::invalid_argument(
+                "solveStaticEquilibrium: a DeadForce's body is not a body of the beams' "
+                "MultibodySystem; apply loads to bodies of the system being solved");
+    for (const CoordinateMoment& m : moments) {
+        if (!m.body.isInSubsystem() || &m.body.getMatterSubsystem().getSystem() != &system)
+            throw std::invalid_argument(
+                "solveStaticEquilibrium: a CoordinateMoment's body is not a body of the beams' "
+                "MultibodySystem");
+        const int nq = m.body.getNumQ(state);
+        if (m.coordinate < 0 || m.coordinate >= nq)
+            throw std::invalid_argument(
+                "solveStaticEquilibrium: CoordinateMoment.coordinate must be in [0, " +
+                std::to_string(nq) + ") for its body's mobilizer; got " +
+                std::to_string(m.coordinate));
+    }
     state.updU() = 0;
     SimTK::Vector& zAll = state.updZ(beams.getMySubsystemIndex());
     Coordinates coords(beams, state);

@@ -5,7 +5,10 @@
 
 #include <Simbody.h>
 
+#include <memory>
+
 #include "flexbeam/BeamSection.h"
+#include "flexbeam/FlexibleBeam.h"
 #include "flexbeam/FlexibleBeamSubsystem.h"
 
 namespace flexbeam {
@@ -23,6 +26,30 @@ struct BeamTestSystem {
     SimTK::SimbodyMatterSubsystem matter{system};
     SimTK::GeneralForceSubsystem forces{system};
     FlexibleBeamSubsystem beams{system};
+};
+
+/** A flexible pendulum under gravity: a 1 m beam whose frame body it creates on a pin from
+Ground, tilted 0.3 rad about x so that a spatial beam bends in both planes and twists; released
+at 0.4 rad with -1 rad/s. */
+struct FlexiblePendulum : BeamTestSystem {
+    FlexiblePendulum(const BeamSection& section, const ReductionOptions& reduction,
+                     double massFraction = 0.05)
+        : model(1.0, section, reduction) {
+        SimTK::Force::Gravity(forces, matter, -SimTK::YAxis, 9.81);
+        FlexibleBeamOptions options;
+        options.bodyMassFraction = massFraction;
+        beam.reset(new FlexibleBeam(beams, model, [&](const SimTK::Body& body) {
+            return SimTK::MobilizedBody::Pin(matter.Ground(), SimTK::Transform(kTilt), body,
+                                             SimTK::Transform());
+        }, options));
+        state = system.realizeTopology();
+        beam->getFrameBody().setOneQ(state, 0, 0.4);
+        beam->getFrameBody().setOneU(state, 0, -1.0);
+    }
+    static inline const SimTK::Rotation kTilt{0.3, SimTK::XAxis};
+    ReducedBeam model;
+    std::unique_ptr<FlexibleBeam> beam;
+    SimTK::State state;
 };
 
 /** A soft, heavy-sectioned beam (scaled stiffness): every mode stays below a few hundred rad/s

@@ -18,28 +18,16 @@ namespace {
 using namespace SimTK;
 
 const double kLength = 1.0;
-const Rotation kFrameTilt(0.3, XAxis);  // gravity loads both bending planes and the twist
+const Rotation kFrameTilt = test::FlexiblePendulum::kTilt;  // the flexible pendulum's tilt
 
 BeamSection section(double scale) { return test::softSection(scale); }
 
 using test::advanceTo;
 
-struct Pendulum : test::BeamTestSystem {
+struct Pendulum : test::FlexiblePendulum {
     Pendulum(double stiffnessScale, double massFraction, BeamVariant variant = BeamVariant::Spatial)
-        : model(kLength, section(stiffnessScale), ReductionOptions{6, 2, variant, true}) {
-        Force::Gravity(forces, matter, -YAxis, 9.81);
-        FlexibleBeamOptions options;
-        options.bodyMassFraction = massFraction;
-        beam.reset(new FlexibleBeam(beams, model, [&](const Body& body) {
-            return MobilizedBody::Pin(matter.Ground(), Transform(kFrameTilt), body, Transform());
-        }, options));
-        state = system.realizeTopology();
-        beam->getFrameBody().setOneQ(state, 0, 0.4);
-        beam->getFrameBody().setOneU(state, 0, -1.0);
-    }
-    ReducedBeam model;
-    std::unique_ptr<FlexibleBeam> beam;
-    State state;
+        : FlexiblePendulum(section(stiffnessScale), ReductionOptions{6, 2, variant, true},
+                           massFraction) {}
 };
 
 struct RigidPendulum {

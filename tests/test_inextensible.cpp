@@ -54,24 +54,7 @@ TEST(Inextensible, NormalModesHaveNoAxialContent) {
     EXPECT_GT(dynamicAxial, 1) << "the soft beam's Dynamic modes should include an axial one";
 }
 
-/** A flexible pendulum under gravity: frame body on a pin, tilted so that the spatial beam
-bends in both planes and twists. */
-struct Pendulum : test::BeamTestSystem {
-    Pendulum(const BeamSection& section, const ReductionOptions& reduction)
-        : model(kLength, section, reduction) {
-        Force::Gravity(forces, matter, -YAxis, 9.81);
-        beam.reset(new FlexibleBeam(beams, model, [&](const Body& body) {
-            return MobilizedBody::Pin(matter.Ground(), Transform(Rotation(0.3, XAxis)), body,
-                                      Transform());
-        }));
-        state = system.realizeTopology();
-        beam->getFrameBody().setOneQ(state, 0, 0.4);
-        beam->getFrameBody().setOneU(state, 0, -1.0);
-    }
-    ReducedBeam model;
-    std::unique_ptr<FlexibleBeam> beam;
-    State state;
-};
+using Pendulum = test::FlexiblePendulum;
 
 TEST(Inextensible, UndampedPendulumConservesEnergyAndStaysInextensible) {
     for (BeamVariant variant : {BeamVariant::Spatial, BeamVariant::Planar}) {

@@ -83,21 +83,28 @@ int main(int argc, char** argv) {
                 "axial_m", "twist_deg");
     int failures = 0;
     double worstResidual = 0;
-    for (double load : {4.448, 8.896, 13.345})
-        for (int beams : beamCounts)
-            for (int theta = 0; theta <= 90; theta += 15) {
-                const flexbeam::examples::PrincetonTip t =
-                    flexbeam::examples::solvePrinceton(load, theta, beams, modes);
-                // A case beyond the model's range may stall at a larger residual: it is
-                // reported, but only cases within the range decide the exit status.
-                if (!t.converged && t.withinValidityRange) ++failures;
-                worstResidual = std::max(worstResidual, t.residual);
-                csv << load << ',' << theta << ',' << beams << ',' << t.flap << ',' << t.lag << ','
-                    << t.axial << ',' << t.twistDeg << '\n';
-                std::printf("%7.3f %6d %5d %10.6f %10.6f %11.6f %9.4f%s%s\n", load, theta, beams,
-                            t.flap, t.lag, t.axial, t.twistDeg, t.converged ? "" : "  NOT CONVERGED",
-                            t.withinValidityRange ? "" : "  (beyond the validity range: use more beams)");
-            }
+    try {
+        for (double load : {4.448, 8.896, 13.345})
+            for (int beams : beamCounts)
+                for (int theta = 0; theta <= 90; theta += 15) {
+                    const flexbeam::examples::PrincetonTip t =
+                        flexbeam::examples::solvePrinceton(load, theta, beams, modes);
+                    // A case beyond the model's range may stall at a larger residual: it is
+                    // reported, but only cases within the range decide the exit status.
+                    if (!t.converged && t.withinValidityRange) ++failures;
+                    worstResidual = std::max(worstResidual, t.residual);
+                    csv << load << ',' << theta << ',' << beams << ',' << t.flap << ',' << t.lag << ','
+                        << t.axial << ',' << t.twistDeg << '\n';
+                    std::printf("%7.3f %6d %5d %10.6f %10.6f %11.6f %9.4f%s%s\n", load, theta, beams,
+                                t.flap, t.lag, t.axial, t.twistDeg, t.converged ? "" : "  NOT CONVERGED",
+                                t.withinValidityRange ? "" : "  (beyond the validity range: use more beams)");
+                }
+    } catch (const std::exception& e) {
+        std::cerr << "princeton: " << e.what() << "\n";
+        csv.close();
+        std::remove(partial.c_str());
+        return 1;
+    }
     csv.close();
     if (!csv || std::rename(partial.c_str(), out.c_str()) != 0) {
         std::cerr << "princeton: could not finish writing '" << out << "'\n";

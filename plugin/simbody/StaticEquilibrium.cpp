@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -97,7 +98,14 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
     const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
     const SimTK::Vec3 gravity = beams.getGuts().makeContext(state).gravity;
     const auto energyAt = [&](const Eigen::VectorXd& x) {
-        coords.set(x);
+        // A trial point so deformed that a beam's tip map cannot be inverted (or an inextensible
+        // tip not placed on its axis) is no configuration of the model: infinite energy, so the
+        // line search backs off from it.
+        try {
+            coords.set(x);
+        } catch (const std::runtime_error&) {
+            return std::numeric_limits<double>::infinity();
+        }
         system.realize(state, SimTK::Stage::Position);
         // The beams' energy (strain, their weight, minus what Force::Gravity gives the Simbody
         // bodies' mass shares), plus Force::Gravity on every Simbody body.

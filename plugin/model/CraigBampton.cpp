@@ -42,7 +42,10 @@ CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalMo
         basis.transformation.topLeftCorner(ni, nb) = -Kii.llt().solve(Kib);  // constraint modes
         Eigen::MatrixXd Mmm(nm, nm), Kmm(nm, nm);
         for (int a = 0; a < nm; ++a)
-            for (int b = 0; b < nm; ++b) Mmm(a, b) = M(modal[a], modal[b]), Kmm(a, b) = K(modal[a], modal[b]);
+            for (int b = 0; b < nm; ++b) {
+                Mmm(a, b) = M(modal[a], modal[b]);
+                Kmm(a, b) = K(modal[a], modal[b]);
+            }
         const Modes fixedInterface = lowestModes(Mmm, Kmm, normalModes, "ReductionOptions.normalModes");
         for (int a = 0; a < nm; ++a)
             basis.transformation.block(modal[a], nb, 1, normalModes) = fixedInterface.shapes.row(a);

@@ -55,7 +55,8 @@ Eigen::MatrixXd InertiaEvaluation::massMatrix() const {
     M.block(6, 3, n, 3) = translationCoupling.transpose();
     Eigen::MatrixXd modal = Eigen::MatrixXd::Zero(n, n);  // ∫rho Shat^T Shat
     for (int i = 0; i < 3; ++i)
-        if (!inv_.secondMomentIsZero[i][i]) modal.noalias() += S_.transpose() * (inv_.secondMoment[i][i] * S_);
+        if (!inv_.secondMomentIsZero[i][i])
+            modal.noalias() += S_.transpose() * (inv_.secondMoment[i][i] * S_);
     M.bottomRightCorner(n, n) = 0.5 * (modal + modal.transpose());
     return M;
 }
@@ -87,7 +88,8 @@ Eigen::VectorXd InertiaEvaluation::velocityForces(const Eigen::Vector3d& omega) 
     // Elastic: Shat^T ∫rho Phi_i^T b_i, b_i = sum_j (W2_ij Phi_j s + 2 W_ij Phi_j sdot) + Phi_i sddot_v.
     Eigen::VectorXd projected = Eigen::VectorXd::Zero(s_.size());
     for (int i = 0; i < 3; ++i) {
-        if (!inv_.secondMomentIsZero[i][i]) projected.noalias() += inv_.secondMoment[i][i] * sddotVelocity_;
+        if (!inv_.secondMomentIsZero[i][i])
+            projected.noalias() += inv_.secondMoment[i][i] * sddotVelocity_;
         for (int j = 0; j < 3; ++j) projected += W2(i, j) * Ps_[i][j] + 2 * W(i, j) * Psdot_[i][j];
     }
     b.tail(n) = S_.transpose() * projected;

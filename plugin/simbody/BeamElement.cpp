@@ -123,7 +123,8 @@ BeamElement::Elastic BeamElement::computeElastic(const SimTK::State& state,
     Eigen::VectorXd ydot(n);
     ydot << toEigen(tip_.getUAsVector(state)), z.tail(k);
     e.qdot = e.Gamma * ydot;
-    const Eigen::VectorXd curvature = model_.calcMobilizerTipPoseCurvature(e.qdot);  // d^2 p/dt^2 at yddot = 0
+    // d^2 p/dt^2 at yddot = 0: (qdot^T H_j qdot)_j.
+    const Eigen::VectorXd curvature = model_.calcMobilizerTipPoseCurvature(e.qdot);
     e.gamma = Eigen::VectorXd::Zero(n);
     e.gamma.head(nb) = -JbInverse * curvature;
     return e;
@@ -131,7 +132,8 @@ BeamElement::Elastic BeamElement::computeElastic(const SimTK::State& state,
 
 void BeamElement::calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                                  SimTK::Vector& p, SimTK::Vector& pdot, Eigen::VectorXd& z) const {
-    const Eigen::VectorXd pose = model_.calcMobilizerTipPose(q), rate = model_.calcMobilizerTipPoseJacobian(q) * qdot;
+    const Eigen::VectorXd pose = model_.calcMobilizerTipPose(q);
+    const Eigen::VectorXd rate = model_.calcMobilizerTipPoseJacobian(q) * qdot;
     p.resize(int(pose.size())), pdot.resize(int(pose.size()));
     for (int i = 0; i < pose.size(); ++i) p[i] = pose(i), pdot[i] = rate(i);
     const int k = model_.getNumNormalModes();

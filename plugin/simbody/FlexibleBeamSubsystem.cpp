@@ -183,7 +183,10 @@ void FlexibleBeamSubsystem::Guts::addFrameJacobianRows(const State& s,
         for (int ux = 0; ux < a->getNumU(s); ++ux) {
             const SimTK::SpatialVec H = a->getHCol(s, SimTK::MobilizerUIndex(ux));
             const SimTK::Vec3 v = H[1] + H[0] % r;
-            for (int i = 0; i < 3; ++i) J(row + i, first + ux) = H[0][i], J(row + 3 + i, first + ux) = v[i];
+            for (int i = 0; i < 3; ++i) {
+                J(row + i, first + ux) = H[0][i];
+                J(row + 3 + i, first + ux) = v[i];
+            }
         }
     }
 }

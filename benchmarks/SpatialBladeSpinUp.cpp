@@ -2,7 +2,6 @@
 
 #include <Simbody.h>
 
-#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -97,12 +96,9 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
     integrator->setAccuracy(o.accuracy);
     integrator->initialize(state);
     const int reports = int(std::lround(o.duration / kReportInterval));
-    // Peaks while spinning at full speed (after the spin-up; the second half of a shorter run).
-    const double window = std::min(kSpinUpTime, o.duration / 2);
     for (int i = 0; i <= reports; ++i) {
         const double t = i * kReportInterval;
         while (integrator->getTime() < t) integrator->stepTo(t);
-        if (t < window) continue;
         const State& s = integrator->getState();
         system.realize(s, Stage::Report);
         const Vec3 p_H = ~hub.getBodyTransform(s) * tip.findStationLocationInGround(s, tipStation);

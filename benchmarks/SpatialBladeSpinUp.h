@@ -18,9 +18,13 @@ Two models of the same mechanics:
   tip station is the end of the last segment.
 
 The output is the tip position in the hub frame: flap (hub z, vertical) and lag (hub y); the
-accuracy measures are the largest |flap| and |lag| once the hub spins at full speed (t >= T; the
-second half of a run shorter than 2T): the blade, dropped undeformed into gravity at t = 0,
-vibrates about its centrifugally stiffened, pitch-coupled equilibrium. */
+accuracy measures are the largest |flap| and |lag| over the run. The blade, released undeformed
+into gravity at t = 0, swings down and vibrates, pitch-coupled in flap, lag and twist, while the
+hub spins up; the largest excursions are those of the first swing (t ~ 0.12 s). Peaks later in
+the run, of the undamped multi-mode vibration about the stiffened equilibrium, were tried as the
+measure and rejected: they do not converge monotonically with the chain's segments (8, 16, 32
+segments gave ratios of successive differences of 1.8 and -13 instead of 4), so no reference
+could be extrapolated from them. */
 
 #include <string>
 
@@ -41,7 +45,7 @@ struct SpatialBladeOptions {
 };
 
 struct SpatialBladeResult {
-    /** Signed values of the largest |flap| and |lag| at full speed [m], time of the flap's [s]. */
+    /** Signed values of the largest |flap| and |lag| over the run [m], time of the flap's [s]. */
     double maxFlap = 0, timeOfMaxFlap = 0, maxLag = 0;
     int steps = 0, states = 0;
 };

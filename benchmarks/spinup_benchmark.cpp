@@ -554,7 +554,7 @@ void compareSpatialBlade(const Settings& settings) {
                         r.runs, r.result.maxFlap, r.result.maxLag, 100 * r.error(flap, lag));
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
                 "model's cheapest row above:\n");
-    for (double tolerance : {0.02, 0.01, 0.005}) {
+    for (double tolerance : {0.01, 0.005, 0.002}) {
         const auto cheapest = [&](const std::vector<BladeRow>& rows) {
             const BladeRow* best = nullptr;
             for (const BladeRow& r : rows)

@@ -19,7 +19,7 @@ using benchmarks::SpatialBladeResult;
 SpatialBladeResult run(int segments, int beams = 1) {
     SpatialBladeOptions o;
     o.segments = segments, o.beams = beams, o.modes = 2;
-    o.duration = 0.3;  // the first flap swing: peaks over 0.15-0.3 s
+    o.duration = 0.3;  // the first swing, which holds the run's largest excursions
     return benchmarks::runSpatialBladeSpinUp(o);
 }
 

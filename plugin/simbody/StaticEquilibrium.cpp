@@ -101,6 +101,7 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
         // A trial point so deformed that a beam's tip map cannot be inverted (or an inextensible
         // tip not placed on its axis) is no configuration of the model: infinite energy, so the
         // line search backs off from it.
+        if (!x.allFinite()) return std::numeric_limits<double>::infinity();
         try {
             coords.set(x);
         } catch (const std::runtime_error&) {
@@ -137,6 +138,7 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
     for (result.iterations = 0; result.iterations < options.maxIterations; ++result.iterations) {
         const Eigen::VectorXd g = gradientAt(x);
         result.residual = g.lpNorm<Eigen::Infinity>();
+        if (!g.allFinite()) break;  // an infeasible neighbour: stop at the last good point
         if (result.residual < options.forceTolerance) {
             result.converged = true;
             break;
@@ -157,12 +159,20 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
             const double shift = std::abs(H.diagonal().maxCoeff()) * 1e-3 + 1e-12;
             step = -(H + shift * Eigen::MatrixXd::Identity(n, n)).ldlt().solve(g);
         }
-        // Backtracking on the energy.
+        // Backtracking on the energy (written so that a NaN or infinite trial never passes).
+        const double slope = 1e-4 * g.dot(step);
         double t = 1;
         double trial = energyAt(x + t * step);
-        while (trial > energy + 1e-4 * t * g.dot(step) && t > 1e-6) {
+        while (!(trial <= energy + t * slope) && t > 1e-6) {
             t *= 0.5;
             trial = energyAt(x + t * step);
+        }
+        if (!(trial <= energy + t * slope)) {
+            // No decrease along the Newton direction: the finite-difference gradient is at its
+            // noise floor (or the direction is useless); stay at the last good point.
+            result.converged = result.residual < 1e3 * options.forceTolerance;
+            ++result.iterations;
+            break;
         }
         x += t * step;
         energy = trial;

@@ -29,8 +29,8 @@ struct SpinUpOptions {
     int beams = 1;            ///< in series
     int modes = 2;            ///< fixed-interface normal modes per beam
     bool linear = false;      ///< classical linear FFR model instead of the second-order one
-    /** Axial treatment: Inextensible (the examples' default, the fastest within 0.5 % of the
-    converged spin-up peak) or Dynamic (the paper's model with its axial vibration). */
+    /** Axial treatment: Inextensible (the default, the fastest within 0.5 % of the converged
+    spin-up peak) or Dynamic (the paper's model with its axial vibration). */
     AxialModel axial = AxialModel::Inextensible;
     double youngsModulus = 6.8952e10;
     double omega = 4.0;       ///< final spin rate [rad/s]

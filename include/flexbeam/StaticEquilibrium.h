@@ -12,8 +12,10 @@ The energy is the beams' (strain and weight), Force::Gravity on every Simbody bo
 given loads; other force elements are not included: express them as DeadForce or
 CoordinateMoment loads. Derivatives are central finite differences of the energy (gradient) and of the gradient
 (Hessian); convergence is declared when the largest generalized force falls below the
-tolerance, or when a full Newton step is below the coordinates' round-off with the force
-within 1000 times the tolerance (the finite-difference noise floor); `residual` says which. Quaternion (ball/free) mobilizers are rejected: use Euler-angle ones. */
+tolerance, or, with the force within 1000 times the tolerance (the finite-difference noise
+floor), when a full Newton step is below the coordinates' round-off or the Newton direction no
+longer lowers the energy; `residual` says which. A trial configuration that a beam cannot
+represent (its tip map not invertible) counts as infinite energy, so the line search backs off. Quaternion (ball/free) mobilizers are rejected: use Euler-angle ones. */
 
 #include <Simbody.h>
 

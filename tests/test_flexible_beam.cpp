@@ -94,6 +94,31 @@ TEST(FlexibleBeam, UndampedPendulumConservesEnergy) {
     }
 }
 
+/** The flexible pendulum under Force::UniformGravity instead of Force::Gravity. */
+double swingUnderUniformGravity(double massFraction) {
+    test::BeamTestSystem s;
+    Force::UniformGravity(s.forces, s.matter, Vec3(0, -9.81, 0));
+    const ReducedBeam model(kLength, section(1), ReductionOptions{6, 2, BeamVariant::Spatial, true});
+    FlexibleBeamOptions options;
+    options.bodyMassFraction = massFraction;
+    FlexibleBeam beam(s.beams, model, [&](const Body& body) {
+        return MobilizedBody::Pin(s.matter.Ground(), Transform(kFrameTilt), body, Transform());
+    }, options);
+    State state = s.system.realizeTopology();
+    beam.getFrameBody().setOneQ(state, 0, 0.4);
+    beam.getFrameBody().setOneU(state, 0, -1.0);
+    return swingAngle(s.system, state, beam.getFrameBody(), 0.5);
+}
+
+TEST(FlexibleBeam, UniformGravityActsOnTheBeamLikeGravity) {
+    // Every gravity a Simbody user can add must weigh the beam's own mass: the same motion as
+    // under Force::Gravity, whatever share of the mass the Simbody bodies carry.
+    Pendulum p(1, 0.05);
+    const double reference = swingAngle(p.system, p.state, p.beam->getFrameBody(), 0.5);
+    EXPECT_NEAR(swingUnderUniformGravity(0.05), reference, 1e-8);
+    EXPECT_NEAR(swingUnderUniformGravity(0.5), reference, 1e-8);
+}
+
 TEST(FlexibleBeam, ResultsDoNotDependOnTheSimbodyMassShare) {
     Pendulum light(1, 0.02), heavy(1, 0.5);
     RungeKuttaMersonIntegrator a(light.system), b(heavy.system);

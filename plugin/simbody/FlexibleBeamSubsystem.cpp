@@ -39,8 +39,9 @@ Eigen::VectorXd FlexibleBeamSubsystem::Guts::getElementZ(const State& s, int e) 
 }
 
 void FlexibleBeamSubsystem::Guts::findGravityForces() const {
-    // Gravity acts on the elements' own mass (not Simbody bodies): every Force::Gravity of
-    // every GeneralForceSubsystem. Found once per topology, read per evaluation.
+    // Gravity acts on the elements' own mass (not Simbody bodies): every Force::Gravity and
+    // Force::UniformGravity of every GeneralForceSubsystem. Found once per topology, read per
+    // evaluation.
     gravityForces_.clear();
     const SimTK::MultibodySystem& system = getMultibodySystem();
     for (SimTK::SubsystemIndex i(0); i < system.getNumSubsystems(); ++i) {
@@ -52,9 +53,12 @@ void FlexibleBeamSubsystem::Guts::findGravityForces() const {
             continue;
         const auto& forces =
             SimTK::GeneralForceSubsystem::downcast(SimTK::ForceSubsystem::downcast(sub));
-        for (SimTK::ForceIndex f(0); f < forces.getNumForces(); ++f)
-            if (SimTK::Force::Gravity::isInstanceOf(forces.getForce(f)))
-                gravityForces_.push_back({i, f});
+        for (SimTK::ForceIndex f(0); f < forces.getNumForces(); ++f) {
+            const SimTK::Force& force = forces.getForce(f);
+            if (SimTK::Force::Gravity::isInstanceOf(force)) gravityForces_.push_back({i, f, false});
+            else if (SimTK::Force::UniformGravity::isInstanceOf(force))
+                gravityForces_.push_back({i, f, true});
+        }
     }
 }
 
@@ -65,9 +69,10 @@ internal::ElementContext FlexibleBeamSubsystem::Guts::makeContext(const State& s
         // Recognized at Topology stage; a handle downcast needs no check here.
         const auto& forces =
             static_cast<const SimTK::GeneralForceSubsystem&>(system.getSubsystem(g.subsystem));
-        if (!forces.isForceDisabled(s, g.index))
-            gravity += static_cast<const SimTK::Force::Gravity&>(forces.getForce(g.index))
-                           .getGravityVector(s);
+        if (forces.isForceDisabled(s, g.index)) continue;
+        const SimTK::Force& force = forces.getForce(g.index);
+        gravity += g.uniform ? static_cast<const SimTK::Force::UniformGravity&>(force).getGravity()
+                             : static_cast<const SimTK::Force::Gravity&>(force).getGravityVector(s);
     }
     return {system, gravity};
 }

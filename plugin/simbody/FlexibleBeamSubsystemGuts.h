@@ -67,11 +67,13 @@ private:
     void writeZDot(const SimTK::State& s, const CouplingCache& cache,
                    const Eigen::VectorXd& accelerations) const;
 
-    /** Every Force::Gravity of the system's GeneralForceSubsystems (Topology stage). */
+    /** Every Force::Gravity and Force::UniformGravity of the system's GeneralForceSubsystems
+    (Topology stage). */
     void findGravityForces() const;
     struct GravityForce {
         SimTK::SubsystemIndex subsystem;  // a GeneralForceSubsystem
         SimTK::ForceIndex index;
+        bool uniform;  // Force::UniformGravity (else Force::Gravity)
     };
     mutable std::vector<GravityForce> gravityForces_;
 

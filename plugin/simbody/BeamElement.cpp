@@ -90,17 +90,17 @@ const BeamElement::Elastic& BeamElement::calcElastic(const SimTK::State& state,
                                                      SimTK::Stage stage) const {
     const bool velocity = stage >= SimTK::Stage::Velocity;
     const SimTK::CacheEntryIndex index = velocity ? velocityCache_ : positionCache_;
-    // The positions need z's modes only, the rates all of z.
-    const Eigen::VectorXd used = velocity ? z : Eigen::VectorXd(z.head(model_.getNumNormalModes()));
+    // The positions need z's modes only (its head), the rates all of z.
+    const Eigen::Index used = velocity ? z.size() : model_.getNumNormalModes();
     if (state.isCacheValueRealized(cacheSubsystem_, index)) {
         const ElasticCache& cached =
             SimTK::Value<ElasticCache>::downcast(state.getCacheEntry(cacheSubsystem_, index)).get();
-        if (cached.z == used) return cached.elastic;
+        if (cached.z.size() == used && cached.z == z.head(used)) return cached.elastic;
     }
     ElasticCache& entry =
         SimTK::Value<ElasticCache>::updDowncast(state.updCacheEntry(cacheSubsystem_, index)).upd();
     entry.elastic = computeElastic(state, z, stage);
-    entry.z = used;
+    entry.z = z.head(used);
     state.markCacheValueRealized(cacheSubsystem_, index);
     return entry.elastic;
 }

@@ -285,7 +285,7 @@ void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingC
     }
     // M^-1 column by column (zero rows and columns for prescribed mobilities), then J M^-1.
     SimTK::Vector unit(nu, 0.0), column(nu);
-    Eigen::MatrixXd& MInv = work.MInvProduct;
+    Eigen::MatrixXd& MInv = work.MInv;
     MInv.resize(nu, nu);
     for (int j = 0; j < nu; ++j) {
         unit[j] = 1;

@@ -90,7 +90,7 @@ private:
         Eigen::VectorXd multipliers;  // of the elements' constraints, stacked
         // Work arrays of the joint solve, kept so that evaluations reuse their storage.
         Eigen::VectorXd acc0, b, solution, forces;
-        Eigen::MatrixXd Psi, J, MInvProduct, JMInv, A;
+        Eigen::MatrixXd Psi, J, MInv, JMInv, A;
         Eigen::PartialPivLU<Eigen::MatrixXd> lu;
     };
     mutable SimTK::CacheEntryIndex couplingIndex_, residualIndex_;

@@ -14,12 +14,13 @@ The model's equations M [alpha; a; qbar ddot] = f + Q become, with Lambda = diag
 the same physics in other coordinates (energy still conserved).
 
 Interface. F's spatial acceleration and T's mobilities p (T's own acceleration, needed to cancel
-its mass share, is expressed through them: BeamElement::addMassShares). The beam frame's (alpha_B, a_B) follow from F's
-spatial acceleration, x_I = E acc + e0; the normal modes are eliminated (Schur complement), so
-the beam's force on Simbody is E^T (b - dI (E acc + e0)). Every Simbody body the beam created
-(the tip body, and the frame body if it made it) carries a spherical mass share centred at its
-origin; the element applies M_S A_S - m_S g to it, cancelling exactly the inertia and the
-Force::Gravity weight Simbody gives that share. */
+its mass share, is expressed through them: BeamElement::addMassShares). The beam frame's
+(alpha_B, a_B) follow from F's spatial acceleration, x_I = E acc + e0; the normal modes are
+eliminated (Schur complement), so the beam's force on Simbody is E^T (b - dI (E acc + e0)).
+Every Simbody body the beam created (the tip body, and the frame body if it made it) carries a
+spherical mass share centred at its origin; the element applies M_S A_S - m_S g to it,
+cancelling exactly the inertia and the gravity weight Simbody gives that share. An inextensible
+beam adds one constraint, ubar_b = 0 (BeamElement::addAxialConstraint, theory §9). */
 
 #include <functional>
 #include <memory>
@@ -103,7 +104,7 @@ private:
     /** The Simbody bodies carrying a mass share: the tip body, and the frame body if the beam
     created it. */
     std::vector<const SimTK::MobilizedBody*> getShareBodies() const;
-    /** The inextensibility constraint's terms of `lin` (before folding). */
+    /** The inextensibility constraint's terms of `lin`, on the interface (A_F, pddot). */
     void addAxialConstraint(const Reduced& r, InterfaceLinearization& lin) const;
     /** Index, among the tip mobilities, of the translation along the beam axis. */
     int getAxialMobility() const;

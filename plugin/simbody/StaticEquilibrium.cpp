@@ -68,16 +68,15 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
                                                const StaticEquilibriumOptions& options) {
     const SimTK::MultibodySystem& system = beams.getMultibodySystem();
     system.realize(state, SimTK::Stage::Position);
-    for (const DeadForce& f : forces)
-        if (!f.body.isInSubsystem() || &f.body.getMatterSubsystem().getSystem() != &system)
-            throw std::invalid_argument(
-                "solveStaticEquilibrium: a DeadForce's body is not a body of the beams' "
-                "MultibodySystem; apply loads to bodies of the system being solved");
+    const auto requireBodyOfSystem = [&](const SimTK::MobilizedBody& body, const char* load) {
+        if (!body.isInSubsystem() || &body.getMatterSubsystem().getSystem() != &system)
+            throw std::invalid_argument(std::string("solveStaticEquilibrium: a ") + load +
+                                        "'s body is not a body of the beams' MultibodySystem; "
+                                        "apply loads to bodies of the system being solved");
+    };
+    for (const DeadForce& f : forces) requireBodyOfSystem(f.body, "DeadForce");
     for (const CoordinateMoment& m : moments) {
-        if (!m.body.isInSubsystem() || &m.body.getMatterSubsystem().getSystem() != &system)
-            throw std::invalid_argument(
-                "solveStaticEquilibrium: a CoordinateMoment's body is not a body of the beams' "
-                "MultibodySystem");
+        requireBodyOfSystem(m.body, "CoordinateMoment");
         const int nq = m.body.getNumQ(state);
         if (m.coordinate < 0 || m.coordinate >= nq)
             throw std::invalid_argument(

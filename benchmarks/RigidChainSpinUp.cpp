@@ -56,10 +56,6 @@ RigidChainResult runRigidChainSpinUp(
     if (o.segments < 1)
         throw std::invalid_argument("segments must be at least 1; got " +
                                     std::to_string(o.segments));
-    if (!(o.duration > 0)) throw std::invalid_argument("duration must be positive");
-    if (!(o.accuracy > 0)) throw std::invalid_argument("accuracy must be positive");
-    if (!(o.reportInterval > 0)) throw std::invalid_argument("reportInterval must be positive");
-    if (!(o.spinUpTime > 0)) throw std::invalid_argument("spinUpTime must be positive");
 
     MultibodySystem system;
     SimbodyMatterSubsystem matter(system);
@@ -67,13 +63,13 @@ RigidChainResult runRigidChainSpinUp(
     // The hub's motion is prescribed, so its mass properties only need to be valid.
     MobilizedBody::Pin hub(matter.Ground(), Transform(),
                            Body::Rigid(MassProperties(1, Vec3(0), UnitInertia(1))), Transform());
-    examples::prescribeSpinUp(hub, o.omega, o.spinUpTime);
+    examples::prescribeSpinUp(hub, o.manoeuvre);
     const RigidChain chain =
         addRigidChain(forces, hub, o.segments, o.youngsModulus, o.stiffnessDamping);
     const MobilizedBody& tip = chain.segments.back();
 
-    examples::SpinUpRun run{o.integrator, o.accuracy, o.duration, o.reportInterval,
-                            std::numeric_limits<double>::infinity()};
+    examples::SpinUpRun run = o.run;
+    run.divergenceLimit = std::numeric_limits<double>::infinity();
     return examples::integrateSpinUp(
         system, run,
         [&](const State& s) {

@@ -34,17 +34,14 @@ namespace flexbeam {
 namespace benchmarks {
 
 struct RigidChainOptions {
-    int segments = 8;                    ///< N rigid segments
-    double youngsModulus = 6.8952e10;    ///< E [Pa], as in SpinUpOptions
-    double omega = 4.0;                  ///< final spin rate [rad/s]
-    double spinUpTime = 15.0;            ///< T [s]
-    double duration = 20.0;              ///< simulated time [s]
-    double accuracy = 1e-6;              ///< integrator accuracy
-    double reportInterval = 0.01;        ///< [s]
-    std::string integrator = "rkmerson"; ///< "rkmerson" or "cpodes"
+    int segments = 8;                  ///< N rigid segments
+    double youngsModulus = 6.8952e10;  ///< E [Pa], as in SpinUpOptions
     /** beta of stiffness-proportional joint damping, c = beta k on every joint [s]; 0 (the
     benchmark) is undamped. The same damping law as SpinUpOptions::stiffnessDamping. */
     double stiffnessDamping = 0;
+    examples::SpinUpManoeuvre manoeuvre;
+    /** As the beam's; the chain never diverges, so run.divergenceLimit is not used. */
+    examples::SpinUpRun run;
 };
 
 /** The flexible beam's result (SpinUp.h); the chain never diverges, so `diverged` stays false. */

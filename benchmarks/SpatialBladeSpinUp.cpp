@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "ReportLoop.h"
 #include "SpinUp.h"
 #include "flexbeam/FlexibleBeam.h"
 
@@ -16,7 +17,7 @@ namespace {
 using namespace SimTK;
 
 const double kLength = 1.0, kChord = 0.05, kThickness = 0.005, kPitch = 20 * Pi / 180;
-const double kOmega = 10.0, kSpinUpTime = 2.0, kReportInterval = 0.005;
+const examples::SpinUpManoeuvre kManoeuvre{10.0, 2.0};  // Omega [rad/s], T [s]
 
 BeamSection bladeSection() {
     return BeamSection::rectangle(/*E*/ 7.0e10, /*G*/ 2.6e10, /*rho*/ 2700, kChord, kThickness);
@@ -54,9 +55,10 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
     if (o.segments < 0) throw std::invalid_argument("segments must be >= 0 (0: FlexBeam)");
     if (o.beams < 1) throw std::invalid_argument("beams must be at least 1");
     if (o.modes < 0) throw std::invalid_argument("modes must be >= 0");
-    if (!(o.accuracy > 0 && o.accuracy < 1)) throw std::invalid_argument("accuracy must be in (0, 1)");
+    if (!(o.run.accuracy > 0 && o.run.accuracy < 1))
+        throw std::invalid_argument("accuracy must be in (0, 1)");
     if (!(o.stiffnessDamping >= 0)) throw std::invalid_argument("stiffnessDamping must be >= 0");
-    if (!(o.duration > 0)) throw std::invalid_argument("duration must be positive");
+    examples::checkReportSchedule(o.run.duration, o.run.reportInterval);
 
     MultibodySystem system;
     SimbodyMatterSubsystem matter(system);
@@ -68,7 +70,7 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
     MobilizedBody::Pin hub(matter.Ground(), Transform(Rotation(-Pi / 2, XAxis)),
                            Body::Rigid(MassProperties(hubMass, Vec3(0), Inertia(0.1))),
                            Transform());
-    examples::prescribeSpinUp(hub, kOmega, kSpinUpTime);
+    examples::prescribeSpinUp(hub, kManoeuvre);
     const Transform X_HB(Rotation(kPitch, XAxis));  // the blade's root section, pitched
 
     std::unique_ptr<FlexibleBeamSeries> series;
@@ -92,19 +94,17 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
     State state = system.realizeTopology();
     SpatialBladeResult result;
     result.states = state.getNY();
-    const std::unique_ptr<Integrator> integrator = examples::makeIntegrator(o.integrator, system);
-    integrator->setAccuracy(o.accuracy);
+    const std::unique_ptr<Integrator> integrator = examples::makeIntegrator(o.run.integrator, system);
+    integrator->setAccuracy(o.run.accuracy);
     integrator->initialize(state);
-    const int reports = int(std::lround(o.duration / kReportInterval));
-    for (int i = 0; i <= reports; ++i) {
-        const double t = i * kReportInterval;
-        while (integrator->getTime() < t) integrator->stepTo(t);
-        const State& s = integrator->getState();
-        system.realize(s, Stage::Report);
+    examples::integrateWithReports(system, *integrator, o.run.duration, o.run.reportInterval,
+                                   [&](const State& s) {
         const Vec3 p_H = ~hub.getBodyTransform(s) * tip.findStationLocationInGround(s, tipStation);
-        if (std::abs(p_H[2]) > std::abs(result.maxFlap)) result.maxFlap = p_H[2], result.timeOfMaxFlap = t;
+        if (std::abs(p_H[2]) > std::abs(result.maxFlap))
+            result.maxFlap = p_H[2], result.timeOfMaxFlap = s.getTime();
         if (std::abs(p_H[1]) > std::abs(result.maxLag)) result.maxLag = p_H[1];
-    }
+        return true;
+    });
     result.steps = integrator->getNumStepsTaken();
     return result;
 }

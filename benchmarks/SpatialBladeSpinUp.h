@@ -26,9 +26,10 @@ measure and rejected: they do not converge monotonically with the chain's segmen
 segments gave ratios of successive differences of 1.8 and -13 instead of 4), so no reference
 could be extrapolated from them. */
 
+#include <limits>
 #include <string>
 
-#include "flexbeam/BuildCheck.h"
+#include "SpinUp.h"
 
 namespace flexbeam {
 namespace benchmarks {
@@ -37,11 +38,11 @@ struct SpatialBladeOptions {
     int segments = 0;  ///< > 0: the rigid chain of that many segments; 0: FlexBeam
     int beams = 1;     ///< FlexBeam: beams in series
     int modes = 2;     ///< FlexBeam: normal modes per beam
-    std::string integrator = "rkmerson";  ///< or "cpodes"
-    double accuracy = 1e-6;
     /** beta [s]: D = beta K for the beam, c = beta k on every chain spring; 0: undamped. */
     double stiffnessDamping = 0;
-    double duration = 3.0;  ///< simulated time [s]
+    /** 3 s simulated, reported every 5 ms (run.divergenceLimit is not used). */
+    examples::SpinUpRun run{"rkmerson", 1e-6, 3.0, 0.005,
+                            std::numeric_limits<double>::infinity()};
 };
 
 struct SpatialBladeResult {

@@ -1,5 +1,5 @@
 /** @file
-Accuracy per cost on the planar spin-up (issue #4; DESIGN.md §6). One run measures, on this
+Accuracy per cost on the planar spin-up (README, "Benchmarks"; docs/simbody.md §7). One run measures, on this
 machine and under the same load:
   1. FlexBeam with 1, 2, 4 beams in series and 1-4 normal modes per beam;
   2. the native Simbody alternative, a chain of N rigid segments with rotational springs;
@@ -27,6 +27,7 @@ rho Omega^2 L^2 / E = 4e-5 of the length's effect: far below the 0.5 % accuracy 
 #include <string>
 #include <vector>
 
+#include "CommandLine.h"
 #include "RigidChainSpinUp.h"
 #include "SpatialBladeSpinUp.h"
 #include "SpinUp.h"
@@ -40,20 +41,6 @@ using flexbeam::examples::SpinUpModel;
 using flexbeam::examples::SpinUpOptions;
 using flexbeam::examples::SpinUpResult;
 
-const char* const kUsage =
-    "usage: spinup_benchmark [options]\n"
-    "  --runs K        timed repetitions per case, median reported (default 3; a case stops\n"
-    "                  repeating once it has used --budget seconds)\n"
-    "  --budget S      wall-time budget per case [s] (default 30)\n"
-    "  --max-segments N  finest rigid chain: 4, 8, 16, ... segments up to N (default 128)\n"
-    "  --spatial-max-segments N  finest undamped chain of the spatial section (default 16;\n"
-    "                  32 adds about 3 minutes)\n"
-    "  --quick         smoke run: 2 s simulated, few cases, one run each (numbers not meaningful)\n"
-    "  --section S     only one part: accuracy (the models, the reference and the speed ratio),\n"
-    "                  linear, series, flexibility, integrators or spatial (the 3D blade)\n"
-    "                  (default all); headline: the\n"
-    "                  headline ratios in a few minutes (not part of all)\n"
-    "  --help          this text\n";
 
 struct Settings {
     int runs = 3;
@@ -80,14 +67,14 @@ std::string shortNumber(double x) {
 }
 
 Row measureBeam(const Settings& settings, SpinUpOptions options, const std::string& model) {
-    options.duration = settings.duration;
+    options.run.duration = settings.duration;
     SpinUpResult result;
     const Timed t = timeMedian([&] { result = flexbeam::examples::runSpinUp(options); },
                                settings.runs, settings.budget);
     std::string configuration = std::to_string(options.beams) + " beam(s) x " +
-                                std::to_string(options.modes) + " modes, " + options.integrator;
+                                std::to_string(options.modes) + " modes, " + options.run.integrator;
     if (options.stiffnessDamping > 0) configuration += ", beta=" + shortNumber(options.stiffnessDamping);
-    if (options.accuracy != 1e-6) configuration += ", acc=" + shortNumber(options.accuracy);
+    if (options.run.accuracy != 1e-6) configuration += ", acc=" + shortNumber(options.run.accuracy);
     if (options.axial == flexbeam::AxialModel::Dynamic) configuration += ", dynamic axial";
     if (options.elementsPerBeam != SpinUpOptions().elementsPerBeam)
         configuration += ", " + std::to_string(options.elementsPerBeam) + " elements";
@@ -100,10 +87,10 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
                  double accuracy = 1e-6, double stiffnessDamping = 0) {
     flexbeam::benchmarks::RigidChainOptions options;
     options.segments = segments;
-    options.accuracy = accuracy;
+    options.run.accuracy = accuracy;
     options.stiffnessDamping = stiffnessDamping;
-    options.duration = settings.duration;
-    options.integrator = integrator;
+    options.run.duration = settings.duration;
+    options.run.integrator = integrator;
     flexbeam::benchmarks::RigidChainResult result;
     const Timed t = timeMedian(
         [&] { result = flexbeam::benchmarks::runRigidChainSpinUp(options); }, settings.runs,
@@ -186,23 +173,24 @@ struct RigidBodyOnPin {
                 SimTK::Vec3(-length / 2, 0, 0)) * mass);
         SimTK::MobilizedBody::Pin pin(matter.Ground(), SimTK::Transform(), SimTK::Body::Rigid(rod),
                                       SimTK::Transform());
-        flexbeam::examples::prescribeSpinUp(pin, 4.0, 15.0);
+        flexbeam::examples::prescribeSpinUp(pin, SpinUpOptions().manoeuvre);
     }
 };
 
+/** The rigid body integrated and reported exactly as the beam (integrateSpinUp, the beam's
+default run settings), so that the two times differ only by the model. */
 Timed timeRigidBodySpinUp(const Settings& settings) {
+    flexbeam::examples::SpinUpRun run = SpinUpOptions().run;
+    run.duration = settings.duration;
     return timeMedian(
         [&] {
             RigidBodyOnPin rigid;
-            SimTK::State s = rigid.system.realizeTopology();
-            SimTK::RungeKuttaMersonIntegrator integrator(rigid.system);
-            integrator.setAccuracy(1e-6);
-            integrator.initialize(s);
-            const int reports = int(std::lround(settings.duration / 0.01));
-            for (int i = 0; i <= reports; ++i) {
-                while (integrator.getTime() < i * 0.01) integrator.stepTo(i * 0.01);
-                rigid.system.realize(integrator.getState(), SimTK::Stage::Report);
-            }
+            flexbeam::examples::integrateSpinUp(
+                rigid.system, run,
+                [](const SimTK::State& s) {
+                    return flexbeam::examples::SpinUpSample{s.getTime(), 0, 0, 0};
+                },
+                nullptr);
         },
         settings.runs, settings.budget);
 }
@@ -221,7 +209,7 @@ zeta = 0.0015. Undamped, those fast modes must be followed by any integrator hel
 accuracy. */
 SpinUpOptions recommendedOptions(int beams, int modes) {
     SpinUpOptions o = beamOptions(beams, modes);
-    o.integrator = "cpodes";
+    o.run.integrator = "cpodes";
     o.stiffnessDamping = 1e-3;
     return o;
 }
@@ -289,7 +277,7 @@ double compareAccuracyAndCost(const Settings& settings) {
                                           : std::vector<double>{1e-3, 1e-4, 1e-5}) {
         for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2}) {
             SpinUpOptions o = recommendedOptions(b, 2);
-            o.accuracy = accuracy;
+            o.run.accuracy = accuracy;
             looseBeams.push_back(measureBeam(settings, o, "FlexBeam"));
         }
         for (int n : settings.quick ? std::vector<int>{8} : std::vector<int>{16, 32})
@@ -330,7 +318,7 @@ double compareAccuracyAndCost(const Settings& settings) {
 stable, so both models can run the same manoeuvre. */
 void compareWithLinearModel(const Settings& settings) {
     SpinUpOptions secondOrder = beamOptions(1, 2), linear = beamOptions(1, 2);
-    secondOrder.omega = linear.omega = 2.0;
+    secondOrder.manoeuvre.omega = linear.manoeuvre.omega = 2.0;
     linear.linear = true;
     const Row slow2 = measureBeam(settings, secondOrder, "FlexBeam");
     const Row slow1 = measureBeam(settings, linear, "linear FFR");
@@ -384,7 +372,7 @@ void compareIntegrators(const Settings& settings, double reference) {
     for (const std::string name : {"rkmerson", "cpodes"}) {
         for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2}) {
             SpinUpOptions o = beamOptions(b, 2);
-            o.integrator = name;
+            o.run.integrator = name;
             rows.push_back(measureBeam(settings, o, "FlexBeam"));
         }
         rows.push_back(measureChain(settings, settings.quick ? 8 : 16, name));
@@ -392,7 +380,7 @@ void compareIntegrators(const Settings& settings, double reference) {
     for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2})
         for (const std::string name : {"rkmerson", "cpodes"}) {
             SpinUpOptions o = recommendedOptions(b, 2);
-            o.integrator = name;
+            o.run.integrator = name;
             rows.push_back(measureBeam(settings, o, "FlexBeam"));
         }
     printRows(rows, reference);
@@ -421,7 +409,7 @@ void printHeadline(const Settings& settings) {
         beams.push_back(measureBeam(settings, recommendedOptions(bm.first, bm.second), "FlexBeam"));
     for (int b : {1, 2}) {
         SpinUpOptions o = recommendedOptions(b, 1);
-        o.accuracy = 1e-4;
+        o.run.accuracy = 1e-4;
         beams.push_back(measureBeam(settings, o, "FlexBeam"));
     }
     std::printf("Headline: spin-up, %.0f s simulated; accuracy 1e-6 unless acc; inextensible axis "
@@ -483,9 +471,9 @@ BladeRow measureBlade(const Settings& settings, const flexbeam::benchmarks::Spat
     row.configuration = o.segments > 0 ? std::to_string(o.segments) + " segments"
                                        : std::to_string(o.beams) + " beam(s) x " +
                                              std::to_string(o.modes) + " modes";
-    row.configuration += ", " + o.integrator;
+    row.configuration += ", " + o.run.integrator;
     if (o.stiffnessDamping > 0) row.configuration += ", beta=" + shortNumber(o.stiffnessDamping);
-    if (o.accuracy != 1e-6) row.configuration += ", acc=" + shortNumber(o.accuracy);
+    if (o.run.accuracy != 1e-6) row.configuration += ", acc=" + shortNumber(o.run.accuracy);
     return row;
 }
 
@@ -495,15 +483,15 @@ void compareSpatialBlade(const Settings& settings) {
     const double duration = settings.quick ? 0.2 : 3.0;
     const auto chain = [&](int segments, const std::string& integrator, double beta) {
         SpatialBladeOptions o;
-        o.segments = segments, o.integrator = integrator, o.stiffnessDamping = beta;
-        o.duration = duration;
+        o.segments = segments, o.run.integrator = integrator, o.stiffnessDamping = beta;
+        o.run.duration = duration;
         return measureBlade(settings, o);
     };
     const auto beam = [&](int beams, int modes, const std::string& integrator, double beta,
                           double accuracy) {
         SpatialBladeOptions o;
-        o.beams = beams, o.modes = modes, o.integrator = integrator, o.stiffnessDamping = beta;
-        o.accuracy = accuracy, o.duration = duration;
+        o.beams = beams, o.modes = modes, o.run.integrator = integrator, o.stiffnessDamping = beta;
+        o.run.accuracy = accuracy, o.run.duration = duration;
         return measureBlade(settings, o);
     };
     // beta = 1e-4 s damps the stiffest (torsion, ~3400 rad/s) modes at zeta ~ 0.17 and the first
@@ -585,53 +573,34 @@ void run(const Settings& settings) {
     if (all) compareSpatialBlade(settings);
 }
 
-Settings parse(int argc, char** argv) {
-    Settings s;
-    for (int i = 1; i < argc; ++i) {
-        const std::string flag = argv[i];
-        const auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-            return argv[++i];
-        };
-        const auto number = [&](double low) {
-            const std::string text = value();
-            char* end = nullptr;
-            const double v = std::strtod(text.c_str(), &end);
-            if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < low)
-                throw std::invalid_argument(flag + " must be a number >= " + std::to_string(low) +
-                                            "; got '" + text + "'");
-            return v;
-        };
-        if (flag == "--help") {
-            std::cout << kUsage;
-            std::exit(0);
-        } else if (flag == "--runs") s.runs = int(number(1));
-        else if (flag == "--budget") s.budget = number(0);
-        else if (flag == "--max-segments") s.maxSegments = int(number(8));
-        else if (flag == "--spatial-max-segments") s.spatialMaxSegments = int(number(16));
-        else if (flag == "--quick") s.quick = true, s.runs = 1, s.duration = 2;
-        else if (flag == "--section") {
-            s.section = value();
-            if (s.section != "all" && s.section != "accuracy" && s.section != "linear" &&
-                s.section != "series" && s.section != "flexibility" &&
-                s.section != "integrators" && s.section != "headline" && s.section != "spatial")
-                throw std::invalid_argument("--section must be all, accuracy, linear, series, "
-                                            "flexibility, integrators, spatial or headline; got '" +
-                                            s.section + "'");
-        }
-        else throw std::invalid_argument("unknown option '" + flag + "' (see --help)");
-    }
-    return s;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        run(parse(argc, argv));
-        return 0;
-    } catch (const std::exception& e) {
-        std::cerr << "spinup_benchmark: " << e.what() << "\n" << kUsage;
-        return 2;
-    }
+    using namespace flexbeam::examples;
+    Settings settings;
+    CommandLine command(
+        "spinup_benchmark",
+        "Accuracy per cost of FlexBeam against rigid-segment chains on the spin-up.");
+    command.addCount("--runs", settings.runs, 1, 100,
+                     "timed repetitions per case, median reported (a case stops repeating once "
+                     "it has used --budget seconds)");
+    command.addNumber("--budget", settings.budget, NumberRange::between(0, 1e5),
+                      "wall-time budget per case [s]");
+    command.addCount("--max-segments", settings.maxSegments, 8, 1024,
+                     "finest rigid chain: 4, 8, 16, ... segments up to N");
+    command.addCount("--spatial-max-segments", settings.spatialMaxSegments, 16, 256,
+                     "finest undamped chain of the spatial section (32 adds about 3 minutes)");
+    command.addSwitch("--quick", settings.quick,
+                      "smoke run: 2 s simulated, few cases, one run each (numbers not "
+                      "meaningful)");
+    command.addChoice("--section", settings.section,
+                      {"all", "accuracy", "linear", "series", "flexibility", "integrators",
+                       "spatial", "headline"},
+                      "only one part (headline: the headline ratios in a few minutes, not part "
+                      "of all)");
+    return runExample(command, argc, argv, [&] {
+        if (settings.quick) settings.runs = 1, settings.duration = 2;
+        run(settings);
+        return int(kExitSuccess);
+    });
 }

@@ -1,8 +1,15 @@
 # Bundled examples; each executable is named like its folder.
 
+# What every example shares: the command-line parser, the atomic output file, the report loop.
+add_library(flexbeam_examples_common STATIC common/CommandLine.cpp common/AtomicOutputFile.cpp
+                                            common/ReportLoop.cpp common/Visualization.cpp)
+target_include_directories(flexbeam_examples_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(flexbeam_examples_common PUBLIC flexbeam)
+flexbeam_set_warnings(flexbeam_examples_common)
+
 add_library(flexbeam_spinup STATIC spinup/SpinUp.cpp)
 target_include_directories(flexbeam_spinup PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/spinup)
-target_link_libraries(flexbeam_spinup PUBLIC flexbeam)
+target_link_libraries(flexbeam_spinup PUBLIC flexbeam_examples_common)
 flexbeam_set_warnings(flexbeam_spinup)
 
 add_executable(spinup spinup/main.cpp)
@@ -12,7 +19,7 @@ flexbeam_set_warnings(spinup)
 
 add_library(flexbeam_princeton STATIC princeton/Princeton.cpp)
 target_include_directories(flexbeam_princeton PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/princeton)
-target_link_libraries(flexbeam_princeton PUBLIC flexbeam)
+target_link_libraries(flexbeam_princeton PUBLIC flexbeam_examples_common)
 flexbeam_set_warnings(flexbeam_princeton)
 
 add_executable(princeton princeton/main.cpp)
@@ -22,7 +29,7 @@ flexbeam_set_warnings(princeton)
 
 add_library(flexbeam_campbell STATIC campbell/Campbell.cpp)
 target_include_directories(flexbeam_campbell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/campbell)
-target_link_libraries(flexbeam_campbell PUBLIC flexbeam)
+target_link_libraries(flexbeam_campbell PUBLIC flexbeam_examples_common)
 flexbeam_set_warnings(flexbeam_campbell)
 
 add_executable(campbell campbell/main.cpp)
@@ -31,6 +38,6 @@ set_target_properties(campbell PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRE
 flexbeam_set_warnings(campbell)
 
 add_executable(flexible_arm flexible_arm/main.cpp)
-target_link_libraries(flexible_arm PRIVATE flexbeam)
+target_link_libraries(flexible_arm PRIVATE flexbeam_examples_common)
 set_target_properties(flexible_arm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/flexible_arm)
 flexbeam_set_warnings(flexible_arm)

@@ -69,7 +69,7 @@ TEST(RigidChain, SpinUpConvergesAsOneOverNSquared) {
     double peak[3];
     for (int i = 0; i < 3; ++i) {
         benchmarks::RigidChainOptions o;
-        o.segments = 4 << i, o.duration = 4;
+        o.segments = 4 << i, o.run.duration = 4;
         peak[i] = benchmarks::runRigidChainSpinUp(o).maxDeflection;
     }
     EXPECT_LT(peak[0], -0.1);
@@ -81,10 +81,10 @@ TEST(RigidChain, RejectsBadOptions) {
     o.segments = 0;
     EXPECT_THROW(benchmarks::runRigidChainSpinUp(o), std::invalid_argument);
     o = benchmarks::RigidChainOptions();
-    o.duration = 0;
+    o.run.duration = 0;
     EXPECT_THROW(benchmarks::runRigidChainSpinUp(o), std::invalid_argument);
     o = benchmarks::RigidChainOptions();
-    o.integrator = "euler";
+    o.run.integrator = "euler";
     EXPECT_THROW(benchmarks::runRigidChainSpinUp(o), std::invalid_argument);
 }
 

@@ -19,7 +19,7 @@ using benchmarks::SpatialBladeResult;
 SpatialBladeResult run(int segments, int beams = 1) {
     SpatialBladeOptions o;
     o.segments = segments, o.beams = beams, o.modes = 2;
-    o.duration = 0.3;  // the first swing, which holds the run's largest excursions
+    o.run.duration = 0.3;  // the first swing, which holds the run's largest excursions
     return benchmarks::runSpatialBladeSpinUp(o);
 }
 
@@ -43,7 +43,7 @@ TEST(SpatialBlade, RejectsBadOptions) {
     o.segments = -1;
     EXPECT_THROW(benchmarks::runSpatialBladeSpinUp(o), std::invalid_argument);
     o = SpatialBladeOptions();
-    o.accuracy = 0;
+    o.run.accuracy = 0;
     EXPECT_THROW(benchmarks::runSpatialBladeSpinUp(o), std::invalid_argument);
 }
 

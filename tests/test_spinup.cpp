@@ -35,7 +35,7 @@ TEST(SpinUp, HubAngleFollowsEquation36) {
 
 TEST(SpinUp, OneBeamTwoModesMatchesTheConvergedSolution) {
     examples::SpinUpOptions options;
-    options.duration = 9;  // the peak is near 6.8 s
+    options.run.duration = 9;  // the peak is near 6.8 s
     const examples::SpinUpResult r = examples::runSpinUp(options);
     EXPECT_FALSE(r.diverged);
     EXPECT_LT(r.maxDeflection, 0);  // a lag

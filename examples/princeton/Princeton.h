@@ -2,7 +2,7 @@
 #define FLEXBEAM_EXAMPLES_PRINCETON_H_
 
 /** @file
-The Princeton beam experiment (paper §3.2, Table 1; DESIGN.md §5): a cantilever whose root is
+The Princeton beam experiment (paper §3.2, Table 1; docs/simbody.md §5): a cantilever whose root is
 rotated about the beam axis by theta, under a dead vertical tip load. At theta = 0 the load
 acts along the chord (strong bending, EI = 36.28 N m^2), at 90 deg along the thickness (weak,
 EI = 2.429 N m^2). Loads 4.448, 8.896 and 13.345 N (the paper's Table 1 prints kN, a typo).

@@ -1,8 +1,12 @@
 #include "SpinUp.h"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
+
+#include "ReportLoop.h"
+#include "Visualization.h"
 
 namespace flexbeam {
 namespace examples {
@@ -36,22 +40,38 @@ private:
 const double kLength = kSpinUpLength, kArea = kSpinUpArea, kSecondMoment = kSpinUpSecondMoment,
              kDensity = kSpinUpDensity;
 
+double sinc(double x) { return std::abs(x) < 1e-4 ? 1 - x * x / 6 : std::sin(x) / x; }
+
 }  // namespace
 
 void spinUpAngle(double t, double omega, double T, double& theta, double& rate, double& accel) {
     const double pi = 3.14159265358979323846;
     if (t < T) {
-        const double c = T / (2 * pi);
-        theta = omega / T * (t * t / 2 + c * c * (std::cos(t / c) - 1));
-        rate = omega / T * (t - c * std::sin(t / c));
-        accel = omega / T * (1 - std::cos(t / c));
+        // Eq. 36 with c = T/2pi, theta = Omega/T [t^2/2 + c^2 (cos(t/c) - 1)], written through
+        // sinc so that no c^2 is formed: it neither overflows for a huge T nor cancels at
+        // small t. c^2 (cos(t/c) - 1) = -(t^2/2) sinc^2(t/2c) and c sin(t/c) = t sinc(t/c).
+        const double x = pi * t / T;  // t / 2c
+        const double s = sinc(x);
+        theta = omega / T * (t * t / 2) * (1 - s * s);
+        rate = omega / T * t * (1 - sinc(2 * x));
+        accel = omega / T * 2 * std::sin(x) * std::sin(x);  // 1 - cos(t/c)
     } else {
         theta = omega * (t - T / 2), rate = omega, accel = 0;
     }
 }
 
-void prescribeSpinUp(MobilizedBody::Pin& pin, double omega, double T) {
-    Motion::Custom(pin, new SpinUpMotion(omega, T));
+void prescribeSpinUp(MobilizedBody::Pin& pin, const SpinUpManoeuvre& manoeuvre) {
+    char text[160];
+    if (!(std::isfinite(manoeuvre.omega))) {
+        std::snprintf(text, sizeof text, "spin rate omega must be finite; got %.17g", manoeuvre.omega);
+        throw std::invalid_argument(text);
+    }
+    if (!(std::isfinite(manoeuvre.spinUpTime) && manoeuvre.spinUpTime > 0)) {
+        std::snprintf(text, sizeof text, "spin-up time T must be positive and finite; got %.17g",
+                      manoeuvre.spinUpTime);
+        throw std::invalid_argument(text);
+    }
+    Motion::Custom(pin, new SpinUpMotion(manoeuvre.omega, manoeuvre.spinUpTime));
 }
 
 SpinUpModel::SpinUpModel(const SpinUpOptions& o)
@@ -75,7 +95,7 @@ SpinUpModel::SpinUpModel(const SpinUpOptions& o)
         beams_, BeamDefinition::uniform(kLength, section, damping), o.beams, reduction,
         [&](const Body& hub) {
             MobilizedBody::Pin pin(matter_.Ground(), Transform(), hub, Transform());
-            prescribeSpinUp(pin, o.omega, o.spinUpTime);
+            prescribeSpinUp(pin, o.manoeuvre);
             return pin;
         }));
 }
@@ -96,6 +116,13 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, MultibodySys
 SpinUpResult integrateSpinUp(MultibodySystem& system, const SpinUpRun& run,
                              const std::function<SpinUpSample(const State&)>& sample,
                              const std::function<void(const SpinUpSample&)>& onSample) {
+    if (!(run.accuracy > 0 && run.accuracy < 1)) {
+        char text[120];
+        std::snprintf(text, sizeof text, "integrator accuracy must be in (0, 1); got %.17g",
+                      run.accuracy);
+        throw std::invalid_argument(text);
+    }
+    checkReportSchedule(run.duration, run.reportInterval);
     State state = system.realizeTopology();
     system.realizeModel(state);
     const std::unique_ptr<Integrator> integrator = makeIntegrator(run.integrator, system);
@@ -104,24 +131,18 @@ SpinUpResult integrateSpinUp(MultibodySystem& system, const SpinUpRun& run,
 
     SpinUpResult result;
     result.states = state.getNY();
-    const int reports = int(std::lround(run.duration / run.reportInterval));
-    for (int i = 0; i <= reports; ++i) {
-        const double t = i * run.reportInterval;
-        while (integrator->getTime() < t) integrator->stepTo(t);
-        const State& s = integrator->getState();
-        system.realize(s, Stage::Report);  // the accepted state: the validity check runs here
+    integrateWithReports(system, *integrator, run.duration, run.reportInterval,
+                         [&](const State& s) {
         const SpinUpSample report = sample(s);
         result.samples.push_back(report);
         if (onSample) onSample(report);
         if (std::abs(report.tipTransverse) > std::abs(result.maxDeflection))
             result.maxDeflection = report.tipTransverse, result.timeOfMax = report.time;
-        if (std::isfinite(run.divergenceLimit) &&
-            (!std::isfinite(report.tipTransverse) ||
-             std::abs(report.tipTransverse) > run.divergenceLimit)) {
-            result.diverged = true;
-            break;
-        }
-    }
+        result.diverged = std::isfinite(run.divergenceLimit) &&
+                          (!std::isfinite(report.tipTransverse) ||
+                           std::abs(report.tipTransverse) > run.divergenceLimit);
+        return !result.diverged;
+    });
     result.steps = integrator->getNumStepsTaken();
     return result;
 }
@@ -131,13 +152,8 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
     SpinUpModel model(o);
     MultibodySystem& system = model.updSystem();
     std::unique_ptr<Visualizer> visualizer;
-    if (o.visualize) {
-        visualizer.reset(new Visualizer(system));
-        system.addEventReporter(new Visualizer::Reporter(*visualizer, 1.0 / 30));
-    }
-    const SpinUpRun run{o.integrator, o.accuracy, o.duration, o.reportInterval,
-                        o.divergenceLimit};
-    return integrateSpinUp(system, run, [&](const State& s) { return model.sample(s); },
+    if (o.visualize) visualizer = startVisualizer(system);
+    return integrateSpinUp(system, o.run, [&](const State& s) { return model.sample(s); },
                            onSample);
 }
 

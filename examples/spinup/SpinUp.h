@@ -20,10 +20,27 @@ deflection instead of 0.54 m). */
 namespace flexbeam {
 namespace examples {
 
-/** The classic benchmark beam (DESIGN.md §5): length [m], area [m^2], second moment [m^4],
+/** The classic benchmark beam (docs/simbody.md §5): length [m], area [m^2], second moment [m^4],
 density [kg/m^3]. */
 constexpr double kSpinUpLength = 8.0, kSpinUpArea = 7.2968e-5, kSpinUpSecondMoment = 8.2189e-9,
                  kSpinUpDensity = 2766.67;
+
+/** How a spin-up is integrated and reported, whatever models the beam. */
+struct SpinUpRun {
+    std::string integrator = "rkmerson";  ///< as makeIntegrator()
+    double accuracy = 1e-6;               ///< integrator accuracy, in (0, 1)
+    double duration = 20.0;               ///< simulated time [s]
+    double reportInterval = 0.01;         ///< [s]
+    /** Stop (and report divergence) when the deflection is not finite or exceeds this [m];
+    infinity: never stop. */
+    double divergenceLimit = 8.0;
+};
+
+/** The hub's prescribed spin-up (eq. 36). */
+struct SpinUpManoeuvre {
+    double omega = 4.0;        ///< final spin rate [rad/s]
+    double spinUpTime = 15.0;  ///< T [s]
+};
 
 struct SpinUpOptions {
     int beams = 1;            ///< in series
@@ -33,21 +50,14 @@ struct SpinUpOptions {
     spin-up peak) or Dynamic (the paper's model with its axial vibration). */
     AxialModel axial = AxialModel::Inextensible;
     double youngsModulus = 6.8952e10;
-    double omega = 4.0;       ///< final spin rate [rad/s]
-    double spinUpTime = 15.0; ///< T [s]
-    double duration = 20.0;   ///< simulated time [s]
     int elementsPerBeam = 12; ///< finite elements used to build each beam's invariants
-    double accuracy = 1e-6;   ///< integrator accuracy
     /** beta of stiffness-proportional damping D = beta K [s]; 0 (the benchmark) is undamped. A
     small beta damps the stiff axial mode (zeta = beta omega / 2) and barely the bending ones. */
     double stiffnessDamping = 0;
-    double reportInterval = 0.01;
-    /** Stop (and report divergence) when the tip deflection exceeds this [m]. */
-    double divergenceLimit = 8.0;
+    SpinUpManoeuvre manoeuvre;
+    /** How it is integrated. The integrator "cpodes" (implicit BDF) suits stiff axial modes. */
+    SpinUpRun run;
     bool visualize = false;   ///< show the run in simbody-visualizer
-    /** "rkmerson" (explicit Runge-Kutta-Merson) or "cpodes" (implicit BDF, for stiff axial
-    modes). */
-    std::string integrator = "rkmerson";
 };
 
 struct SpinUpSample {
@@ -91,19 +101,10 @@ std::invalid_argument naming the parameter). */
 std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
                                                   SimTK::MultibodySystem& system);
 
-/** The hub's prescribed angle (eq. 36) as a Simbody Motion on `pin`. */
-void prescribeSpinUp(SimTK::MobilizedBody::Pin& pin, double omega, double T);
+/** The hub's prescribed angle (eq. 36) as a Simbody Motion on `pin`; throws
+std::invalid_argument for a non-finite omega or a T that is not positive and finite. */
+void prescribeSpinUp(SimTK::MobilizedBody::Pin& pin, const SpinUpManoeuvre& manoeuvre);
 
-/** How a spin-up is integrated and reported, whatever models the beam. */
-struct SpinUpRun {
-    std::string integrator = "rkmerson";  ///< as makeIntegrator()
-    double accuracy = 1e-6;
-    double duration = 20.0;
-    double reportInterval = 0.01;
-    /** Stop (and report divergence) when the deflection is not finite or exceeds this [m];
-    infinity: never stop. */
-    double divergenceLimit = 8.0;
-};
 
 /** Integrates `system` from its default state and reports every `run.reportInterval`: each
 accepted state is realized through Report, turned into a sample by `sample`, passed to

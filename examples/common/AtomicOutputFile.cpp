@@ -1,0 +1,92 @@
+#include "AtomicOutputFile.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include "CommandLine.h"
+
+namespace flexbeam {
+namespace examples {
+namespace {
+
+// The signal handler may only touch memory that is valid at any instant and call
+// async-signal-safe functions (unlink, signal, raise): the paths live in a fixed table.
+constexpr int kSlots = 8;
+constexpr std::size_t kPathBytes = 4096;
+char partialPaths[kSlots][kPathBytes];
+volatile std::sig_atomic_t slotInUse[kSlots];
+const int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+
+extern "C" void removePartialFilesAndReraise(int signal) {
+    for (int i = 0; i < kSlots; ++i)
+        if (slotInUse[i]) ::unlink(partialPaths[i]);
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+}
+
+int claimSlot(const std::string& partial) {
+    static bool handlersInstalled = false;
+    if (!handlersInstalled) {
+        for (int s : kCleanupSignals) std::signal(s, removePartialFilesAndReraise);
+        handlersInstalled = true;
+    }
+    if (partial.size() >= kPathBytes) return -1;  // too long to register: still written safely
+    for (int i = 0; i < kSlots; ++i)
+        if (!slotInUse[i]) {
+            std::memcpy(partialPaths[i], partial.c_str(), partial.size() + 1);
+            slotInUse[i] = 1;
+            return i;
+        }
+    return -1;
+}
+
+bool isDirectory(const std::string& path) {
+    struct stat info;
+    return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+}
+
+}  // namespace
+
+AtomicOutputFile::AtomicOutputFile(const std::string& path, const std::string& flag)
+    : path_(path), partial_(path + ".partial") {
+    if (path.empty()) throw UsageError(flag + " needs a file path; got ''");
+    if (isDirectory(path))
+        throw UsageError(flag + " names a directory ('" + path + "'); give a file path");
+    signalSlot_ = claimSlot(partial_);
+    out_.open(partial_);
+    if (!out_) {
+        discard();
+        throw UsageError("cannot write the output file '" + path + "' (give " + flag +
+                         " a path in a writable directory)");
+    }
+}
+
+AtomicOutputFile::~AtomicOutputFile() {
+    if (!committed_) discard();
+}
+
+void AtomicOutputFile::discard() {
+    if (out_.is_open()) out_.close();
+    std::remove(partial_.c_str());
+    if (signalSlot_ >= 0) slotInUse[signalSlot_] = 0;
+    signalSlot_ = -1;
+}
+
+void AtomicOutputFile::commit() {
+    out_.close();
+    if (!out_ || std::rename(partial_.c_str(), path_.c_str()) != 0) {
+        discard();
+        throw std::runtime_error("could not finish writing '" + path_ + "'");
+    }
+    if (signalSlot_ >= 0) slotInUse[signalSlot_] = 0;
+    signalSlot_ = -1;
+    committed_ = true;
+}
+
+}  // namespace examples
+}  // namespace flexbeam

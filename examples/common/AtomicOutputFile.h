@@ -1,0 +1,44 @@
+#ifndef FLEXBEAM_EXAMPLES_COMMON_ATOMICOUTPUTFILE_H_
+#define FLEXBEAM_EXAMPLES_COMMON_ATOMICOUTPUTFILE_H_
+
+/** @file
+The examples' one output writer: a file that appears complete or not at all. */
+
+#include <fstream>
+#include <string>
+
+namespace flexbeam {
+namespace examples {
+
+/** Text written to "<path>.partial" and renamed to `path` by commit(). The .partial file is
+created by the constructor, so an unwritable path (missing directory, a directory, no
+permission) fails before any work, with a UsageError naming `flag`. It is removed when the object
+is destroyed uncommitted (an exception ended the run) and when the program is stopped by SIGINT,
+SIGTERM, SIGHUP or SIGQUIT (the handler removes it, then lets the signal end the program as it
+would have). Only SIGKILL can leave it behind. */
+class AtomicOutputFile {
+public:
+    AtomicOutputFile(const std::string& path, const std::string& flag);
+    ~AtomicOutputFile();
+    AtomicOutputFile(const AtomicOutputFile&) = delete;
+    AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
+
+    std::ostream& stream() { return out_; }
+    const std::string& getPath() const { return path_; }
+    /** Closes and renames into place; throws std::runtime_error if any write failed (the
+    .partial file is then removed). */
+    void commit();
+
+private:
+    void discard();
+
+    std::string path_, partial_;
+    std::ofstream out_;
+    int signalSlot_ = -1;  // entry in the signal handler's table of files to remove
+    bool committed_ = false;
+};
+
+}  // namespace examples
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_EXAMPLES_COMMON_ATOMICOUTPUTFILE_H_

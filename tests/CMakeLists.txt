@@ -19,6 +19,7 @@ flexbeam_model_test(test_invariants)
 flexbeam_model_test(test_second_order_kinematics)
 flexbeam_model_test(test_centrifugal_stiffening)
 flexbeam_model_test(test_beam_dynamics)
+flexbeam_model_test(test_api_fuzz)
 
 # The build must refuse -DNDEBUG (flexbeam/BuildCheck.h): compiling this object must fail.
 add_library(ndebug_must_not_compile OBJECT EXCLUDE_FROM_ALL ndebug_must_not_compile.cpp)
@@ -42,6 +43,8 @@ endfunction()
 flexbeam_simbody_test(test_coupling_equivalence)
 flexbeam_simbody_test(test_flexible_beam)
 flexbeam_simbody_test(test_inextensible)
+flexbeam_simbody_test(test_input_validation)
+flexbeam_simbody_test(test_api_fuzz_simbody)
 
 add_executable(test_spinup test_spinup.cpp)
 target_link_libraries(test_spinup PRIVATE flexbeam_spinup GTest::gtest_main)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The examples' command lines (issue #4): exact output formats, clear failures for bad flags and
-# unwritable outputs, and no half-written CSV. Usage: examples_cli.sh <build dir>
+# The examples' command lines: exact output formats, clear failures for bad flags and unwritable
+# outputs, exit statuses, and no half-written CSV. Usage: examples_cli.sh <build dir>
 set -u
 bin="$(cd "$1" && pwd)/examples"
 work=$(mktemp -d)
@@ -60,6 +60,79 @@ if timeout 60 "$bin/princeton/princeton" --out /nonexistent-dir/p.csv > /dev/nul
   fail "princeton wrote to an unwritable path"
 fi
 [ $(( $(date +%s) - start )) -lt 10 ] || fail "princeton solved before failing on the output path"
+
+# Every flag of every example and of the benchmark, with bad values: exit status 2 (bad command
+# line), a message naming the flag, and no output file written.
+sweep() {  # program, flag, bad values...
+  local program=$1 flag=$2
+  shift 2
+  local value
+  for value in "$@"; do
+    rm -f out.csv
+    local err status
+    err=$("$program" "$flag" "$value" --out out.csv 2>&1 > /dev/null)
+    status=$?
+    [ "$status" -eq 2 ] || fail "$(basename "$program") $flag '$value': exit $status, expected 2"
+    echo "$err" | grep -q -- "$flag" || fail "$(basename "$program") $flag '$value': message does not name $flag: $err"
+    [ ! -e out.csv ] || fail "$(basename "$program") $flag '$value' wrote its output"
+  done
+}
+numbers="x '' nan inf -inf 1e999 1e-999 0x 1,2 ' 1'"
+counts="-1 1.5 4294967298 99999999999999999999 1e3"
+spinup="$bin/spinup/spinup"
+eval sweep "$spinup" --beams 0 101 $counts $numbers
+eval sweep "$spinup" --modes 21 $counts $numbers
+eval sweep "$spinup" --E 0 -1 1e-300 1e300 $numbers
+eval sweep "$spinup" --omega 1e6 -1e6 $numbers
+eval sweep "$spinup" --T 0 -1 1e300 $numbers
+eval sweep "$spinup" --duration 0 -1 3e7 1e300 $numbers
+eval sweep "$spinup" --accuracy 0 1 2 1e-300 $numbers
+eval sweep "$spinup" --stiffness-damping -1 2 $numbers
+sweep "$spinup" --axial stretchy "" DYNAMIC
+sweep "$spinup" --integrator euler "" RKMERSON
+princeton="$bin/princeton/princeton"
+eval sweep "$princeton" --beams 0 51 "1," ",1" "1,,2" "1,x" "" $counts
+eval sweep "$princeton" --modes 13 $counts $numbers
+campbell="$bin/campbell/campbell"
+eval sweep "$campbell" --beams 0 51 $counts $numbers
+eval sweep "$campbell" --modes 1 21 $counts $numbers
+eval sweep "$campbell" --elements 1 201 $counts $numbers
+eval sweep "$bin/flexible_arm/flexible_arm" --duration 0 -1 3e7 1e300 $numbers
+# --out itself: empty, a directory, a missing directory.
+for program in "$spinup" "$princeton" "$campbell" "$bin/flexible_arm/flexible_arm"; do
+  for out in "" . /nonexistent-dir/x.csv; do
+    err=$("$program" --out "$out" 2>&1 > /dev/null)
+    status=$?
+    [ "$status" -eq 2 ] || fail "$(basename "$program") --out '$out': exit $status, expected 2"
+    echo "$err" | grep -q -- "--out" || fail "$(basename "$program") --out '$out': message does not name --out: $err"
+  done
+done
+benchmark="$bin/../benchmarks/spinup_benchmark"
+for args in "--runs 0" "--runs x" "--budget -1" "--max-segments 4" "--spatial-max-segments 8" \
+            "--section everything" "--bogus 1"; do
+  # shellcheck disable=SC2086
+  err=$("$benchmark" $args 2>&1 > /dev/null)
+  status=$?
+  [ "$status" -eq 2 ] || fail "spinup_benchmark $args: exit $status, expected 2"
+  echo "$err" | grep -q -- "${args%% *}" || fail "spinup_benchmark $args: message does not name the flag: $err"
+done
+
+# Exit status 1 when a run diverges (the linear model above its first bending frequency), with
+# the reason on stderr.
+err=$("$spinup" --linear --duration 12 --out lin.csv 2>&1 > /dev/null)
+status=$?
+[ "$status" -eq 1 ] || fail "spinup --linear (diverges): exit $status, expected 1"
+echo "$err" | grep -q "diverged" || fail "spinup --linear: stderr does not say it diverged: $err"
+
+# A run stopped by a signal leaves no .partial file behind.
+"$spinup" --duration 100000 --out sig.csv > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 50); do [ -e sig.csv.partial ] && break; sleep 0.1; done
+[ -e sig.csv.partial ] || fail "spinup did not start writing sig.csv.partial"
+kill -TERM "$pid"
+wait "$pid" 2> /dev/null
+[ ! -e sig.csv.partial ] || fail "SIGTERM left sig.csv.partial behind"
+[ ! -e sig.csv ] || fail "SIGTERM left an incomplete sig.csv"
 
 ls ./*.partial > /dev/null 2>&1 && fail "a .partial file was left behind"
 [ "$failures" -eq 0 ] && echo "examples_cli: all checks passed"

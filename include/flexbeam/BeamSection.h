@@ -76,7 +76,12 @@ enum class AxialModel {
 
 /** How the beam is discretized and reduced. */
 struct ReductionOptions {
-    int elements = 8;      ///< finite elements along the whole beam, >= 1 (>= 1 per segment)
+    /** The largest `elements`: the reduction is dense (its matrices grow as elements^2 and its
+    eigensolution as elements^3), and the invariants converge long before (16-32 elements). */
+    static constexpr int kMaxElements = 500;
+    /** Finite elements along the beam being reduced, in [1, kMaxElements] (>= 1 per segment).
+    A FlexibleBeamSeries reduces each piece with this many. */
+    int elements = 8;
     int normalModes = 2;   ///< fixed-interface normal modes kept, >= 0
     BeamVariant variant = BeamVariant::Spatial;
     /** true: the paper's second-order field (eq. 14); false: the classical linear FFR model,
@@ -95,8 +100,12 @@ struct BeamDefinition {
                                   const BeamDamping& damping = BeamDamping());
     double getLength() const;
     void validate() const;
+    /** The most pieces splitIntoEqualPieces() makes (each becomes a beam: Simbody bodies and a
+    reduction of its own). */
+    static constexpr int kMaxPieces = 1000;
     /** `count` consecutive pieces of equal length whose segments are this beam's, cut where the
-    pieces meet (for beams in series); damping is copied to every piece. */
+    pieces meet (for beams in series), count in [1, kMaxPieces]; damping is copied to every
+    piece. */
     std::vector<BeamDefinition> splitIntoEqualPieces(int count) const;
 };
 

@@ -39,8 +39,11 @@ class BeamElement;
 struct FlexibleBeamOptions {
     /** Share of the beam's mass given to each Simbody body the beam creates (the tip body, and
     the frame body when the beam creates it). Simbody needs them to have mass; the element
-    removes exactly what they carry, so results do not depend on it (within (0, 1]). */
+    removes exactly what they carry, so results do not depend on it (within
+    [kMinBodyMassFraction, 1]). */
     double bodyMassFraction = 0.05;
+    /** Below it the bodies' inertias approach underflow and Simbody's solve loses meaning. */
+    static constexpr double kMinBodyMassFraction = 1e-6;
 };
 
 class FlexibleBeam {

@@ -55,8 +55,17 @@ struct SectionPose {
     Eigen::Matrix3d directionCosines;  ///< second-order R = I + vartheta~ + theta~theta~/2
 };
 
+/** Every number passed to a ReducedBeam call (coordinates, rates, tip poses, frame motion,
+loads, section offsets) must be finite and within +-kMaxMagnitude, and every vector must have
+the documented size; otherwise the call throws std::invalid_argument naming the argument. A
+result that would still overflow (a beam whose properties sit near BeamSection's limits) throws
+std::runtime_error instead of returning inf or NaN. */
 class ReducedBeam {
 public:
+    /** The largest magnitude of any number a call accepts: far beyond any physical coordinate,
+    rate or load, and small enough that their squares stay finite. */
+    static constexpr double kMaxMagnitude = 1e50;
+
     /** Discretizes `beam` with `options.elements` elements, reduces it by Craig-Bampton with
     `options.normalModes` fixed-interface modes and computes every invariant. Throws
     std::invalid_argument naming the parameter for invalid input. */

@@ -5,25 +5,29 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "NumberText.h"
+
 namespace flexbeam {
 namespace {
 
 const double kPi = 3.14159265358979323846;
 
+// Inputs are refused outside [kSmallest, kLargest]: beyond them the reduction's products (EI/h^3,
+// rho A h^3, their ratios) leave double precision, and such a value is a unit mistake.
+constexpr double kSmallest = 1e-100, kLargest = 1e100;
+
 void requirePositive(const std::string& context, const char* name, double value) {
-    if (!std::isfinite(value) || value <= 0) {
-        std::ostringstream msg;
-        msg << context << ": " << name << " must be finite and > 0; got " << value;
-        throw std::invalid_argument(msg.str());
-    }
+    if (!(std::isfinite(value) && value >= kSmallest && value <= kLargest))
+        throw std::invalid_argument(context + ": " + name + " must be > 0, within [" +
+                                    toText(kSmallest) + ", " + toText(kLargest) +
+                                    "] (check the units); got " + toText(value));
 }
 
 void requireNonNegative(const std::string& context, const char* name, double value) {
-    if (!std::isfinite(value) || value < 0) {
-        std::ostringstream msg;
-        msg << context << ": " << name << " must be finite and >= 0; got " << value;
-        throw std::invalid_argument(msg.str());
-    }
+    if (!(std::isfinite(value) && (value == 0 || (value >= kSmallest && value <= kLargest))))
+        throw std::invalid_argument(context + ": " + name + " must be 0 or within [" +
+                                    toText(kSmallest) + ", " + toText(kLargest) +
+                                    "] (check the units); got " + toText(value));
 }
 
 /** Saint-Venant torsion constant of a solid a x b rectangle (a >= b), series solution. */
@@ -102,8 +106,9 @@ void BeamDefinition::validate() const {
 
 std::vector<BeamDefinition> BeamDefinition::splitIntoEqualPieces(int count) const {
     validate();
-    if (count < 1)
-        throw std::invalid_argument("splitIntoEqualPieces: count must be >= 1; got " +
+    if (count < 1 || count > kMaxPieces)
+        throw std::invalid_argument("splitIntoEqualPieces: count must be in [1, " +
+                                    std::to_string(kMaxPieces) + "]; got " +
                                     std::to_string(count));
     const double length = getLength(), piece = length / count;
     std::vector<BeamDefinition> pieces(count);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "GaussQuadrature.h"
+#include "NumberText.h"
 
 namespace flexbeam {
 namespace model {
@@ -86,8 +87,9 @@ FiniteElementMesh::FiniteElementMesh(const BeamDefinition& beam, int elements,
                                      BeamVariant variant)
     : variant_(variant), dofsPerNode_(variant == BeamVariant::Spatial ? 6 : 3) {
     beam.validate();
-    if (elements < 1)
-        throw std::invalid_argument("ReductionOptions.elements must be >= 1; got " +
+    if (elements < 1 || elements > ReductionOptions::kMaxElements)
+        throw std::invalid_argument("ReductionOptions.elements must be in [1, " +
+                                    std::to_string(ReductionOptions::kMaxElements) + "]; got " +
                                     std::to_string(elements));
     const std::vector<int> perSegment = distributeElements(beam, elements);
     double x = 0;
@@ -101,7 +103,31 @@ FiniteElementMesh::FiniteElementMesh(const BeamDefinition& beam, int elements,
         x += beam.segments[s].length;
     }
     length_ = x;
+    checkFrequencyScales(beam);
     assemble();
+}
+
+void FiniteElementMesh::checkFrequencyScales(const BeamDefinition& beam) const {
+    // The eigensolution works with 1/omega^2 from the slowest bending of the whole beam to the
+    // fastest element mode; both ends must stay far inside double precision, or the modes come
+    // out as "massless" and the error would blame normalModes.
+    constexpr double kLowest = 1e-120, kHighest = 1e120;
+    const double L = length_;
+    for (int e = 0; e < getNumElements(); ++e) {
+        const BeamSection& s = elementSection_[e];
+        const double h = elementLength_[e], m = s.massPerLength;
+        const double stiffest = std::max({s.axialStiffness / h / h, s.bendingStiffness2 / h / h / h / h,
+                                          s.bendingStiffness3 / h / h / h / h,
+                                          s.torsionalStiffness / h / h}) / m;
+        const double softest = std::min(s.bendingStiffness2, s.bendingStiffness3) / m / L / L / L / L;
+        if (!(stiffest <= kHighest && softest >= kLowest))
+            throw std::invalid_argument(
+                "BeamDefinition (length " + toText(L) + " m, " + std::to_string(beam.segments.size()) +
+                " segment(s)): the element frequencies it implies (omega^2 from " + toText(softest) +
+                " to " + toText(stiffest) + " 1/s^2 at element " + std::to_string(e) +
+                ") are outside what double precision can reduce ([" + toText(kLowest) + ", " +
+                toText(kHighest) + "]); check the units of the lengths, stiffnesses and masses");
+    }
 }
 
 int FiniteElementMesh::findElement(double x) const {

@@ -63,6 +63,8 @@ public:
 
 private:
     void assemble();
+    /** Throws when the beam's frequency scales leave double precision (unit mistakes). */
+    void checkFrequencyScales(const BeamDefinition& beam) const;
 
     BeamVariant variant_;
     int dofsPerNode_;

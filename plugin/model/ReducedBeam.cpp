@@ -7,14 +7,16 @@
 #include "InertiaEvaluation.h"
 #include "GaussQuadrature.h"
 #include "ModalAnalysis.h"
+#include "NumberText.h"
 #include "ReducedBeamImpl.h"
 
 namespace flexbeam {
 namespace {
 
 const ReductionOptions& validated(const ReductionOptions& options) {
-    if (options.elements < 1)
-        throw std::invalid_argument("ReductionOptions.elements must be >= 1; got " +
+    if (options.elements < 1 || options.elements > ReductionOptions::kMaxElements)
+        throw std::invalid_argument("ReductionOptions.elements must be in [1, " +
+                                    std::to_string(ReductionOptions::kMaxElements) + "]; got " +
                                     std::to_string(options.elements));
     if (options.normalModes < 0)
         throw std::invalid_argument("ReductionOptions.normalModes must be >= 0; got " +
@@ -26,11 +28,35 @@ const ReductionOptions& validated(const ReductionOptions& options) {
     return options;
 }
 
+/** Every number given to a ReducedBeam call: finite and within +-kMaxMagnitude. */
+template <class Derived>
+void requireBounded(const Eigen::MatrixBase<Derived>& x, const char* name) {
+    if (!x.allFinite() || x.cwiseAbs().maxCoeff() > ReducedBeam::kMaxMagnitude)
+        throw std::invalid_argument(std::string(name) + " must be finite, each entry within +-" +
+                                    toText(ReducedBeam::kMaxMagnitude));
+}
+
+void requireBounded(double x, const char* name) {
+    if (!(std::abs(x) <= ReducedBeam::kMaxMagnitude))
+        throw std::invalid_argument(std::string(name) + " must be finite, within +-" +
+                                    toText(ReducedBeam::kMaxMagnitude) + "; got " + toText(x));
+}
+
 void requireSize(const Eigen::VectorXd& x, int n, const char* name) {
     if (x.size() != n)
         throw std::invalid_argument(std::string(name) + " must have " + std::to_string(n) +
                                     " entries; got " + std::to_string(x.size()));
-    if (!x.allFinite()) throw std::invalid_argument(std::string(name) + " must be finite");
+    if (n > 0) requireBounded(x, name);
+}
+
+/** A result that overflowed although its inputs were in range (a beam whose properties are
+near BeamSection's limits). */
+template <class Derived>
+void requireFiniteResult(const Eigen::MatrixBase<Derived>& x, const char* name) {
+    if (!x.allFinite())
+        throw std::runtime_error(std::string(name) +
+                                 ": the result overflowed double precision (the beam's "
+                                 "properties and this state are too far apart in scale)");
 }
 
 }  // namespace
@@ -101,8 +127,8 @@ Eigen::VectorXd ReducedBeam::calcClampedFrequencies(int count) const {
 
 SectionPose ReducedBeam::calcSectionPose(double x, const Eigen::VectorXd& q) const {
     if (!(x >= 0 && x <= getLength()))
-        throw std::invalid_argument("calcSectionPose: x must be in [0, " +
-                                    std::to_string(getLength()) + "]; got " + std::to_string(x));
+        throw std::invalid_argument("calcSectionPose: x must be in [0, " + toText(getLength()) +
+                                    "]; got " + toText(x));
     requireSize(q, getNumCoordinates(), "calcSectionPose: q");
     const model::SectionKinematics k = impl_->field.evaluate(x);
     return {k.axis.evaluate(q), k.rotation.evaluate(q), k.directionCosines(q)};
@@ -111,7 +137,7 @@ SectionPose ReducedBeam::calcSectionPose(double x, const Eigen::VectorXd& q) con
 Eigen::Matrix<double, 6, 1> ReducedBeam::calcSectionLoads(double x,
                                                           const Eigen::VectorXd& q) const {
     if (!(x >= 0 && x <= getLength()))
-        throw std::invalid_argument("calcSectionLoads: x must be in [0, L]; got " + std::to_string(x));
+        throw std::invalid_argument("calcSectionLoads: x must be in [0, L]; got " + toText(x));
     requireSize(q, getNumCoordinates(), "calcSectionLoads: q");
     const model::FiniteElementMesh& mesh = impl_->mesh;
     const BeamSection& s = mesh.getElementSection(mesh.findElement(x));
@@ -126,8 +152,9 @@ Eigen::Matrix<double, 6, 1> ReducedBeam::calcSectionLoads(double x,
 Eigen::Vector3d ReducedBeam::calcMaterialPoint(double x, double y, double z,
                                                const Eigen::VectorXd& q) const {
     if (!(x >= 0 && x <= getLength()))
-        throw std::invalid_argument("calcMaterialPoint: x must be in [0, L]; got " +
-                                    std::to_string(x));
+        throw std::invalid_argument("calcMaterialPoint: x must be in [0, L]; got " + toText(x));
+    requireBounded(y, "calcMaterialPoint: y");
+    requireBounded(z, "calcMaterialPoint: z");
     requireSize(q, getNumCoordinates(), "calcMaterialPoint: q");
     return impl_->field.evaluate(x).materialPoint(y, z).evaluate(q);
 }
@@ -209,6 +236,7 @@ Eigen::VectorXd pointForce(const Eigen::Matrix<double, 3, Eigen::Dynamic>& Phi,
 Eigen::VectorXd ReducedBeam::calcUniformLoadForces(const Eigen::VectorXd& q,
                                                    const Eigen::Vector3d& f) const {
     requireSize(q, getNumCoordinates(), "calcUniformLoadForces: q");
+    requireBounded(f, "calcUniformLoadForces: the load per length");
     const model::MonomialBasis& basis = impl_->monomials;
     return pointForce(impl_->axisIntegral, basis.value(q), basis.jacobian(q), f);
 }
@@ -220,8 +248,15 @@ Eigen::VectorXd ReducedBeam::calcDistributedLoadForces(
     const Eigen::VectorXd s = basis.value(q);
     const Eigen::MatrixXd dsdq = basis.jacobian(q);
     Eigen::VectorXd Q = Eigen::VectorXd::Zero(6 + getNumCoordinates());
-    for (const Impl::AxisSample& p : impl_->axisSamples)
-        Q += p.weight * pointForce(p.Phi, s, dsdq, f(p.x));
+    for (const Impl::AxisSample& p : impl_->axisSamples) {
+        const Eigen::Vector3d load = f(p.x);
+        if (!load.allFinite() || load.cwiseAbs().maxCoeff() > kMaxMagnitude)
+            throw std::invalid_argument(
+                "calcDistributedLoadForces: the load function returned a non-finite force per "
+                "length (or one beyond +-" + toText(kMaxMagnitude) + ") at x = " + toText(p.x) +
+                " m");
+        Q += p.weight * pointForce(p.Phi, s, dsdq, load);
+    }
     return Q;
 }
 
@@ -233,7 +268,10 @@ Eigen::Vector3d ReducedBeam::calcAxisFirstMoment(const Eigen::VectorXd& q) const
 Eigen::MatrixXd ReducedBeam::calcMassMatrix(const Eigen::VectorXd& q) const {
     requireSize(q, getNumCoordinates(), "calcMassMatrix: q");
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(q.size());
-    return model::InertiaEvaluation(impl_->invariants, impl_->monomials, q, zero).massMatrix();
+    Eigen::MatrixXd M =
+        model::InertiaEvaluation(impl_->invariants, impl_->monomials, q, zero).massMatrix();
+    requireFiniteResult(M, "calcMassMatrix");
+    return M;
 }
 
 BeamDynamics ReducedBeam::calcDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
@@ -241,9 +279,9 @@ BeamDynamics ReducedBeam::calcDynamics(const Eigen::VectorXd& q, const Eigen::Ve
     const int n = getNumCoordinates();
     requireSize(q, n, "calcDynamics: q");
     requireSize(qdot, n, "calcDynamics: qdot");
-    if (!frame.angularVelocity.allFinite() || !frame.linearVelocity.allFinite() ||
-        !frame.gravity.allFinite())
-        throw std::invalid_argument("calcDynamics: frame motion must be finite");
+    requireBounded(frame.angularVelocity, "calcDynamics: frame.angularVelocity");
+    requireBounded(frame.linearVelocity, "calcDynamics: frame.linearVelocity");
+    requireBounded(frame.gravity, "calcDynamics: frame.gravity");
     const model::InertiaEvaluation inertia(impl_->invariants, impl_->monomials, q, qdot);
 
     BeamDynamics out;
@@ -260,6 +298,10 @@ BeamDynamics ReducedBeam::calcDynamics(const Eigen::VectorXd& q, const Eigen::Ve
     out.kineticEnergy = 0.5 * w.dot(M * w);
     out.strainEnergy = 0.5 * q.dot(getStiffnessMatrix() * q);
     out.gravityEnergy = -frame.gravity.dot(inertia.firstMoment());
+    requireFiniteResult(out.massMatrix, "calcDynamics");
+    requireFiniteResult(out.force, "calcDynamics");
+    requireFiniteResult(Eigen::Vector3d(out.kineticEnergy, out.strainEnergy, out.gravityEnergy),
+                        "calcDynamics");
     return out;
 }
 

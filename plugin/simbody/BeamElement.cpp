@@ -89,6 +89,14 @@ const BeamElement::Elastic& BeamElement::calcElastic(const SimTK::State& state,
                                                      const Eigen::VectorXd& z,
                                                      SimTK::Stage stage) const {
     const bool velocity = stage >= SimTK::Stage::Velocity;
+    // The coordinates need q (valid from Time), the rates u (from Position): say so in the
+    // beam's words rather than in those of the cache entry that would refuse them.
+    SimTK_STAGECHECK_GE_ALWAYS(state.getSystemStage(),
+                               velocity ? SimTK::Stage::Position : SimTK::Stage::Time,
+                               velocity ? "FlexibleBeam (elastic rates: realize the state to "
+                                          "Velocity)"
+                                        : "FlexibleBeam (elastic coordinates: realize the state "
+                                          "to Position)");
     const SimTK::CacheEntryIndex index = velocity ? velocityCache_ : positionCache_;
     // The positions need z's modes only (its head), the rates all of z.
     const Eigen::Index used = velocity ? z.size() : model_.getNumNormalModes();
@@ -209,17 +217,24 @@ double BeamElement::calcTipRotation(const Eigen::VectorXd& q) const {
                                                               : pose.tail<3>().norm();
 }
 
+std::string BeamElement::describe() const {
+    return "FlexibleBeam on frame body MobilizedBodyIndex " +
+           std::to_string(int(frame_.getMobilizedBodyIndex())) + ", tip body MobilizedBodyIndex " +
+           std::to_string(int(tip_.getMobilizedBodyIndex()));
+}
+
 void BeamElement::checkValidity(const SimTK::State& state, const Eigen::VectorXd& z) const {
-    if (warnedOutOfRange_) return;
+    if (warnedOutOfRange_.load(std::memory_order_relaxed)) return;
     const double rotation = calcTipRotation(calcElastic(state, z, SimTK::Stage::Position).q);
     if (rotation <= FlexibleBeam::kMaxTipRotation) return;
-    warnedOutOfRange_ = true;
-    std::cerr << "FlexBeam warning: a beam's tip section rotated " << rotation
-              << " rad relative to its root frame, beyond the second-order model's validity "
-                 "range (" << FlexibleBeam::kMaxTipRotation
-              << " rad); results lose accuracy. Put more beams in series "
-                 "(FlexibleBeamSeries). Said once per beam; query "
-                 "FlexibleBeam::isWithinValidityRange().\n";
+    if (warnedOutOfRange_.exchange(true)) return;  // another thread said it first
+    std::cerr << "FlexBeam warning: " << describe() << ": its tip section rotated " << rotation
+              << " rad relative to its root frame at t = " << state.getTime()
+              << " s, beyond the second-order model's validity range ("
+              << FlexibleBeam::kMaxTipRotation
+              << " rad); results lose accuracy, and an integrator failure that follows is most "
+                 "likely caused by it. Put more beams in series (FlexibleBeamSeries). Said once "
+                 "per beam; query FlexibleBeam::isWithinValidityRange().\n";
 }
 
 InterfaceLinearization BeamElement::linearize(const SimTK::State& state,

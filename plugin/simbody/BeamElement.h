@@ -22,6 +22,7 @@ spherical mass share centred at its origin; the element applies M_S A_S - m_S g 
 cancelling exactly the inertia and the gravity weight Simbody gives that share. An inextensible
 beam adds one constraint, ubar_b = 0 (BeamElement::addAxialConstraint, theory §9). */
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -41,6 +42,8 @@ public:
     void setTipBody(const SimTK::MobilizedBody& tip);
 
     std::string getName() const override { return "FlexibleBeam"; }
+    /** "FlexibleBeam on frame body MobilizedBodyIndex f, tip body t". */
+    std::string describe() const override;
     void checkTopology(const SimTK::MultibodySystem& system) const override;
     void resolveInterface(const SimTK::State& state) override;
     const ElementInterface& getInterface() const override { return interface_; }
@@ -84,7 +87,8 @@ public:
                         SimTK::Vector& pdot, Eigen::VectorXd& z) const;
     /** |vartheta(L)| (the in-plane angle for the planar beam). */
     double calcTipRotation(const Eigen::VectorXd& q) const;
-    /** Warns once on stderr when the beam leaves its validity range (Report stage). */
+    /** Warns once on stderr, naming the beam, its tip rotation and the time, the first time a
+    state beyond the validity range is realized to Acceleration. */
     void checkValidity(const SimTK::State& state, const Eigen::VectorXd& z) const override;
 
     /** The beam's momentum about the Ground origin, in Ground. */
@@ -118,7 +122,7 @@ private:
     bool frameBodyIsShare_;
     SimTK::Vec3 uniformLoad_{0};
     std::function<SimTK::Vec3(double, double)> load_;
-    mutable bool warnedOutOfRange_ = false;
+    mutable std::atomic<bool> warnedOutOfRange_{false};  // States may be realized in threads
     bool inextensible_;
     struct ElasticCache {
         Elastic elastic;

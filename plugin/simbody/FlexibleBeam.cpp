@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "BeamElement.h"
+#include "NumberText.h"
 #include "EigenSimTK.h"
 #include "FlexibleBeamSubsystemGuts.h"
 
@@ -23,10 +24,11 @@ void validate(const ReducedBeam& model) {
 }
 
 void validate(const FlexibleBeamOptions& options) {
-    if (!(std::isfinite(options.bodyMassFraction) && options.bodyMassFraction > 0 &&
+    if (!(options.bodyMassFraction >= FlexibleBeamOptions::kMinBodyMassFraction &&
           options.bodyMassFraction <= 1))
-        throw std::invalid_argument("FlexibleBeamOptions.bodyMassFraction must be in (0, 1]; got " +
-                                    std::to_string(options.bodyMassFraction));
+        throw std::invalid_argument("FlexibleBeamOptions.bodyMassFraction must be in [" +
+                                    toText(FlexibleBeamOptions::kMinBodyMassFraction) +
+                                    ", 1]; got " + toText(options.bodyMassFraction));
 }
 
 /** Spherical mass share centred at the body origin: no velocity-dependent inertial force, so
@@ -59,6 +61,10 @@ FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& f
                            const FlexibleBeamOptions& options)
     : beams_(&beams) {
     validate(options), validate(model);
+    if (!X_FB.p().isFinite() || max(abs(X_FB.p())) > ReducedBeam::kMaxMagnitude ||
+        !X_FB.R().asMat33().isFinite())
+        throw std::invalid_argument("FlexibleBeam: X_FB must be finite, its translation within +-" +
+                                    toText(ReducedBeam::kMaxMagnitude) + " m");
     if (!frameBody.isInSubsystem())
         throw std::invalid_argument("FlexibleBeam: frameBody is not part of a matter subsystem");
     if (&frameBody.getMatterSubsystem().getSystem() != &beams.getMultibodySystem())
@@ -95,6 +101,15 @@ void FlexibleBeam::setUniformLoad(const SimTK::Vec3& f) {
     element_->setUniformLoad(f);
 }
 void FlexibleBeam::setDistributedLoad(const std::function<SimTK::Vec3(double, double)>& f) {
+    // A load that is not finite at t = 0 is refused here, where the mistake is, rather than at
+    // an integrator step (whose failure message would not name it). Later values are checked
+    // at each evaluation.
+    if (f)
+        for (double x : {0.0, 0.5 * getModel().getLength(), getModel().getLength()})
+            if (!f(x, 0).isFinite())
+                throw std::invalid_argument(
+                    "FlexibleBeam::setDistributedLoad: the load function returned a non-finite "
+                    "force per length at x = " + toText(x) + " m, t = 0");
     element_->setDistributedLoad(f);
 }
 
@@ -125,6 +140,8 @@ void FlexibleBeam::setElasticState(SimTK::State& state, const Eigen::VectorXd& q
     if (q.size() != n || qdot.size() != n)
         throw std::invalid_argument("FlexibleBeam::setElasticState: q and qdot must have " +
                                     std::to_string(n) + " entries");
+    if (!q.allFinite() || !qdot.allFinite())
+        throw std::invalid_argument("FlexibleBeam::setElasticState: q and qdot must be finite");
     if (getModel().getOptions().axial == AxialModel::Inextensible && (q(0) != 0 || qdot(0) != 0))
         throw std::invalid_argument(
             "FlexibleBeam::setElasticState: the beam is inextensible (AxialModel::Inextensible), "

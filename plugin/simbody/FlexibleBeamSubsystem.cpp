@@ -1,5 +1,7 @@
 #include "flexbeam/FlexibleBeamSubsystem.h"
 
+#include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -330,6 +332,23 @@ void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingC
     }
 }
 
+internal::InterfaceLinearization FlexibleBeamSubsystem::Guts::linearizeElement(
+    const State& s, const internal::ElementContext& context, int e) const {
+    const internal::FlexibleElement& element = *elements_[e];
+    try {
+        return element.linearize(s, context, getElementZ(s, e));
+    } catch (const std::exception& failure) {
+        std::ostringstream message;
+        message << "FlexBeam: element " << e << " (" << element.describe()
+                << ") could not be evaluated at t = " << s.getTime() << " s: " << failure.what();
+        // Simbody's integrators discard the text of an exception thrown while they evaluate a
+        // step and report only "Unable to advance time": say it where the user sees it, once.
+        if (!element.failureWasReported.exchange(true))
+            std::cerr << message.str() << " (said once per element)\n";
+        throw std::runtime_error(message.str());
+    }
+}
+
 int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     if (elements_.empty()) return 0;
     const SimTK::MultibodySystem& mbs = getMultibodySystem();
@@ -340,7 +359,7 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
     const internal::ElementContext context = makeContext(s);
     cache.elements.resize(elements_.size());
     for (std::size_t e = 0; e < elements_.size(); ++e)
-        cache.elements[e] = elements_[e]->linearize(s, context, getElementZ(s, int(e)));
+        cache.elements[e] = linearizeElement(s, context, int(e));
     if (hasEnabledConstraints(s)) solveByProbes(s, cache);
     else solveInMobilitySpace(s, cache);
     scatterForces(cache.forces, mbs.updMobilityForces(s, Stage::Dynamics),
@@ -364,10 +383,6 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s
         (actual - cache.predicted).lpNorm<Eigen::Infinity>();
     markCacheValueRealized(s, residualIndex_);
     writeZDot(s, cache, actual);
-    return 0;
-}
-
-int FlexibleBeamSubsystem::Guts::realizeSubsystemReportImpl(const State& s) const {
     for (std::size_t e = 0; e < elements_.size(); ++e)
         elements_[e]->checkValidity(s, getElementZ(s, int(e)));
     return 0;

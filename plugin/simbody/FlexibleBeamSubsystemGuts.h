@@ -39,12 +39,16 @@ public:
     int realizeSubsystemModelImpl(SimTK::State& s) const override;
     int realizeSubsystemDynamicsImpl(const SimTK::State& s) const override;
     int realizeSubsystemAccelerationImpl(const SimTK::State& s) const override;
-    int realizeSubsystemReportImpl(const SimTK::State& s) const override;
     int calcDecorativeGeometryAndAppendImpl(
         const SimTK::State& s, SimTK::Stage stage,
         SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const override;
 
 private:
+    /** Element e's linearization; its failure is re-thrown naming the element and the time,
+    and said once on stderr (an integrator would report only that it cannot advance). */
+    internal::InterfaceLinearization linearizeElement(const SimTK::State& s,
+                                                      const internal::ElementContext& context,
+                                                      int e) const;
     /** Interface accelerations of every element, stacked, from Simbody's results. */
     Eigen::VectorXd gatherAccelerations(const SimTK::Vector& udot,
                                         const SimTK::Vector_<SimTK::SpatialVec>& A_GB) const;

@@ -16,6 +16,7 @@ inside a body) test the coupling against native Simbody models. */
 #include <Eigen/Dense>
 #include <Simbody.h>
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,8 @@ public:
     virtual ~FlexibleElement() = default;
 
     virtual std::string getName() const = 0;
+    /** The element as a message names it, e.g. its type and bodies (Model stage on). */
+    virtual std::string describe() const { return getName(); }
     /** Throws if the element does not fit `system` (e.g. a body of another system). */
     virtual void checkTopology(const SimTK::MultibodySystem& system) const = 0;
     /** Called at Model stage, once Simbody has assigned its q and u indices. */
@@ -97,12 +100,17 @@ public:
                                             const ElementContext& context,
                                             const Eigen::VectorXd& z) const = 0;
 
-    /** Called at Report stage, i.e. on states the caller accepted (integrators realize trial
-    states to Acceleration only): a place to check the element's validity range. */
+    /** Called at Acceleration stage for every state realized that far, trial states of the
+    integrators included: a place to check the element's validity range (cheaply: it runs on
+    every evaluation). */
     virtual void checkValidity(const SimTK::State&, const Eigen::VectorXd& /*z*/) const {}
 
     virtual void appendDecorations(const SimTK::State&, const Eigen::VectorXd& /*z*/,
                                    SimTK::Array_<SimTK::DecorativeGeometry>&) const {}
+
+    /** Set by the subsystem once it has said on stderr that this element failed to evaluate
+    (States may be realized in several threads). */
+    mutable std::atomic<bool> failureWasReported{false};
 };
 
 }  // namespace internal

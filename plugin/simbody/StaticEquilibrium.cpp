@@ -8,6 +8,8 @@
 #include <string>
 
 #include "FlexibleBeamSubsystemGuts.h"
+#include "NumberText.h"
+#include "flexbeam/ReducedBeam.h"
 
 namespace flexbeam {
 namespace {
@@ -74,9 +76,29 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
                                         "'s body is not a body of the beams' MultibodySystem; "
                                         "apply loads to bodies of the system being solved");
     };
-    for (const DeadForce& f : forces) requireBodyOfSystem(f.body, "DeadForce");
+    if (!(std::isfinite(options.forceTolerance) && options.forceTolerance > 0))
+        throw std::invalid_argument(
+            "solveStaticEquilibrium: StaticEquilibriumOptions.forceTolerance must be finite and "
+            "> 0; got " + toText(options.forceTolerance));
+    if (options.maxIterations < 1)
+        throw std::invalid_argument(
+            "solveStaticEquilibrium: StaticEquilibriumOptions.maxIterations must be >= 1; got " +
+            std::to_string(options.maxIterations));
+    for (const DeadForce& f : forces) {
+        requireBodyOfSystem(f.body, "DeadForce");
+        if (!f.force.isFinite() || !f.station.isFinite() ||
+            max(abs(f.force)) > ReducedBeam::kMaxMagnitude ||
+            max(abs(f.station)) > ReducedBeam::kMaxMagnitude)
+            throw std::invalid_argument(
+                "solveStaticEquilibrium: a DeadForce's force and station must be finite, each "
+                "entry within +-" + toText(ReducedBeam::kMaxMagnitude));
+    }
     for (const CoordinateMoment& m : moments) {
         requireBodyOfSystem(m.body, "CoordinateMoment");
+        if (!(std::abs(m.moment) <= ReducedBeam::kMaxMagnitude))
+            throw std::invalid_argument(
+                "solveStaticEquilibrium: a CoordinateMoment's moment must be finite, within +-" +
+                toText(ReducedBeam::kMaxMagnitude) + "; got " + toText(m.moment));
         const int nq = m.body.getNumQ(state);
         if (m.coordinate < 0 || m.coordinate >= nq)
             throw std::invalid_argument(
@@ -103,7 +125,7 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
         if (!x.allFinite()) return std::numeric_limits<double>::infinity();
         try {
             coords.set(x);
-        } catch (const std::runtime_error&) {
+        } catch (const std::exception&) {  // not invertible, or beyond the model's number range
             return std::numeric_limits<double>::infinity();
         }
         system.realize(state, SimTK::Stage::Position);

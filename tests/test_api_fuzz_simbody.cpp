@@ -1,0 +1,248 @@
+// Fuzz-style test of the Simbody element's public API (FlexibleBeam, FlexibleBeamSeries,
+// FlexibleBeamSubsystem, solveStaticEquilibrium): adversarial numbers, wrong sizes, wrong
+// stages and states or bodies of another system. Every call must throw a documented exception
+// (std::invalid_argument or std::runtime_error from FlexBeam, or Simbody's own
+// SimTK::Exception for a stage or state error) with a message, or return a finite result.
+// A state of another system with the same layout is not detectable (Simbody's own calls accept
+// it too, and its numbers are that system's beam): it is exercised for crashes only.
+
+#include <gtest/gtest.h>
+
+#include <Simbody.h>
+
+#include <climits>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "NumberText.h"
+#include "SimbodyTestSupport.h"
+#include "flexbeam/FlexibleBeam.h"
+#include "flexbeam/StaticEquilibrium.h"
+
+namespace flexbeam {
+namespace {
+
+using namespace SimTK;
+
+const double kInf = std::numeric_limits<double>::infinity();
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::vector<double> adversarialNumbers() {
+    return {0.0, -1.0, 1.0, 0.3, kNaN, kInf, -kInf, std::numeric_limits<double>::denorm_min(),
+            1e-300, 1e300, -1e300, 1.0000001};
+}
+
+void expectDocumentedOutcome(const std::string& what, const std::function<bool()>& call) {
+    try {
+        EXPECT_TRUE(call()) << what << ": returned a non-finite result";
+    } catch (const SimTK::Exception::Base& e) {  // Simbody's stage and index errors
+        EXPECT_GT(std::string(e.what()).size(), 10u) << what;
+    } catch (const std::invalid_argument& e) {
+        EXPECT_GT(std::string(e.what()).size(), 10u) << what;
+    } catch (const std::runtime_error& e) {
+        EXPECT_GT(std::string(e.what()).size(), 10u) << what;
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << what << ": undocumented exception type: " << e.what();
+    }
+}
+
+bool finite(const Transform& X) { return X.p().isFinite() && X.R().asMat33().isFinite(); }
+bool finite(const SpatialVec& v) { return v[0].isFinite() && v[1].isFinite(); }
+
+/** A built system is usable: its default state realizes and the beam's tip pose is finite. */
+bool realizesToFiniteTip(MultibodySystem& system, const MobilizedBody& tip) {
+    State s = system.realizeTopology();
+    system.realize(s, Stage::Acceleration);
+    return finite(tip.getBodyTransform(s)) && tip.getBodyAcceleration(s)[1].isFinite();
+}
+
+ReductionOptions planar() {
+    ReductionOptions r;
+    r.elements = 4, r.normalModes = 2, r.variant = BeamVariant::Planar;
+    return r;
+}
+
+TEST(ApiFuzzSimbody, ConstructionArguments) {
+    const ReducedBeam model(1.0, test::softSection(1), planar());
+    for (double value : adversarialNumbers()) {
+        test::BeamTestSystem t;
+        FlexibleBeamOptions options;
+        options.bodyMassFraction = value;
+        expectDocumentedOutcome("bodyMassFraction " + toText(value), [&] {
+            FlexibleBeam beam(t.beams, t.matter.updGround(), Transform(), model, options);
+            return realizesToFiniteTip(t.system, beam.getTipBody());
+        });
+        test::BeamTestSystem u;
+        expectDocumentedOutcome("X_FB " + toText(value), [&] {
+            FlexibleBeam beam(u.beams, u.matter.updGround(), Transform(Vec3(value, 0, 0)), model);
+            return realizesToFiniteTip(u.system, beam.getTipBody());
+        });
+    }
+    for (int count : {INT_MIN, -1, 0, 1, 3, 100000, INT_MAX}) {
+        test::BeamTestSystem t;
+        expectDocumentedOutcome("series count " + std::to_string(count), [&] {
+            FlexibleBeamSeries series(t.beams, t.matter.updGround(), Transform(),
+                                      BeamDefinition::uniform(1.0, test::softSection(1)), count,
+                                      planar());
+            return realizesToFiniteTip(t.system, series.getTipBody());
+        });
+    }
+    // A frame body of another system.
+    test::BeamTestSystem t, other;
+    expectDocumentedOutcome("foreign frame body", [&] {
+        FlexibleBeam(t.beams, other.matter.updGround(), Transform(), model);
+        return true;
+    });
+    // Beams after the system's topology was realized.
+    test::BeamTestSystem late;
+    FlexibleBeam first(late.beams, late.matter.updGround(), Transform(), model);
+    late.system.realizeTopology();
+    expectDocumentedOutcome("beam added after realizeTopology", [&] {
+        FlexibleBeam second(late.beams, first.updTipBody(), Transform(), model);
+        return realizesToFiniteTip(late.system, second.getTipBody());
+    });
+}
+
+struct Cantilever : test::BeamTestSystem {
+    Cantilever() : model(1.0, test::softSection(1), planar()), beam(beams, matter.updGround(), Transform(), model) {}
+    ReducedBeam model;
+    FlexibleBeam beam;
+};
+
+TEST(ApiFuzzSimbody, CallsAtEveryStageAndWithAdversarialArguments) {
+    Cantilever c;
+    Cantilever other;  // its states are foreign to c
+    const int n = c.model.getNumCoordinates();
+    State topology = c.system.realizeTopology();
+    State model = topology;
+    c.system.realizeModel(model);
+    State foreign = other.system.realizeTopology();
+    other.system.realizeModel(foreign);
+    other.system.realize(foreign, Stage::Acceleration);
+
+    for (Stage stage : {Stage::Model, Stage::Instance, Stage::Time, Stage::Position,
+                        Stage::Velocity, Stage::Dynamics, Stage::Acceleration}) {
+        State s = model;
+        c.system.realize(s, stage);
+        for (const State* state : {&topology, &s, &foreign}) {
+            const std::string at =
+                (state == &foreign ? std::string("foreign state") : state == &topology
+                                                                        ? std::string("topology")
+                                                                        : stage.getName());
+            expectDocumentedOutcome("getElasticCoordinates " + at,
+                                    [&] { return c.beam.getElasticCoordinates(*state).allFinite(); });
+            expectDocumentedOutcome("getElasticRates " + at,
+                                    [&] { return c.beam.getElasticRates(*state).allFinite(); });
+            expectDocumentedOutcome("calcTipTransformInBeamFrame " + at,
+                                    [&] { return finite(c.beam.calcTipTransformInBeamFrame(*state)); });
+            expectDocumentedOutcome("calcStrainEnergy " + at,
+                                    [&] { return std::isfinite(c.beam.calcStrainEnergy(*state)); });
+            expectDocumentedOutcome("calcRootSectionLoadsInGround " + at,
+                                    [&] { return finite(c.beam.calcRootSectionLoadsInGround(*state)); });
+            expectDocumentedOutcome("calcTipRotation " + at,
+                                    [&] { return std::isfinite(c.beam.calcTipRotation(*state)); });
+            expectDocumentedOutcome("isWithinValidityRange " + at,
+                                    [&] { return c.beam.isWithinValidityRange(*state) || true; });
+            expectDocumentedOutcome("calcMomentumInGround " + at,
+                                    [&] { return finite(c.beam.calcMomentumInGround(*state)); });
+            expectDocumentedOutcome("calcKineticEnergy " + at,
+                                    [&] { return std::isfinite(c.beams.calcKineticEnergy(*state)); });
+            expectDocumentedOutcome("calcEnergy " + at,
+                                    [&] { return std::isfinite(c.beams.calcEnergy(*state)); });
+            expectDocumentedOutcome("getCouplingResidual " + at,
+                                    [&] { return std::isfinite(c.beams.getCouplingResidual(*state)); });
+            for (double x : adversarialNumbers())
+                expectDocumentedOutcome("calcSectionTransformInGround " + at + " x " + toText(x),
+                                        [&] { return finite(c.beam.calcSectionTransformInGround(*state, x)); });
+        }
+        State copy = s;
+        expectDocumentedOutcome(std::string("projectConstraints ") + stage.getName(), [&] {
+            c.beams.projectConstraints(copy);
+            return true;
+        });
+    }
+
+    for (double value : adversarialNumbers()) {
+        State s = model;
+        Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 1e-3);
+        q(n - 1) = value;
+        expectDocumentedOutcome("setElasticState " + toText(value), [&] {
+            c.beam.setElasticState(s, q, Eigen::VectorXd::Zero(n));
+            c.system.realize(s, Stage::Acceleration);
+            return std::isfinite(c.beams.calcEnergy(s));
+        });
+        expectDocumentedOutcome("setUniformLoad " + toText(value), [&] {
+            c.beam.setUniformLoad(Vec3(0, value, 0));
+            return true;
+        });
+        c.beam.setUniformLoad(Vec3(0));
+    }
+    State s = model;
+    for (int size : {0, n - 1, n + 1})
+        expectDocumentedOutcome("setElasticState size " + std::to_string(size), [&] {
+            c.beam.setElasticState(s, Eigen::VectorXd::Zero(size), Eigen::VectorXd::Zero(size));
+            return true;
+        });
+    expectDocumentedOutcome("setElasticState on a foreign state", [&] {
+        c.beam.setElasticState(foreign, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
+        return true;
+    });
+}
+
+TEST(ApiFuzzSimbody, StaticEquilibriumArguments) {
+    Cantilever c, other;
+    State state = c.system.realizeTopology();
+    c.system.realizeModel(state);
+    State foreign = other.system.realizeTopology();
+    other.system.realizeModel(foreign);
+    for (double value : adversarialNumbers()) {
+        State s = state;
+        expectDocumentedOutcome("DeadForce " + toText(value), [&] {
+            return std::isfinite(solveStaticEquilibrium(
+                c.beams, s, {{c.beam.getTipBody(), Vec3(0), Vec3(0, value, 0)}}).energy);
+        });
+        s = state;
+        expectDocumentedOutcome("DeadForce station " + toText(value), [&] {
+            return std::isfinite(solveStaticEquilibrium(
+                c.beams, s, {{c.beam.getTipBody(), Vec3(value, 0, 0), Vec3(0, 1, 0)}}).energy);
+        });
+        s = state;
+        expectDocumentedOutcome("CoordinateMoment " + toText(value), [&] {
+            return std::isfinite(
+                solveStaticEquilibrium(c.beams, s, {}, {{c.beam.getTipBody(), 0, value}}).energy);
+        });
+        s = state;
+        StaticEquilibriumOptions options;
+        options.forceTolerance = value;
+        expectDocumentedOutcome("forceTolerance " + toText(value), [&] {
+            return std::isfinite(solveStaticEquilibrium(c.beams, s, {}, {}, options).energy);
+        });
+    }
+    for (int index : {INT_MIN, -1, 3, INT_MAX}) {
+        State s = state;
+        expectDocumentedOutcome("CoordinateMoment index " + std::to_string(index), [&] {
+            return std::isfinite(
+                solveStaticEquilibrium(c.beams, s, {}, {{c.beam.getTipBody(), index, 1.0}}).energy);
+        });
+        s = state;
+        StaticEquilibriumOptions options;
+        options.maxIterations = index;
+        expectDocumentedOutcome("maxIterations " + std::to_string(index), [&] {
+            return std::isfinite(solveStaticEquilibrium(c.beams, s, {}, {}, options).energy);
+        });
+    }
+    expectDocumentedOutcome("foreign state", [&] {
+        return std::isfinite(solveStaticEquilibrium(c.beams, foreign, {}).energy);
+    });
+    State s = state;
+    expectDocumentedOutcome("foreign body", [&] {
+        return std::isfinite(solveStaticEquilibrium(
+            c.beams, s, {{other.beam.getTipBody(), Vec3(0), Vec3(0, 1, 0)}}).energy);
+    });
+}
+
+}  // namespace
+}  // namespace flexbeam

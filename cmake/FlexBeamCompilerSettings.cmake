@@ -4,7 +4,7 @@
 # exist only when NDEBUG is undefined. A client compiled with -DNDEBUG (CMake's Release and
 # RelWithDebInfo default) therefore disagrees with the library about that class's layout and
 # crashes in realizeTopology when it allocates a cache entry. Strip NDEBUG from every
-# configuration; plugin/FlexBeamBuildCheck.h refuses to compile if it comes back.
+# configuration; include/flexbeam/BuildCheck.h refuses to compile if it comes back.
 foreach(config_flags CMAKE_CXX_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_RELWITHDEBINFO
                      CMAKE_CXX_FLAGS_MINSIZEREL CMAKE_CXX_FLAGS_DEBUG)
   string(REGEX REPLACE "(^| )[-/]D *NDEBUG($| )" " " ${config_flags} "${${config_flags}}")

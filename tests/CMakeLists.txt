@@ -73,3 +73,11 @@ gtest_discover_tests(test_campbell DISCOVERY_TIMEOUT 60)
 
 # The examples' command lines: output formats, bad flags, unwritable outputs.
 add_test(NAME examples_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples_cli.sh ${PROJECT_BINARY_DIR})
+
+# simbody-visualizer draws the beam (a frame rendered under Xvfb; skipped without it).
+if(NOT FLEXBEAM_SANITIZE)
+  add_test(NAME visualizer_frame
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/visualizer_frame.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(visualizer_frame PROPERTIES SKIP_RETURN_CODE 77)
+endif()

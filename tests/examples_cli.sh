@@ -124,6 +124,20 @@ status=$?
 [ "$status" -eq 1 ] || fail "spinup --linear (diverges): exit $status, expected 1"
 echo "$err" | grep -q "diverged" || fail "spinup --linear: stderr does not say it diverged: $err"
 
+# The validity monitor does not cry wolf: the flexible arm stays far inside the range on every
+# accepted state (its integrator's first, rejected trial step does not).
+err=$("$bin/flexible_arm/flexible_arm" --duration 0.2 --out arm.csv 2>&1 > /dev/null) ||
+  fail "flexible_arm short run exited $?"
+echo "$err" | grep -q "warning" && fail "flexible_arm warned inside its validity range: $err"
+
+# --visualize without a display fails at once with a clear message (it used to hang).
+for program in "$spinup" "$bin/flexible_arm/flexible_arm"; do
+  err=$(DISPLAY= WAYLAND_DISPLAY= timeout 30 "$program" --visualize --duration 0.1 --out viz.csv 2>&1 > /dev/null)
+  status=$?
+  [ "$status" -eq 1 ] || fail "$(basename "$program") --visualize without a display: exit $status, expected 1"
+  echo "$err" | grep -q "DISPLAY" || fail "$(basename "$program") --visualize without a display: $err"
+done
+
 # A run stopped by a signal leaves no .partial file behind.
 "$spinup" --duration 100000 --out sig.csv > /dev/null 2>&1 &
 pid=$!

@@ -168,7 +168,7 @@ TEST(InputValidation, ValidityMonitorWarnsOnceWithoutAReportStage) {
     ASSERT_GT(rotation, 0.6);
     EXPECT_TRUE(contains(said, "FlexBeam warning: FlexibleBeam on frame body")) << said;
     EXPECT_TRUE(contains(said, "rotated")) << said;
-    EXPECT_TRUE(contains(said, "at t = ")) << said;
+    EXPECT_TRUE(contains(said, "from t = ")) << said;
     EXPECT_EQ(said.find("FlexBeam warning"), said.rfind("FlexBeam warning")) << "said twice: " << said;
 }
 

@@ -2,7 +2,7 @@
 #define FLEXBEAM_EXAMPLES_CAMPBELL_H_
 
 /** @file
-Campbell diagram of a uniform rotating cantilever (issue #4, item 6): the root is clamped to a
+Campbell diagram of a uniform rotating cantilever: the root is clamped to a
 hub spinning at constant Omega about b3, normal to the beam, with zero hub radius. The Simbody
 system (hub on a Pin with Motion::Steady, N FlexibleBeams in series) is linearized about its
 steady spinning state, and the natural frequencies are the imaginary parts of the eigenvalues

@@ -11,12 +11,16 @@ Showing an example's run in simbody-visualizer. */
 namespace flexbeam {
 namespace examples {
 
-/** Starts simbody-visualizer on `system` and adds a reporter drawing 30 frames per simulated
-second. Simbody looks for the executable "simbody-visualizer_d" when it was built without
+/** Starts simbody-visualizer on `system` in real-time mode: the caller passes it the states to
+draw (Visualizer::report), e.g. every state its report loop reaches. (A Visualizer::Reporter
+would not do: event reporters run only under a TimeStepper, not in a loop of Integrator::stepTo
+calls.) Simbody looks for the executable "simbody-visualizer_d" when it was built without
 NDEBUG, as Debian's package is, but the package installs "simbody-visualizer": unless the
 environment variable SIMBODY_VISUALIZER_NAME already names one, it is set to the installed name.
-A library user does the same (README, "Visualization"). Throws SimTK's exception, with the
-directories searched, when no visualizer can be started. */
+A library user does the same (README, "Visualization"). Throws std::runtime_error when there is
+no display to draw on (DISPLAY unset on Linux: Simbody would wait forever for a visualizer that
+cannot open its window), SimTK's exception with the directories searched when no visualizer
+can be started. */
 std::unique_ptr<SimTK::Visualizer> startVisualizer(SimTK::MultibodySystem& system);
 
 }  // namespace examples

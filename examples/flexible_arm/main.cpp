@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
         double maxDrift = 0;
         long long report = 0;
         integrateWithReports(system, integrator, duration, 0.01, [&](const State& s) {
+            if (viz) viz->report(s);
             const Vec3 tip = elbow.findStationLocationInGround(s, Vec3(0.8, 0, 0));
             const double energy = beams.calcEnergy(s);
             maxDrift = std::max(maxDrift, std::abs(energy - e0));

@@ -1,9 +1,11 @@
 #include "SpinUp.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include "ReportLoop.h"
 #include "Visualization.h"
@@ -152,9 +154,23 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
     SpinUpModel model(o);
     MultibodySystem& system = model.updSystem();
     std::unique_ptr<Visualizer> visualizer;
-    if (o.visualize) visualizer = startVisualizer(system);
-    return integrateSpinUp(system, o.run, [&](const State& s) { return model.sample(s); },
-                           onSample);
+    if (o.visualize) {
+        visualizer = startVisualizer(system);
+        // Looking down the spin axis from 20 m: the 8 m beam stays in view as it turns.
+        visualizer->setBackgroundType(Visualizer::SolidColor);
+        visualizer->setBackgroundColor(Vec3(0.8, 0.9, 1.0));
+        visualizer->setCameraTransform(Vec3(0, 0, 20));
+    }
+    const SpinUpResult result = integrateSpinUp(
+        system, o.run,
+        [&](const State& s) {
+            if (visualizer) visualizer->report(s);
+            return model.sample(s);
+        },
+        onSample);
+    if (visualizer && o.visualizeHold > 0)
+        std::this_thread::sleep_for(std::chrono::duration<double>(o.visualizeHold));
+    return result;
 }
 
 }  // namespace examples

@@ -58,6 +58,9 @@ struct SpinUpOptions {
     /** How it is integrated. The integrator "cpodes" (implicit BDF) suits stiff axial modes. */
     SpinUpRun run;
     bool visualize = false;   ///< show the run in simbody-visualizer
+    /** With `visualize`: seconds the final frame stays on screen before the run returns (for a
+    screenshot; scripts/render-spinup-frame.sh). */
+    double visualizeHold = 0;
 };
 
 struct SpinUpSample {

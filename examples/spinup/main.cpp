@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
     command.addNumber("--stiffness-damping", options.stiffnessDamping, NumberRange::between(0, 1),
                       "damping D = BETA K [s] (0: undamped, the benchmark)");
     command.addSwitch("--visualize", options.visualize, "show the run in simbody-visualizer");
+    command.addNumber("--hold", options.visualizeHold, NumberRange::between(0, 3600),
+                      "with --visualize: seconds the final frame stays on screen [s]");
 
     return runExample(command, argc, argv, [&] {
         options.axial = axial == "dynamic" ? flexbeam::AxialModel::Dynamic

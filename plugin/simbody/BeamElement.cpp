@@ -223,14 +223,30 @@ std::string BeamElement::describe() const {
            std::to_string(int(tip_.getMobilizedBodyIndex()));
 }
 
-void BeamElement::checkValidity(const SimTK::State& state, const Eigen::VectorXd& z) const {
+void BeamElement::checkValidity(const SimTK::State& state, const Eigen::VectorXd& z,
+                                bool accepted) const {
     if (warnedOutOfRange_.load(std::memory_order_relaxed)) return;
     const double rotation = calcTipRotation(calcElastic(state, z, SimTK::Stage::Position).q);
-    if (rotation <= FlexibleBeam::kMaxTipRotation) return;
-    if (warnedOutOfRange_.exchange(true)) return;  // another thread said it first
+    const double t = state.getTime();
+    std::lock_guard<std::mutex> lock(rangeWatchMutex_);
+    RangeWatch& w = rangeWatch_;
+    if (rotation <= FlexibleBeam::kMaxTipRotation) {
+        if (w.distinctTimes > 0 && t <= w.firstTime) w = RangeWatch();  // that step was rejected
+        return;
+    }
+    if (accepted) return warnOutOfRange(std::max(rotation, w.largestRotation), t);
+    if (w.distinctTimes == 0) w.firstTime = w.lastTime = t, w.distinctTimes = 1;
+    else if (t > w.lastTime) w.lastTime = t, ++w.distinctTimes;
+    w.largestRotation = std::max(w.largestRotation, rotation);
+    if (w.distinctTimes >= RangeWatch::kConfirmingTimes)
+        warnOutOfRange(w.largestRotation, w.firstTime);
+}
+
+void BeamElement::warnOutOfRange(double rotation, double time) const {
+    if (warnedOutOfRange_.exchange(true)) return;
     std::cerr << "FlexBeam warning: " << describe() << ": its tip section rotated " << rotation
-              << " rad relative to its root frame at t = " << state.getTime()
-              << " s, beyond the second-order model's validity range ("
+              << " rad relative to its root frame (from t = " << time
+              << " s), beyond the second-order model's validity range ("
               << FlexibleBeam::kMaxTipRotation
               << " rad); results lose accuracy, and an integrator failure that follows is most "
                  "likely caused by it. Put more beams in series (FlexibleBeamSeries). Said once "

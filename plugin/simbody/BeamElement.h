@@ -25,6 +25,7 @@ beam adds one constraint, ubar_b = 0 (BeamElement::addAxialConstraint, theory §
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "FlexibleElement.h"
@@ -87,9 +88,12 @@ public:
                         SimTK::Vector& pdot, Eigen::VectorXd& z) const;
     /** |vartheta(L)| (the in-plane angle for the planar beam). */
     double calcTipRotation(const Eigen::VectorXd& q) const;
-    /** Warns once on stderr, naming the beam, its tip rotation and the time, the first time a
-    state beyond the validity range is realized to Acceleration. */
-    void checkValidity(const SimTK::State& state, const Eigen::VectorXd& z) const override;
+    /** Warns once on stderr, naming the beam, its largest tip rotation and the time, when the
+    beam has left its validity range: at once for an accepted (Report-stage) state; for states
+    realized only to Acceleration, once the excursion has outlasted any single integrator step
+    (RangeWatch), so that a rejected trial step does not raise it. */
+    void checkValidity(const SimTK::State& state, const Eigen::VectorXd& z,
+                       bool accepted) const override;
 
     /** The beam's momentum about the Ground origin, in Ground. */
     SimTK::SpatialVec calcMomentum(const SimTK::State& state, const Eigen::VectorXd& z) const;
@@ -122,7 +126,19 @@ private:
     bool frameBodyIsShare_;
     SimTK::Vec3 uniformLoad_{0};
     std::function<SimTK::Vec3(double, double)> load_;
-    mutable std::atomic<bool> warnedOutOfRange_{false};  // States may be realized in threads
+    /** Out-of-range states seen at Acceleration stage, not yet known to be accepted. An
+    integrator never goes back in time except to retry a rejected step, so an in-range state
+    at or before the first bad time discards them; out-of-range states at more distinct,
+    increasing times than one step has stages (kConfirmingTimes) confirm the excursion. */
+    struct RangeWatch {
+        static constexpr int kConfirmingTimes = 8;
+        double firstTime = 0, lastTime = 0, largestRotation = 0;
+        int distinctTimes = 0;  // 0: nothing pending
+    };
+    void warnOutOfRange(double rotation, double time) const;
+    mutable std::mutex rangeWatchMutex_;  // States may be realized in several threads
+    mutable RangeWatch rangeWatch_;
+    mutable std::atomic<bool> warnedOutOfRange_{false};
     bool inextensible_;
     struct ElasticCache {
         Elastic elastic;

@@ -384,7 +384,13 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s
     markCacheValueRealized(s, residualIndex_);
     writeZDot(s, cache, actual);
     for (std::size_t e = 0; e < elements_.size(); ++e)
-        elements_[e]->checkValidity(s, getElementZ(s, int(e)));
+        elements_[e]->checkValidity(s, getElementZ(s, int(e)), /*accepted*/ false);
+    return 0;
+}
+
+int FlexibleBeamSubsystem::Guts::realizeSubsystemReportImpl(const State& s) const {
+    for (std::size_t e = 0; e < elements_.size(); ++e)
+        elements_[e]->checkValidity(s, getElementZ(s, int(e)), /*accepted*/ true);
     return 0;
 }
 

@@ -39,6 +39,7 @@ public:
     int realizeSubsystemModelImpl(SimTK::State& s) const override;
     int realizeSubsystemDynamicsImpl(const SimTK::State& s) const override;
     int realizeSubsystemAccelerationImpl(const SimTK::State& s) const override;
+    int realizeSubsystemReportImpl(const SimTK::State& s) const override;
     int calcDecorativeGeometryAndAppendImpl(
         const SimTK::State& s, SimTK::Stage stage,
         SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const override;

@@ -100,10 +100,12 @@ public:
                                             const ElementContext& context,
                                             const Eigen::VectorXd& z) const = 0;
 
-    /** Called at Acceleration stage for every state realized that far, trial states of the
-    integrators included: a place to check the element's validity range (cheaply: it runs on
-    every evaluation). */
-    virtual void checkValidity(const SimTK::State&, const Eigen::VectorXd& /*z*/) const {}
+    /** A place to check the element's validity range. Called at Acceleration stage for every
+    state realized that far, trial states of the integrators included (`accepted` false: the
+    state may belong to a step the integrator will reject), and at Report stage (`accepted`
+    true: a state the caller kept). It runs on every evaluation, so it must be cheap. */
+    virtual void checkValidity(const SimTK::State&, const Eigen::VectorXd& /*z*/,
+                               bool /*accepted*/) const {}
 
     virtual void appendDecorations(const SimTK::State&, const Eigen::VectorXd& /*z*/,
                                    SimTK::Array_<SimTK::DecorativeGeometry>&) const {}

@@ -50,6 +50,7 @@ add_library(flexbeam
   plugin/simbody/FlexibleBeamSubsystem.cpp
   plugin/simbody/BeamElement.cpp
   plugin/simbody/FlexibleBeam.cpp
+  plugin/simbody/FlexibleBeamSeries.cpp
   plugin/simbody/StaticEquilibrium.cpp)
 target_include_directories(flexbeam
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
@@ -76,4 +77,14 @@ endif()
 
 if(FLEXBEAM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+
+# API reference of the public headers: cmake --build build --target docs (needs doxygen; a
+# documentation warning fails the build).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(${PROJECT_SOURCE_DIR}/docs/Doxyfile.in ${PROJECT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(docs COMMAND ${DOXYGEN_EXECUTABLE} ${PROJECT_BINARY_DIR}/Doxyfile
+                    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                    COMMENT "API reference in ${PROJECT_BINARY_DIR}/docs/html" VERBATIM)
 endif()

@@ -8,7 +8,7 @@
 
 #include "ReportLoop.h"
 #include "SpinUp.h"
-#include "flexbeam/FlexibleBeam.h"
+#include "flexbeam/FlexibleBeamSeries.h"
 
 namespace flexbeam {
 namespace benchmarks {

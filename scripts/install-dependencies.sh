@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages FlexBeam needs, if any is missing (needs root for apt-get). With
-# --test-tools, also what the tests use beyond the build: a virtual X server and the tools that
-# capture and read a frame of simbody-visualizer (tests/visualizer_frame.sh).
+# --test-tools, also what CI uses beyond the build: a virtual X server and the tools that capture
+# and read a frame of simbody-visualizer (tests/visualizer_frame.sh), and doxygen (the docs
+# target).
 set -euo pipefail
 packages=(cmake g++ make libsimbody-dev libeigen3-dev libgtest-dev)
 if [ "${1:-}" = "--test-tools" ]; then
-  packages+=(xvfb x11-apps x11-utils netpbm libgl1-mesa-dri)
+  packages+=(xvfb x11-apps x11-utils netpbm libgl1-mesa-dri doxygen)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -19,7 +19,7 @@
 
 #include "NumberText.h"
 #include "SimbodyTestSupport.h"
-#include "flexbeam/FlexibleBeam.h"
+#include "flexbeam/FlexibleBeamSeries.h"
 #include "flexbeam/StaticEquilibrium.h"
 
 namespace flexbeam {

@@ -10,8 +10,7 @@
 #include <cmath>
 
 #include "SimbodyTestSupport.h"
-#include "flexbeam/FlexibleBeam.h"
-#include "FlexibleBeamSubsystemGuts.h"
+#include "flexbeam/FlexibleBeamSeries.h"
 #include "flexbeam/StaticEquilibrium.h"
 
 namespace flexbeam {
@@ -102,7 +101,7 @@ TEST(BeamSeries, DecorationsDrawTheDeformedAxis) {
     c.series->getBeam(1).setElasticState(c.state, q, 0 * q);
     c.system.realize(c.state, Stage::Position);
     Array_<DecorativeGeometry> geometry;
-    c.beams.getGuts().calcDecorativeGeometryAndAppend(c.state, Stage::Position, geometry);
+    c.system.calcDecorativeGeometryAndAppend(c.state, Stage::Position, geometry);
     ASSERT_GE(geometry.size(), 2u);
     // The last segment of the last beam ends at its tip body.
     ASSERT_TRUE(DecorativeLine::isInstanceOf(geometry.back()));
@@ -127,6 +126,47 @@ TEST(BeamSeries, WarnsOnceWhenLeavingTheValidityRange) {
     EXPECT_NE(err.find("more beams in series"), std::string::npos) << err;
     EXPECT_EQ(err.find("FlexBeam warning"), err.rfind("FlexBeam warning"));
     EXPECT_FALSE(c.series->getBeam(0).isWithinValidityRange(c.state));
+}
+
+TEST(BeamSeries, TipPoseAndTwistInTheRootFrame) {
+    // The accessors read the tip bodies. A tip body's orientation is the model's exp(vartheta(L))
+    // to third order (docs/theory.md §4.4): halving the deformation divides the difference by 8.
+    // The series' tip orientation is the product of its beams' (beam 1's frame is beam 0's tip
+    // body frame), and its twist adds the beams' twists.
+    double difference[2];
+    for (int halving = 0; halving < 2; ++halving) {
+        Cantilever c(2, BeamVariant::Spatial);
+        const double scale = halving ? 0.5 : 1.0;
+        Rotation R_total(0.0, XAxis);  // the identity
+        for (int i = 0; i < 2; ++i) {
+            const FlexibleBeam& beam = c.series->getBeam(i);
+            Eigen::VectorXd q = Eigen::VectorXd::Zero(beam.getModel().getNumCoordinates());
+            q(3) = 0.05 * (i + 1), q(4) = 0.02, q(5) = -0.03 * i, q(1) = 0.01;  // twist, bending
+            beam.setElasticState(c.state, scale * q, 0 * q);
+        }
+        c.system.realize(c.state, Stage::Position);
+        difference[halving] = 0;
+        for (int i = 0; i < 2; ++i) {
+            const FlexibleBeam& beam = c.series->getBeam(i);
+            const Eigen::VectorXd pose =
+                beam.getModel().calcTipPose(beam.getElasticCoordinates(c.state));
+            const Vec3 model(pose(3), pose(4), pose(5));
+            difference[halving] =
+                std::max(difference[halving], (beam.calcTipRotationVector(c.state) - model).norm());
+            EXPECT_NEAR(beam.calcTipTwist(c.state), beam.calcTipRotationVector(c.state)[0], 0);
+            R_total = R_total * beam.calcTipTransformInBeamFrame(c.state).R();
+        }
+        const Vec4 angleAxis = R_total.convertRotationToAngleAxis();
+        const Vec3 composed = angleAxis[0] * Vec3(angleAxis[1], angleAxis[2], angleAxis[3]);
+        EXPECT_LT((c.series->calcTipRotationVectorInRootFrame(c.state) - composed).norm(), 1e-12);
+        EXPECT_NEAR(c.series->calcTipTwist(c.state), composed[0], 1e-15);
+        EXPECT_NEAR(c.series->calcTipTwist(c.state), scale * 0.15, scale * 0.01);  // 0.05 + 0.10
+        // The last tip body in the first beam's frame (clamped to Ground here).
+        EXPECT_LT((c.series->calcTipTransformInRootFrame(c.state).p() -
+                   c.series->getTipBody().getBodyOriginLocation(c.state)).norm(), 1e-14);
+    }
+    EXPECT_GT(difference[0], 1e-7);  // not identical: the mobilizer's angles are second order
+    EXPECT_NEAR(difference[0] / difference[1], 8, 1);
 }
 
 }  // namespace

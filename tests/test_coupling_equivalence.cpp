@@ -15,6 +15,7 @@
 #include "FlexibleBeamSubsystemGuts.h"
 #include "SimbodyTestSupport.h"
 #include "SliderElement.h"
+#include "SubsystemAccess.h"
 #include "flexbeam/FlexibleBeamSubsystem.h"
 
 namespace flexbeam {
@@ -58,7 +59,7 @@ public:
             Force::MobilityLinearDamper(forces, slider, 0, damping);
         } else {
             beams.reset(new FlexibleBeamSubsystem(system));
-            beams->adoptElement(std::make_shared<test::SliderElement>(
+            internal::SubsystemAccess::updGuts(*beams).adoptElement(std::make_shared<test::SliderElement>(
                 body, kR0, kAxis, kSliderMass, kStiffness, damping, kS0, kSdot0));
         }
         state = system.realizeTopology();

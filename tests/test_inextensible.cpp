@@ -15,7 +15,7 @@
 #include <cmath>
 
 #include "SimbodyTestSupport.h"
-#include "flexbeam/FlexibleBeam.h"
+#include "flexbeam/FlexibleBeamSeries.h"
 #include "flexbeam/StaticEquilibrium.h"
 
 namespace flexbeam {

@@ -9,7 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "flexbeam/FlexibleBeam.h"
+#include "flexbeam/FlexibleBeamSeries.h"
 
 namespace flexbeam {
 namespace examples {

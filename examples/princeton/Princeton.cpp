@@ -2,7 +2,7 @@
 
 #include <Simbody.h>
 
-#include "flexbeam/FlexibleBeam.h"
+#include "flexbeam/FlexibleBeamSeries.h"
 #include "flexbeam/StaticEquilibrium.h"
 
 namespace flexbeam {

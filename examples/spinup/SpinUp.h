@@ -15,7 +15,7 @@ deflection instead of 0.54 m). */
 #include <string>
 #include <vector>
 
-#include "flexbeam/FlexibleBeam.h"
+#include "flexbeam/FlexibleBeamSeries.h"
 
 namespace flexbeam {
 namespace examples {

@@ -10,7 +10,15 @@ and carries on a mobilizer you choose (a Free mobilizer for a floating beam, a P
 tip is a real MobilizedBody, child of F, whose pose is the deformed tip section: rigid bodies,
 joints, constraints, forces and further beams attach to it. Its mobilities are the physical
 tip pose (MobilizedBody::Bushing for the spatial beam, MobilizedBody::Planar for the planar
-one); the beam's normal modes are Z state of the FlexibleBeamSubsystem.
+one); the beam's normal modes are Z state of the FlexibleBeamSubsystem. The tip body's frame
+is the deformed tip section's: origin at its centroid, x along the section's normal (the
+deformed axis' tangent: no shear), y and z along its principal axes.
+
+Any body can be the frame body, Ground included (a cantilever clamped to the world). Gravity on
+the beam's own distributed mass comes from the system's Force::Gravity or Force::UniformGravity
+(docs/simbody.md §3.4); distributed loads are set on the beam (setUniformLoad,
+setDistributedLoad); anything else acts through the frame and tip bodies. For N beams in series
+see FlexibleBeamSeries.h; flexbeam/FlexBeam.h includes every public header.
 
 @code
   MobilizedBody::Pin hub(matter.Ground(), Transform(), hubBody, Transform());
@@ -81,9 +89,20 @@ public:
     void setElasticState(SimTK::State& state, const Eigen::VectorXd& q,
                          const Eigen::VectorXd& qdot) const;
 
-    /** The tip body's pose in the beam frame B (the deformed tip section relative to the
-    root; Position stage). Its pose in Ground is getTipBody().getBodyTransform(). */
+    /** X_GB: the beam frame B in Ground (the root section: origin at its centroid, b1 along
+    the undeformed axis, b2 and b3 its principal axes; Position stage). */
+    SimTK::Transform calcBeamFrameInGround(const SimTK::State& state) const;
+    /** The tip body's pose in the beam frame B: the deformed tip section relative to the root
+    (Position stage). The tip body's frame is the tip section's, origin at its centroid; its
+    pose in Ground is getTipBody().getBodyTransform(). */
     SimTK::Transform calcTipTransformInBeamFrame(const SimTK::State& state) const;
+    /** The tip body's rotation relative to the beam frame B as a rotation vector (angle times
+    unit axis, the log map), in B (Position stage). It is the model's vartheta(L) to third order
+    in the deformation (the tip mobilizer's angles are second-order exact, docs/theory.md
+    §4.4). */
+    SimTK::Vec3 calcTipRotationVector(const SimTK::State& state) const;
+    /** Its component along the beam axis b1: the tip twist [rad] (0 for a planar beam). */
+    SimTK::Real calcTipTwist(const SimTK::State& state) const;
     /** Deformed section at x in [0, L]: axis point and orientation, in Ground. */
     SimTK::Transform calcSectionTransformInGround(const SimTK::State& state, double x) const;
     SimTK::Real calcStrainEnergy(const SimTK::State& state) const;
@@ -91,10 +110,10 @@ public:
     (ReducedBeam::calcSectionLoads at x = 0): moment then force, in Ground (Position stage). */
     SimTK::SpatialVec calcRootSectionLoadsInGround(const SimTK::State& state) const;
 
-    /** Validity range of the second-order model (docs/simbody.md §5): the tip section's
-    rotation relative to the beam frame, |vartheta(L)|, at most kMaxTipRotation. Beyond it the
-    field's third-order error exceeds about 1 % of the deflection; put more beams in series. */
-    static constexpr double kMaxTipRotation = 0.3;
+    /** The model's validity range, ReducedBeam::kMaxTipRotation: the tip section's rotation
+    relative to the beam frame, |vartheta(L)| (docs/simbody.md §5). */
+    static constexpr double kMaxTipRotation = ReducedBeam::kMaxTipRotation;
+    /** |vartheta(L)|: the magnitude of the tip rotation vector [rad] (Position stage). */
     double calcTipRotation(const SimTK::State& state) const;
     bool isWithinValidityRange(const SimTK::State& state) const;
     /** The beam's own momentum (its true distributed mass; the Simbody bodies' mass shares are
@@ -103,33 +122,6 @@ public:
 
 private:
     std::shared_ptr<internal::BeamElement> element_;
-    const FlexibleBeamSubsystem* beams_ = nullptr;
-    int index_ = -1;
-};
-
-/** N beams in series, a substructured beam (paper §3.2): the beam's properties are split into
-N equal lengths, each reduced with the same options, beam i+1 clamped to the tip body of beam
-i. The first beam is placed like a single FlexibleBeam. */
-class FlexibleBeamSeries {
-public:
-    FlexibleBeamSeries(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,
-                       const SimTK::Transform& X_FB, const BeamDefinition& beam, int count,
-                       const ReductionOptions& options,
-                       const FlexibleBeamOptions& bodyOptions = FlexibleBeamOptions());
-    FlexibleBeamSeries(FlexibleBeamSubsystem& beams, const BeamDefinition& beam, int count,
-                       const ReductionOptions& options,
-                       const std::function<SimTK::MobilizedBody(const SimTK::Body&)>& makeMobilizer,
-                       const FlexibleBeamOptions& bodyOptions = FlexibleBeamOptions());
-
-    int size() const { return int(beams_.size()); }
-    const FlexibleBeam& getBeam(int i) const { return beams_.at(i); }
-    const SimTK::MobilizedBody& getTipBody() const { return beams_.back().getTipBody(); }
-    SimTK::MobilizedBody& updTipBody() { return beams_.back().updTipBody(); }
-
-private:
-    void appendRest(FlexibleBeamSubsystem& beams, const std::vector<BeamDefinition>& pieces,
-                    const ReductionOptions& options, const FlexibleBeamOptions& bodyOptions);
-    std::vector<FlexibleBeam> beams_;
 };
 
 }  // namespace flexbeam

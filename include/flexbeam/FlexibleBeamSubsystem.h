@@ -17,14 +17,12 @@ beyond it is calcKineticEnergy() here, and calcEnergy() gives the whole system's
 
 #include <Simbody.h>
 
-#include <memory>
-
 #include "flexbeam/BuildCheck.h"
 
 namespace flexbeam {
 
 namespace internal {
-class FlexibleElement;
+class SubsystemAccess;
 }
 
 class FlexibleBeamSubsystem : public SimTK::ForceSubsystem {
@@ -50,16 +48,17 @@ public:
     keep it so; call this after changing q, u or Z yourself. */
     void projectConstraints(SimTK::State& state) const;
 
-    /** Internal: adds an element; returns its index. Topology changes until realizeTopology. */
-    int adoptElement(std::shared_ptr<internal::FlexibleElement> element);
-    /** Internal: first Z index of element `e` within this subsystem's Z (after Model). */
-    int getElementZStart(int e) const;
     const SimTK::MultibodySystem& getMultibodySystem() const;
 
     SimTK_PIMPL_DOWNCAST(FlexibleBeamSubsystem, SimTK::ForceSubsystem);
+
+private:
+    // The implementation, private as Simbody's handles keep their reps: the library reaches it
+    // through internal::SubsystemAccess (docs/simbody.md §2.1).
     class Guts;
     const Guts& getGuts() const;
     Guts& updGuts();
+    friend class internal::SubsystemAccess;
 };
 
 }  // namespace flexbeam

@@ -65,6 +65,10 @@ public:
     /** The largest magnitude of any number a call accepts: far beyond any physical coordinate,
     rate or load, and small enough that their squares stay finite. */
     static constexpr double kMaxMagnitude = 1e50;
+    /** Validity range of the second-order field (docs/simbody.md §5): the tip section's
+    rotation relative to the beam frame, |vartheta(L)|, at most this [rad]. Beyond it the
+    field's third-order error exceeds about 1 % of the deflection: put more beams in series. */
+    static constexpr double kMaxTipRotation = 0.3;
 
     /** Discretizes `beam` with `options.elements` elements, reduces it by Craig-Bampton with
     `options.normalModes` fixed-interface modes and computes every invariant. Throws

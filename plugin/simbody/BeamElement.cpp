@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "EigenSimTK.h"
-#include "flexbeam/FlexibleBeam.h"
 
 namespace flexbeam {
 namespace internal {
@@ -230,7 +229,7 @@ void BeamElement::checkValidity(const SimTK::State& state, const Eigen::VectorXd
     const double t = state.getTime();
     std::lock_guard<std::mutex> lock(rangeWatchMutex_);
     RangeWatch& w = rangeWatch_;
-    if (rotation <= FlexibleBeam::kMaxTipRotation) {
+    if (rotation <= ReducedBeam::kMaxTipRotation) {
         if (w.distinctTimes > 0 && t <= w.firstTime) w = RangeWatch();  // that step was rejected
         return;
     }
@@ -247,7 +246,7 @@ void BeamElement::warnOutOfRange(double rotation, double time) const {
     std::cerr << "FlexBeam warning: " << describe() << ": its tip section rotated " << rotation
               << " rad relative to its root frame (from t = " << time
               << " s), beyond the second-order model's validity range ("
-              << FlexibleBeam::kMaxTipRotation
+              << ReducedBeam::kMaxTipRotation
               << " rad); results lose accuracy, and an integrator failure that follows is most "
                  "likely caused by it. Put more beams in series (FlexibleBeamSeries). Said once "
                  "per beam; query FlexibleBeam::isWithinValidityRange().\n";

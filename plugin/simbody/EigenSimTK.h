@@ -25,6 +25,12 @@ inline Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
     return M;
 }
 
+/** The rotation vector (angle times unit axis, angle in [0, pi]) of R: its log map. */
+inline SimTK::Vec3 toRotationVector(const SimTK::Rotation& R) {
+    const SimTK::Vec4 angleAxis = R.convertRotationToAngleAxis();
+    return angleAxis[0] * SimTK::Vec3(angleAxis[1], angleAxis[2], angleAxis[3]);
+}
+
 inline Eigen::VectorXd toEigen(const SimTK::Vector& v) {
     Eigen::VectorXd out(v.size());
     for (int i = 0; i < v.size(); ++i) out(i) = v[i];

@@ -6,7 +6,7 @@
 #include "BeamElement.h"
 #include "NumberText.h"
 #include "EigenSimTK.h"
-#include "FlexibleBeamSubsystemGuts.h"
+#include "SubsystemAccess.h"
 
 namespace flexbeam {
 namespace {
@@ -59,7 +59,7 @@ SimTK::MobilizedBody makeTipBody(SimTK::MobilizedBody& frame, const SimTK::Trans
 FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,
                            const SimTK::Transform& X_FB, const ReducedBeam& model,
                            const FlexibleBeamOptions& options)
-    : beams_(&beams) {
+{
     validate(options), validate(model);
     if (!X_FB.p().isFinite() || max(abs(X_FB.p())) > ReducedBeam::kMaxMagnitude ||
         !X_FB.R().asMat33().isFinite())
@@ -74,13 +74,13 @@ FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& f
     element_ = std::make_shared<internal::BeamElement>(
         model, frameBody, X_FB, false, shareMass(model, options), shareInertia(model, options));
     element_->setTipBody(makeTipBody(frameBody, X_FB, model, options));
-    index_ = beams.adoptElement(element_);
+    internal::SubsystemAccess::updGuts(beams).adoptElement(element_);
 }
 
 FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, const ReducedBeam& model,
                            const std::function<SimTK::MobilizedBody(const SimTK::Body&)>& makeMobilizer,
                            const FlexibleBeamOptions& options)
-    : beams_(&beams) {
+{
     validate(options), validate(model);
     SimTK::MobilizedBody frame =
         makeMobilizer(shareBody(shareMass(model, options), shareInertia(model, options)));
@@ -93,7 +93,7 @@ FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, const ReducedBeam& mode
                                                        shareMass(model, options),
                                                        shareInertia(model, options));
     element_->setTipBody(makeTipBody(frame, SimTK::Transform(), model, options));
-    index_ = beams.adoptElement(element_);
+    internal::SubsystemAccess::updGuts(beams).adoptElement(element_);
 }
 
 void FlexibleBeam::setUniformLoad(const SimTK::Vec3& f) {
@@ -125,12 +125,12 @@ SimTK::MobilizedBody& FlexibleBeam::updTipBody() {
 }
 
 Eigen::VectorXd FlexibleBeam::getElasticCoordinates(const SimTK::State& state) const {
-    return element_->calcElastic(state, beams_->getGuts().getElementZ(state, index_),
+    return element_->calcElastic(state, element_->getZ(state),
                                  SimTK::Stage::Position).q;
 }
 
 Eigen::VectorXd FlexibleBeam::getElasticRates(const SimTK::State& state) const {
-    return element_->calcElastic(state, beams_->getGuts().getElementZ(state, index_),
+    return element_->calcElastic(state, element_->getZ(state),
                                  SimTK::Stage::Velocity).qdot;
 }
 
@@ -151,13 +151,23 @@ void FlexibleBeam::setElasticState(SimTK::State& state, const Eigen::VectorXd& q
     element_->calcMobilities(q, qdot, p, pdot, z);
     element_->getTipBody().setQFromVector(state, p);
     element_->getTipBody().setUFromVector(state, pdot);
-    SimTK::Vector& Z = state.updZ(beams_->getMySubsystemIndex());
-    const int start = beams_->getElementZStart(index_);
-    for (int i = 0; i < z.size(); ++i) Z[start + i] = z(i);
+    element_->setZ(state, z);
+}
+
+SimTK::Transform FlexibleBeam::calcBeamFrameInGround(const SimTK::State& state) const {
+    return element_->calcBeamFrame(state);
 }
 
 SimTK::Transform FlexibleBeam::calcTipTransformInBeamFrame(const SimTK::State& state) const {
     return ~element_->calcBeamFrame(state) * element_->getTipBody().getBodyTransform(state);
+}
+
+SimTK::Vec3 FlexibleBeam::calcTipRotationVector(const SimTK::State& state) const {
+    return internal::toRotationVector(calcTipTransformInBeamFrame(state).R());
+}
+
+SimTK::Real FlexibleBeam::calcTipTwist(const SimTK::State& state) const {
+    return calcTipRotationVector(state)[0];
 }
 
 SimTK::Transform FlexibleBeam::calcSectionTransformInGround(const SimTK::State& state,
@@ -178,7 +188,7 @@ SimTK::Transform FlexibleBeam::calcSectionTransformInGround(const SimTK::State& 
 }
 
 SimTK::SpatialVec FlexibleBeam::calcMomentumInGround(const SimTK::State& state) const {
-    return element_->calcMomentum(state, beams_->getGuts().getElementZ(state, index_));
+    return element_->calcMomentum(state, element_->getZ(state));
 }
 
 SimTK::SpatialVec FlexibleBeam::calcRootSectionLoadsInGround(const SimTK::State& state) const {
@@ -200,35 +210,6 @@ bool FlexibleBeam::isWithinValidityRange(const SimTK::State& state) const {
 SimTK::Real FlexibleBeam::calcStrainEnergy(const SimTK::State& state) const {
     const Eigen::VectorXd q = getElasticCoordinates(state);
     return 0.5 * q.dot(getModel().getStiffnessMatrix() * q);
-}
-
-FlexibleBeamSeries::FlexibleBeamSeries(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,
-                                       const SimTK::Transform& X_FB, const BeamDefinition& beam,
-                                       int count, const ReductionOptions& options,
-                                       const FlexibleBeamOptions& bodyOptions) {
-    const std::vector<BeamDefinition> pieces = beam.splitIntoEqualPieces(count);
-    beams_.emplace_back(beams, frameBody, X_FB, ReducedBeam(pieces[0], options), bodyOptions);
-    appendRest(beams, pieces, options, bodyOptions);
-}
-
-FlexibleBeamSeries::FlexibleBeamSeries(
-    FlexibleBeamSubsystem& beams, const BeamDefinition& beam, int count,
-    const ReductionOptions& options,
-    const std::function<SimTK::MobilizedBody(const SimTK::Body&)>& makeMobilizer,
-    const FlexibleBeamOptions& bodyOptions) {
-    const std::vector<BeamDefinition> pieces = beam.splitIntoEqualPieces(count);
-    beams_.emplace_back(beams, ReducedBeam(pieces[0], options), makeMobilizer, bodyOptions);
-    appendRest(beams, pieces, options, bodyOptions);
-}
-
-void FlexibleBeamSeries::appendRest(FlexibleBeamSubsystem& beams,
-                                    const std::vector<BeamDefinition>& pieces,
-                                    const ReductionOptions& options,
-                                    const FlexibleBeamOptions& bodyOptions) {
-    beams_.reserve(pieces.size());
-    for (std::size_t i = 1; i < pieces.size(); ++i)
-        beams_.emplace_back(beams, beams_.back().updTipBody(), SimTK::Transform(),
-                            ReducedBeam(pieces[i], options), bodyOptions);
 }
 
 }  // namespace flexbeam

@@ -13,16 +13,6 @@ using SimTK::SpatialVec;
 using SimTK::Stage;
 using SimTK::State;
 
-namespace {
-
-Eigen::VectorXd slice(const SimTK::Vector& z, int start, int size) {
-    Eigen::VectorXd out(size);
-    for (int i = 0; i < size; ++i) out(i) = z[start + i];
-    return out;
-}
-
-}  // namespace
-
 // ---------------------------------------------------------------------------------------------
 // Guts
 // ---------------------------------------------------------------------------------------------
@@ -37,7 +27,7 @@ int FlexibleBeamSubsystem::Guts::adoptElement(std::shared_ptr<internal::Flexible
 }
 
 Eigen::VectorXd FlexibleBeamSubsystem::Guts::getElementZ(const State& s, int e) const {
-    return slice(getZ(s), zStart_[e], elements_[e]->getNumZ());
+    return elements_[e]->getZ(s);
 }
 
 void FlexibleBeamSubsystem::Guts::findGravityForces() const {
@@ -97,6 +87,7 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
     int z = 0;
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         elements_[e]->checkTopology(mbs);
+        elements_[e]->assignZ(getMySubsystemIndex(), z);
         zStart_[e] = z;
         z += elements_[e]->getNumZ();
     }
@@ -451,10 +442,6 @@ FlexibleBeamSubsystem::Guts& FlexibleBeamSubsystem::updGuts() {
 }
 
 int FlexibleBeamSubsystem::getNumElements() const { return getGuts().getNumElements(); }
-int FlexibleBeamSubsystem::adoptElement(std::shared_ptr<internal::FlexibleElement> element) {
-    return updGuts().adoptElement(std::move(element));
-}
-int FlexibleBeamSubsystem::getElementZStart(int e) const { return getGuts().getElementZStart(e); }
 const SimTK::MultibodySystem& FlexibleBeamSubsystem::getMultibodySystem() const {
     return getGuts().getMultibodySystem();
 }

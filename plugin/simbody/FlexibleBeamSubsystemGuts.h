@@ -23,7 +23,6 @@ public:
     int adoptElement(std::shared_ptr<internal::FlexibleElement> element);
     int getNumElements() const { return int(elements_.size()); }
     const internal::FlexibleElement& getElement(int e) const { return *elements_[e]; }
-    int getElementZStart(int e) const { return zStart_[e]; }
 
     /** The element's slice of this subsystem's Z. */
     Eigen::VectorXd getElementZ(const SimTK::State& s, int e) const;

@@ -71,6 +71,22 @@ public:
     time derivatives (statics varies the positions and zeroes the rates). */
     virtual int getNumZ() const = 0;
     int getNumZPositions() const { return getNumZ() / 2; }
+    /** Where the element's Z lives in the State: set by its subsystem at Topology stage. */
+    void assignZ(SimTK::SubsystemIndex subsystem, int start) const {
+        zSubsystem_ = subsystem, zStart_ = start;
+    }
+    int getZStart() const { return zStart_; }
+    /** The element's slice of its subsystem's Z (any stage from Model on). */
+    Eigen::VectorXd getZ(const SimTK::State& state) const {
+        const SimTK::Vector& all = state.getZ(zSubsystem_);
+        Eigen::VectorXd z(getNumZ());
+        for (int i = 0; i < z.size(); ++i) z(i) = all[zStart_ + i];
+        return z;
+    }
+    void setZ(SimTK::State& state, const Eigen::VectorXd& z) const {
+        SimTK::Vector& all = state.updZ(zSubsystem_);
+        for (int i = 0; i < z.size(); ++i) all[zStart_ + i] = z(i);
+    }
     /** Called at Topology stage: the element may allocate cache entries of its own in
     `subsystem` (e.g. lazily computed coordinates). */
     virtual void allocateCache(SimTK::State& /*state*/, SimTK::SubsystemIndex /*subsystem*/) const {}
@@ -113,6 +129,10 @@ public:
     /** Set by the subsystem once it has said on stderr that this element failed to evaluate
     (States may be realized in several threads). */
     mutable std::atomic<bool> failureWasReported{false};
+
+private:
+    mutable SimTK::SubsystemIndex zSubsystem_;
+    mutable int zStart_ = 0;
 };
 
 }  // namespace internal

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "FlexibleBeamSubsystemGuts.h"
+#include "SubsystemAccess.h"
 #include "NumberText.h"
 #include "flexbeam/ReducedBeam.h"
 
@@ -28,7 +28,7 @@ public:
                     "Euler-angle mobilizers (e.g. Bushing, Gimbal)");
         // Coordinates the beams' constraints determine (an inextensible tip's axial mobility)
         // are not varied: set() places them from the others (projectConstraints).
-        const auto& guts = beams.getGuts();
+        const auto& guts = internal::SubsystemAccess::getGuts(beams);
         std::vector<bool> dependent(state.getNQ(), false);
         for (int e = 0; e < guts.getNumElements(); ++e)
             for (SimTK::QIndex q : guts.getElement(e).getDependentQ(state)) dependent[q] = true;
@@ -37,7 +37,7 @@ public:
         nq_ = int(qSlots_.size());
         for (int e = 0; e < guts.getNumElements(); ++e) {
             const int positions = guts.getElement(e).getNumZPositions();
-            for (int i = 0; i < positions; ++i) zSlots_.push_back(guts.getElementZStart(e) + i);
+            for (int i = 0; i < positions; ++i) zSlots_.push_back(guts.getElement(e).getZStart() + i);
         }
     }
     int size() const { return nq_ + int(zSlots_.size()); }
@@ -111,13 +111,13 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
     Coordinates coords(beams, state);
     // Rates to zero: the potential energy does not depend on them.
     for (int e = 0; e < beams.getNumElements(); ++e) {
-        const internal::FlexibleElement& element = beams.getGuts().getElement(e);
-        const int start = beams.getElementZStart(e);
+        const internal::FlexibleElement& element = internal::SubsystemAccess::getGuts(beams).getElement(e);
+        const int start = element.getZStart();
         for (int i = element.getNumZPositions(); i < element.getNumZ(); ++i) zAll[start + i] = 0;
     }
 
     const SimTK::SimbodyMatterSubsystem& matter = system.getMatterSubsystem();
-    const SimTK::Vec3 gravity = beams.getGuts().makeContext(state).gravity;
+    const SimTK::Vec3 gravity = internal::SubsystemAccess::getGuts(beams).makeContext(state).gravity;
     const auto energyAt = [&](const Eigen::VectorXd& x) {
         // A trial point so deformed that a beam's tip map cannot be inverted (or an inextensible
         // tip not placed on its axis) is no configuration of the model: infinite energy, so the
@@ -131,7 +131,7 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
         system.realize(state, SimTK::Stage::Position);
         // The beams' energy (strain, their weight, minus what Force::Gravity gives the Simbody
         // bodies' mass shares), plus Force::Gravity on every Simbody body.
-        double energy = beams.getGuts().calcPotentialEnergy(state);
+        double energy = internal::SubsystemAccess::getGuts(beams).calcPotentialEnergy(state);
         for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
             const SimTK::MobilizedBody& body = matter.getMobilizedBody(b);
             energy -= body.getBodyMass(state) * ~gravity * body.findMassCenterLocationInGround(state);

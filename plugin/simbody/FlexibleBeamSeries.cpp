@@ -1,0 +1,48 @@
+#include "flexbeam/FlexibleBeamSeries.h"
+
+#include "EigenSimTK.h"
+
+namespace flexbeam {
+
+FlexibleBeamSeries::FlexibleBeamSeries(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,
+                                       const SimTK::Transform& X_FB, const BeamDefinition& beam,
+                                       int count, const ReductionOptions& options,
+                                       const FlexibleBeamOptions& bodyOptions) {
+    const std::vector<BeamDefinition> pieces = beam.splitIntoEqualPieces(count);
+    beams_.emplace_back(beams, frameBody, X_FB, ReducedBeam(pieces[0], options), bodyOptions);
+    appendRest(beams, pieces, options, bodyOptions);
+}
+
+FlexibleBeamSeries::FlexibleBeamSeries(
+    FlexibleBeamSubsystem& beams, const BeamDefinition& beam, int count,
+    const ReductionOptions& options,
+    const std::function<SimTK::MobilizedBody(const SimTK::Body&)>& makeMobilizer,
+    const FlexibleBeamOptions& bodyOptions) {
+    const std::vector<BeamDefinition> pieces = beam.splitIntoEqualPieces(count);
+    beams_.emplace_back(beams, ReducedBeam(pieces[0], options), makeMobilizer, bodyOptions);
+    appendRest(beams, pieces, options, bodyOptions);
+}
+
+void FlexibleBeamSeries::appendRest(FlexibleBeamSubsystem& beams,
+                                    const std::vector<BeamDefinition>& pieces,
+                                    const ReductionOptions& options,
+                                    const FlexibleBeamOptions& bodyOptions) {
+    beams_.reserve(pieces.size());
+    for (std::size_t i = 1; i < pieces.size(); ++i)
+        beams_.emplace_back(beams, beams_.back().updTipBody(), SimTK::Transform(),
+                            ReducedBeam(pieces[i], options), bodyOptions);
+}
+
+SimTK::Transform FlexibleBeamSeries::calcTipTransformInRootFrame(const SimTK::State& state) const {
+    return ~beams_.front().calcBeamFrameInGround(state) * getTipBody().getBodyTransform(state);
+}
+
+SimTK::Vec3 FlexibleBeamSeries::calcTipRotationVectorInRootFrame(const SimTK::State& state) const {
+    return internal::toRotationVector(calcTipTransformInRootFrame(state).R());
+}
+
+SimTK::Real FlexibleBeamSeries::calcTipTwist(const SimTK::State& state) const {
+    return calcTipRotationVectorInRootFrame(state)[0];
+}
+
+}  // namespace flexbeam

@@ -132,10 +132,10 @@ TEST(ApiFuzzSimbody, CallsAtEveryStageAndWithAdversarialArguments) {
                 (state == &foreign ? std::string("foreign state") : state == &topology
                                                                         ? std::string("topology")
                                                                         : stage.getName());
-            expectDocumentedOutcome("getElasticCoordinates " + at,
-                                    [&] { return c.beam.getElasticCoordinates(*state).allFinite(); });
-            expectDocumentedOutcome("getElasticRates " + at,
-                                    [&] { return c.beam.getElasticRates(*state).allFinite(); });
+            expectDocumentedOutcome("calcElasticCoordinates " + at,
+                                    [&] { return c.beam.calcElasticCoordinates(*state).allFinite(); });
+            expectDocumentedOutcome("calcElasticRates " + at,
+                                    [&] { return c.beam.calcElasticRates(*state).allFinite(); });
             expectDocumentedOutcome("calcTipTransformInBeamFrame " + at,
                                     [&] { return finite(c.beam.calcTipTransformInBeamFrame(*state)); });
             expectDocumentedOutcome("calcStrainEnergy " + at,

@@ -149,7 +149,7 @@ TEST(BeamSeries, TipPoseAndTwistInTheRootFrame) {
         for (int i = 0; i < 2; ++i) {
             const FlexibleBeam& beam = c.series->getBeam(i);
             const Eigen::VectorXd pose =
-                beam.getModel().calcTipPose(beam.getElasticCoordinates(c.state));
+                beam.getModel().calcTipPose(beam.calcElasticCoordinates(c.state));
             const Vec3 model(pose(3), pose(4), pose(5));
             difference[halving] =
                 std::max(difference[halving], (beam.calcTipRotationVector(c.state) - model).norm());

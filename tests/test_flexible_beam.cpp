@@ -127,8 +127,8 @@ TEST(FlexibleBeam, ResultsDoNotDependOnTheSimbodyMassShare) {
     advanceTo(a, 1.0), advanceTo(b, 1.0);
     EXPECT_NEAR(light.beam->getFrameBody().getOneQ(a.getState(), 0),
                 heavy.beam->getFrameBody().getOneQ(b.getState(), 0), 1e-7);
-    const Eigen::VectorXd qa = light.beam->getElasticCoordinates(a.getState());
-    const Eigen::VectorXd qb = heavy.beam->getElasticCoordinates(b.getState());
+    const Eigen::VectorXd qa = light.beam->calcElasticCoordinates(a.getState());
+    const Eigen::VectorXd qb = heavy.beam->calcElasticCoordinates(b.getState());
     EXPECT_LT((qa - qb).norm(), 1e-7 * (1 + qa.norm()));
 }
 
@@ -144,7 +144,7 @@ TEST(FlexibleBeam, TipBodyIsTheDeformedTipSection) {
     for (double amplitude : {0.08, 0.04, 0.02}) {
         p.beam->setElasticState(p.state, amplitude * direction, Eigen::VectorXd::Zero(n));
         p.system.realize(p.state, Stage::Position);
-        const Eigen::VectorXd q = p.beam->getElasticCoordinates(p.state);
+        const Eigen::VectorXd q = p.beam->calcElasticCoordinates(p.state);
         EXPECT_LT((q - amplitude * direction).norm(), 1e-12);  // the state round-trips
         const Transform section = p.beam->calcSectionTransformInGround(p.state, kLength);
         const Transform& tip = p.beam->getTipBody().getBodyTransform(p.state);
@@ -222,8 +222,8 @@ TEST(FlexibleBeam, FreeFloatingBeamDoesNotDependOnTheMassShare) {
     const Vector qa = light.beam->getFrameBody().getQAsVector(a.getState());
     const Vector qb = heavy.beam->getFrameBody().getQAsVector(b.getState());
     for (int i = 0; i < qa.size(); ++i) EXPECT_NEAR(qa[i], qb[i], 1e-7);
-    const Eigen::VectorXd ea = light.beam->getElasticCoordinates(a.getState());
-    const Eigen::VectorXd eb = heavy.beam->getElasticCoordinates(b.getState());
+    const Eigen::VectorXd ea = light.beam->calcElasticCoordinates(a.getState());
+    const Eigen::VectorXd eb = heavy.beam->calcElasticCoordinates(b.getState());
     EXPECT_LT((ea - eb).norm(), 1e-7);
 }
 
@@ -298,7 +298,7 @@ TEST(FlexibleBeam, ModalDampingDissipatesEnergy) {
     integrator.setAccuracy(1e-10);
     integrator.initialize(state);
     const auto dissipation = [&](const State& s) {
-        const Eigen::VectorXd qdot = beam.getElasticRates(s);
+        const Eigen::VectorXd qdot = beam.calcElasticRates(s);
         return qdot.dot(model.getDampingMatrix() * qdot);
     };
     system.realize(integrator.getState(), Stage::Dynamics);

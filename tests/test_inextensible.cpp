@@ -69,7 +69,7 @@ TEST(Inextensible, UndampedPendulumConservesEnergyAndStaysInextensible) {
             advanceTo(integrator, t);
             const State& s = integrator.getState();
             p.system.realize(s, Stage::Acceleration);
-            largestStretch = std::max(largestStretch, std::abs(p.beam->getElasticCoordinates(s)(0)));
+            largestStretch = std::max(largestStretch, std::abs(p.beam->calcElasticCoordinates(s)(0)));
             EXPECT_LT(p.beams.getCouplingResidual(s), 1e-8) << "t=" << t;
             EXPECT_NEAR(p.beams.calcEnergy(s) / e0, 1, 1e-7) << "t=" << t;
         }
@@ -154,8 +154,8 @@ TEST(Inextensible, ProjectConstraintsPlacesTheTipOnTheAxis) {
     tip.setOneU(p.state, 3, 0.0);
     p.beams.projectConstraints(p.state);
     p.system.realize(p.state, Stage::Velocity);
-    EXPECT_LT(std::abs(p.beam->getElasticCoordinates(p.state)(0)), 1e-14);
-    EXPECT_LT(std::abs(p.beam->getElasticRates(p.state)(0)), 1e-13);
+    EXPECT_LT(std::abs(p.beam->calcElasticCoordinates(p.state)(0)), 1e-14);
+    EXPECT_LT(std::abs(p.beam->calcElasticRates(p.state)(0)), 1e-13);
     EXPECT_LT(tip.getOneQ(p.state, 3), -1e-5);  // foreshortened
 }
 

@@ -39,6 +39,6 @@ int main() {
     system.realize(integrator.getState(), Stage::Dynamics);
     const double drift = std::abs(beams.calcEnergy(integrator.getState()) / e0 - 1);
     std::printf("tip deflection %.6g m, energy drift %.2g\n",
-                blade.getElasticCoordinates(integrator.getState())(1), drift);
+                blade.calcElasticCoordinates(integrator.getState())(1), drift);
     return std::isfinite(drift) && drift < 1e-5 ? 0 : 1;
 }

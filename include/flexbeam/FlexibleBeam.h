@@ -81,9 +81,9 @@ public:
     void setDistributedLoad(const std::function<SimTK::Vec3(double x, double t)>& forcePerLength);
 
     /** qbar = (boundary, normal modes) of the reduced model (Position stage). */
-    Eigen::VectorXd getElasticCoordinates(const SimTK::State& state) const;
+    Eigen::VectorXd calcElasticCoordinates(const SimTK::State& state) const;
     /** d/dt qbar (Velocity stage). */
-    Eigen::VectorXd getElasticRates(const SimTK::State& state) const;
+    Eigen::VectorXd calcElasticRates(const SimTK::State& state) const;
     /** Sets the tip mobilities and the normal modes so that the beam has elastic coordinates q
     and rates qdot. */
     void setElasticState(SimTK::State& state, const Eigen::VectorXd& q,

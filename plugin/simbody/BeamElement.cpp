@@ -11,7 +11,7 @@ namespace internal {
 
 using SimTK::Vec3;
 
-struct BeamElement::Reduced {
+struct BeamElement::CondensedEquations {
     const Elastic* elastic = nullptr;  // the cached one (calcElastic)
     BeamDynamics dynamics;
     Eigen::MatrixXd E;           // x_I = E acc + e0, x_I = (alpha_B, a_B, pddot)
@@ -62,14 +62,14 @@ SimTK::Transform BeamElement::calcBeamFrame(const SimTK::State& state) const {
 FrameMotion BeamElement::calcFrameMotion(const SimTK::State& state) const {
     const SimTK::Rotation R_GB = calcBeamFrame(state).R();
     const SimTK::SpatialVec& V_GF = frame_.getBodyVelocity(state);
-    const Vec3 r_FB = frame_.getBodyTransform(state).R() * X_FB_.p();
+    const Vec3 p_FB_G = frame_.getBodyTransform(state).R() * X_FB_.p();
     FrameMotion frame;
     frame.angularVelocity = toEigen(~R_GB * V_GF[0]);
-    frame.linearVelocity = toEigen(~R_GB * (V_GF[1] + V_GF[0] % r_FB));  // B's origin
+    frame.linearVelocity = toEigen(~R_GB * (V_GF[1] + V_GF[0] % p_FB_G));  // B's origin
     return frame;
 }
 
-Eigen::VectorXd BeamElement::generalizedVelocity(const SimTK::State& state, const Elastic& e) const {
+Eigen::VectorXd BeamElement::calcGeneralizedVelocity(const SimTK::State& state, const Elastic& e) const {
     const FrameMotion frame = calcFrameMotion(state);
     Eigen::VectorXd w(6 + e.qdot.size());
     w << frame.angularVelocity, frame.linearVelocity, e.qdot;
@@ -148,17 +148,18 @@ void BeamElement::calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd
     z << q.tail(k), qdot.tail(k);
 }
 
-BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const ElementContext& context,
-                                         const Eigen::VectorXd& z) const {
+BeamElement::CondensedEquations BeamElement::condenseModes(const SimTK::State& state,
+                                                           const ElementContext& context,
+                                                           const Eigen::VectorXd& z) const {
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
     const int n = nb + k, nI = 6 + nb;
-    Reduced r;
+    CondensedEquations r;
     r.elastic = &calcElastic(state, z, SimTK::Stage::Velocity);
 
     // Beam frame motion from the frame body F's (Ground frame).
     const SimTK::Transform& X_GF = frame_.getBodyTransform(state);
     const Eigen::Matrix3d R_GB = toEigen((X_GF * X_FB_).R());
-    const Eigen::Vector3d r_FB = toEigen(X_GF.R() * X_FB_.p());
+    const Eigen::Vector3d p_FB_G = toEigen(X_GF.R() * X_FB_.p());
     const Eigen::Vector3d w = toEigen(frame_.getBodyVelocity(state)[0]);
     FrameMotion frame = calcFrameMotion(state);
     frame.gravity = R_GB.transpose() * toEigen(context.gravity);
@@ -202,11 +203,11 @@ BeamElement::Reduced BeamElement::reduce(const SimTK::State& state, const Elemen
     // does not enter the beam frame's motion, only the tip body's share (addMassShares).
     r.E = Eigen::MatrixXd::Zero(nI, nI);
     r.E.block<3, 3>(0, 0) = R_GB.transpose();
-    r.E.block<3, 3>(3, 0) = -R_GB.transpose() * skew(r_FB);
+    r.E.block<3, 3>(3, 0) = -R_GB.transpose() * skew(p_FB_G);
     r.E.block<3, 3>(3, 3) = R_GB.transpose();
     r.E.bottomRightCorner(nb, nb).setIdentity();
     r.e0 = Eigen::VectorXd::Zero(nI);
-    r.e0.segment<3>(3) = R_GB.transpose() * w.cross(w.cross(r_FB));
+    r.e0.segment<3>(3) = R_GB.transpose() * w.cross(w.cross(p_FB_G));
     return r;
 }
 
@@ -255,7 +256,7 @@ void BeamElement::warnOutOfRange(double rotation, double time) const {
 InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
                                              const ElementContext& context,
                                              const Eigen::VectorXd& z) const {
-    const Reduced r = reduce(state, context, z);
+    const CondensedEquations r = condenseModes(state, context, z);
     InterfaceLinearization lin;
     const Eigen::MatrixXd ETdI = r.E.transpose() * r.interfaceInertia;
     lin.inertia.noalias() = ETdI * r.E;
@@ -274,7 +275,8 @@ InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
     return lin;
 }
 
-void BeamElement::addAxialConstraint(const Reduced& r, InterfaceLinearization& lin) const {
+void BeamElement::addAxialConstraint(const CondensedEquations& r,
+                                     InterfaceLinearization& lin) const {
     // C = ubar_b(y) = 0 with y = (p, qbar_n); its gradient is Gamma's first row, g = (g_p, g_n),
     // and Cddot = g yddot + gamma_0. The multiplier mu acts as -g^T mu on y. Eliminating the
     // modes (theory §9.2):
@@ -354,7 +356,7 @@ void BeamElement::addMassShares(const SimTK::State& state, const ElementContext&
     // Each Simbody body the beam created carries a spherical share (m_S, j_S); the element
     // applies M_S A_S - m_S g to it, cancelling its inertia and its Force::Gravity weight.
     // The frame body's A_F is interface; the tip body's A_T = G_T acc + b_T exactly (T rides on
-    // F through its mobilizer): G_T = [I 0 H_w; -r_FT~ I H_v], H_T = (H_w; H_v) T's velocity
+    // F through its mobilizer): G_T = [I 0 H_w; -p_FT_G~ I H_v], H_T = (H_w; H_v) T's velocity
     // per unit tip mobility, b_T = (Jdot u)_T - shift of (Jdot u)_F. Its force maps back with
     // G_T^T (virtual work).
     const SimTK::SimbodyMatterSubsystem& matter = frame_.getMatterSubsystem();
@@ -366,11 +368,11 @@ void BeamElement::addMassShares(const SimTK::State& state, const ElementContext&
         lin.rhs.segment<3>(3) -= shareMass_ * g;
     }
     const SimTK::MobilizedBodyIndex tip = tip_.getMobilizedBodyIndex();
-    const Eigen::Vector3d r_FT =
+    const Eigen::Vector3d p_FT_G =
         toEigen(tip_.getBodyOriginLocation(state) - frame_.getBodyOriginLocation(state));
     Eigen::MatrixXd G_T = Eigen::MatrixXd::Zero(6, N);
     G_T.topLeftCorner<3, 3>().setIdentity();
-    G_T.block<3, 3>(3, 0) = -skew(r_FT);
+    G_T.block<3, 3>(3, 0) = -skew(p_FT_G);
     G_T.block<3, 3>(3, 3).setIdentity();
     for (int j = 0; j < nb; ++j) {  // T's hinge columns, in Ground, at T's origin
         const SimTK::SpatialVec H = tip_.getHCol(state, SimTK::MobilizerUIndex(j));
@@ -382,7 +384,7 @@ void BeamElement::addMassShares(const SimTK::State& state, const ElementContext&
     const SimTK::SpatialVec& biasF =
         matter.getTotalCoriolisAcceleration(state, frame_.getMobilizedBodyIndex());
     Eigen::Matrix<double, 6, 1> b_T, shareForce;  // shareForce = S_T b_T - (0, m_S g)
-    b_T << toEigen(biasT[0] - biasF[0]), toEigen(biasT[1] - biasF[1] - biasF[0] % toVec3(r_FT));
+    b_T << toEigen(biasT[0] - biasF[0]), toEigen(biasT[1] - biasF[1] - biasF[0] % toVec3(p_FT_G));
     Eigen::Matrix<double, 6, 1> S_T;
     S_T << Eigen::Vector3d::Constant(shareInertia_), Eigen::Vector3d::Constant(shareMass_);
     shareForce = S_T.cwiseProduct(b_T);
@@ -394,7 +396,7 @@ void BeamElement::addMassShares(const SimTK::State& state, const ElementContext&
 SimTK::Real BeamElement::calcKineticEnergy(const SimTK::State& state,
                                            const Eigen::VectorXd& z) const {
     const Elastic& e = calcElastic(state, z, SimTK::Stage::Velocity);
-    const Eigen::VectorXd w = generalizedVelocity(state, e);
+    const Eigen::VectorXd w = calcGeneralizedVelocity(state, e);
     SimTK::Real energy = 0.5 * w.dot(model_.calcMassMatrix(e.q) * w);
     for (const SimTK::MobilizedBody* body : getShareBodies()) {  // what Simbody already reports
         const SimTK::SpatialVec& V = body->getBodyVelocity(state);
@@ -408,7 +410,7 @@ SimTK::SpatialVec BeamElement::calcMomentum(const SimTK::State& state,
     const Elastic& e = calcElastic(state, z, SimTK::Stage::Velocity);
     const SimTK::Transform X_GB = calcBeamFrame(state);
     // (about B's origin, linear), in B
-    const Eigen::VectorXd h = model_.calcMassMatrix(e.q) * generalizedVelocity(state, e);
+    const Eigen::VectorXd h = model_.calcMassMatrix(e.q) * calcGeneralizedVelocity(state, e);
     const Vec3 linear = X_GB.R() * toVec3(h.segment<3>(3));
     const Vec3 angular = X_GB.R() * toVec3(h.head<3>()) + X_GB.p() % linear;
     return SimTK::SpatialVec(angular, linear);

@@ -102,10 +102,11 @@ public:
     /** The beam frame's angular velocity and origin velocity, in B (gravity left zero). */
     FrameMotion calcFrameMotion(const SimTK::State& state) const;
     /** w = (omega, v, qbar dot) of the reduced model. */
-    Eigen::VectorXd generalizedVelocity(const SimTK::State& state, const Elastic& e) const;
+    Eigen::VectorXd calcGeneralizedVelocity(const SimTK::State& state, const Elastic& e) const;
 
 private:
-    struct Reduced;  // the beam's equations with the modes eliminated, at one state
+    struct CondensedEquations;  // the beam's equations with its modes eliminated (a Schur
+                                // complement), at one state
     /** Cancels the mass shares of the Simbody bodies the beam created (simbody.md §3.4). */
     void addMassShares(const SimTK::State& state, const ElementContext& context,
                        InterfaceLinearization& lin) const;
@@ -113,11 +114,13 @@ private:
     created it. */
     std::vector<const SimTK::MobilizedBody*> getShareBodies() const;
     /** The inextensibility constraint's terms of `lin`, on the interface (A_F, pddot). */
-    void addAxialConstraint(const Reduced& r, InterfaceLinearization& lin) const;
+    void addAxialConstraint(const CondensedEquations& r, InterfaceLinearization& lin) const;
     /** Index, among the tip mobilities, of the translation along the beam axis. */
     int getAxialMobility() const;
-    Reduced reduce(const SimTK::State& state, const ElementContext& context,
-                   const Eigen::VectorXd& z) const;
+    /** The beam's equations at this state in (frame acceleration, tip mobilities) with the
+    modes eliminated: the interface inertia and right-hand side of docs/simbody.md §3.3. */
+    CondensedEquations condenseModes(const SimTK::State& state, const ElementContext& context,
+                                     const Eigen::VectorXd& z) const;
 
     ReducedBeam model_;
     SimTK::MobilizedBody frame_, tip_;

@@ -47,11 +47,11 @@ double shareInertia(const ReducedBeam& model, const FlexibleBeamOptions& o) {
 SimTK::MobilizedBody makeTipBody(SimTK::MobilizedBody& frame, const SimTK::Transform& X_FB,
                                  const ReducedBeam& model, const FlexibleBeamOptions& o) {
     // The tip mobilizer's F frame is the undeformed tip section: X_FB * (L, 0, 0).
-    const SimTK::Transform X_FTip = X_FB * SimTK::Transform(SimTK::Vec3(model.getLength(), 0, 0));
+    const SimTK::Transform X_FT0 = X_FB * SimTK::Transform(SimTK::Vec3(model.getLength(), 0, 0));
     const SimTK::Body::Rigid body = shareBody(shareMass(model, o), shareInertia(model, o));
     if (model.getOptions().variant == BeamVariant::Planar)
-        return SimTK::MobilizedBody::Planar(frame, X_FTip, body, SimTK::Transform());
-    return SimTK::MobilizedBody::Bushing(frame, X_FTip, body, SimTK::Transform());
+        return SimTK::MobilizedBody::Planar(frame, X_FT0, body, SimTK::Transform());
+    return SimTK::MobilizedBody::Bushing(frame, X_FT0, body, SimTK::Transform());
 }
 
 }  // namespace
@@ -124,12 +124,12 @@ SimTK::MobilizedBody& FlexibleBeam::updTipBody() {
     return const_cast<SimTK::MobilizedBody&>(element_->getTipBody());
 }
 
-Eigen::VectorXd FlexibleBeam::getElasticCoordinates(const SimTK::State& state) const {
+Eigen::VectorXd FlexibleBeam::calcElasticCoordinates(const SimTK::State& state) const {
     return element_->calcElastic(state, element_->getZ(state),
                                  SimTK::Stage::Position).q;
 }
 
-Eigen::VectorXd FlexibleBeam::getElasticRates(const SimTK::State& state) const {
+Eigen::VectorXd FlexibleBeam::calcElasticRates(const SimTK::State& state) const {
     return element_->calcElastic(state, element_->getZ(state),
                                  SimTK::Stage::Velocity).qdot;
 }
@@ -172,7 +172,7 @@ SimTK::Real FlexibleBeam::calcTipTwist(const SimTK::State& state) const {
 
 SimTK::Transform FlexibleBeam::calcSectionTransformInGround(const SimTK::State& state,
                                                             double x) const {
-    const SectionPose pose = getModel().calcSectionPose(x, getElasticCoordinates(state));
+    const SectionPose pose = getModel().calcSectionPose(x, calcElasticCoordinates(state));
     // The section's exact rotation exp(vartheta~) (Rodrigues), consistent with R to 2nd order.
     const Eigen::Vector3d& v = pose.rotationVector;
     const double angle = v.norm();
@@ -193,14 +193,14 @@ SimTK::SpatialVec FlexibleBeam::calcMomentumInGround(const SimTK::State& state) 
 
 SimTK::SpatialVec FlexibleBeam::calcRootSectionLoadsInGround(const SimTK::State& state) const {
     const Eigen::Matrix<double, 6, 1> loads =
-        getModel().calcSectionLoads(0, getElasticCoordinates(state));
+        getModel().calcSectionLoads(0, calcElasticCoordinates(state));
     const SimTK::Rotation R_GB = element_->calcBeamFrame(state).R();  // a copy: the frame is a temporary
     return SimTK::SpatialVec(R_GB * internal::toVec3(loads.head<3>()),
                              R_GB * internal::toVec3(loads.tail<3>()));
 }
 
 double FlexibleBeam::calcTipRotation(const SimTK::State& state) const {
-    return element_->calcTipRotation(getElasticCoordinates(state));
+    return element_->calcTipRotation(calcElasticCoordinates(state));
 }
 
 bool FlexibleBeam::isWithinValidityRange(const SimTK::State& state) const {
@@ -208,7 +208,7 @@ bool FlexibleBeam::isWithinValidityRange(const SimTK::State& state) const {
 }
 
 SimTK::Real FlexibleBeam::calcStrainEnergy(const SimTK::State& state) const {
-    const Eigen::VectorXd q = getElasticCoordinates(state);
+    const Eigen::VectorXd q = calcElasticCoordinates(state);
     return 0.5 * q.dot(getModel().getStiffnessMatrix() * q);
 }
 

@@ -4,18 +4,20 @@
 /** @file
 Static equilibrium of a MultibodySystem with flexible beams under conservative loads: Newton's
 method on the total potential energy over every mobility coordinate q and every beam's normal
-modes (docs/simbody.md §6). Simbody's LocalEnergyMinimizer cannot be used: it varies q only,
-not the beams' Z state. Loads are dead (constant in Ground) forces at body stations, and moments
-about a fixed Ground axis on planar mobilizers' rotation (potential -M theta).
+modes (docs/simbody.md §5). Simbody's LocalEnergyMinimizer cannot be used: it varies q only,
+not the beams' Z state.
 
-The energy is the beams' (strain and weight), Force::Gravity on every Simbody body, and the
-given loads; other force elements are not included: express them as DeadForce or
-CoordinateMoment loads. Derivatives are central finite differences of the energy (gradient) and of the gradient
-(Hessian); convergence is declared when the largest generalized force falls below the
-tolerance, or, with the force within 1000 times the tolerance (the finite-difference noise
-floor), when a full Newton step is below the coordinates' round-off or the Newton direction no
-longer lowers the energy; `residual` says which. A trial configuration that a beam cannot
-represent (its tip map not invertible) counts as infinite energy, so the line search backs off. Quaternion (ball/free) mobilizers are rejected: use Euler-angle ones. */
+The energy is the beams' (strain and weight), Force::Gravity and Force::UniformGravity on every
+body, and the loads given here: dead forces (constant in Ground) at body stations, and moments
+on a mobilizer's coordinate (potential -M q, e.g. a tip moment on a planar chain). Other force
+elements are not included: express them as DeadForce or CoordinateMoment loads.
+
+Convergence: the largest generalized force falls below `forceTolerance`. Derivatives are finite
+differences, so the force has a noise floor; within 1000 times the tolerance the solver also
+stops, converged, when a Newton step no longer changes the coordinates or lowers the energy
+(`residual` says what is left). A trial configuration a beam cannot represent (its tip map not
+invertible) counts as infinite energy, so the line search backs off. Quaternion (Ball, Free)
+mobilizers are rejected: use Euler-angle ones (Gimbal, Bushing). */
 
 #include <Simbody.h>
 

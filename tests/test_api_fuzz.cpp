@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "FuzzSupport.h"
 #include "NumberText.h"
 #include "TestBeams.h"
 #include "flexbeam/ReducedBeam.h"
@@ -34,19 +35,7 @@ std::vector<double> adversarialNumbers() {
 
 std::vector<int> adversarialCounts() { return {INT_MIN, -1, 0, 1, 2, 3, 7, 13, 100, 100000, INT_MAX}; }
 
-/** Runs `call`; passes if it throws a documented exception with a message, or returns true
-(its result was finite). */
-void expectDocumentedOutcome(const std::string& what, const std::function<bool()>& call) {
-    try {
-        EXPECT_TRUE(call()) << what << ": returned a non-finite result";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_GT(std::string(e.what()).size(), 10u) << what;
-    } catch (const std::runtime_error& e) {
-        EXPECT_GT(std::string(e.what()).size(), 10u) << what;
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << what << ": undocumented exception type: " << e.what();
-    }
-}
+using test::expectDocumentedOutcome;
 
 bool finite(const Eigen::MatrixXd& m) { return m.allFinite(); }
 

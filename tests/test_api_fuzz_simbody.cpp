@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "FuzzSupport.h"
 #include "NumberText.h"
 #include "SimbodyTestSupport.h"
 #include "flexbeam/FlexibleBeamSeries.h"
@@ -35,18 +36,11 @@ std::vector<double> adversarialNumbers() {
             1e-300, 1e300, -1e300, 1.0000001};
 }
 
+/** Simbody's own stage and index errors are documented too. */
 void expectDocumentedOutcome(const std::string& what, const std::function<bool()>& call) {
-    try {
-        EXPECT_TRUE(call()) << what << ": returned a non-finite result";
-    } catch (const SimTK::Exception::Base& e) {  // Simbody's stage and index errors
-        EXPECT_GT(std::string(e.what()).size(), 10u) << what;
-    } catch (const std::invalid_argument& e) {
-        EXPECT_GT(std::string(e.what()).size(), 10u) << what;
-    } catch (const std::runtime_error& e) {
-        EXPECT_GT(std::string(e.what()).size(), 10u) << what;
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << what << ": undocumented exception type: " << e.what();
-    }
+    test::expectDocumentedOutcome(what, call, [](const std::exception& e) {
+        return dynamic_cast<const SimTK::Exception::Base*>(&e) != nullptr;
+    });
 }
 
 bool finite(const Transform& X) { return X.p().isFinite() && X.R().asMat33().isFinite(); }

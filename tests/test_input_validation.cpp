@@ -172,5 +172,30 @@ TEST(InputValidation, ValidityMonitorWarnsOnceWithoutAReportStage) {
     EXPECT_EQ(said.find("FlexBeam warning"), said.rfind("FlexBeam warning")) << "said twice: " << said;
 }
 
+TEST(InputValidation, StaticsSaysConvergedForOrdinaryLoadsInsideTheRange) {
+    // The reproduction of the report: a 1 m cantilever, EI = 1575 N m^2, tip loads 200-900 N,
+    // default options. The answers were right (residuals 1e-9 to 2e-8) but converged = false.
+    // Each is also checked against the linear cantilever PL^3/3EI where the load is small.
+    BeamSection section;
+    section.axialStiffness = 1.0e8, section.torsionalStiffness = 1.0e3;
+    section.bendingStiffness2 = section.bendingStiffness3 = 1575;
+    section.massPerLength = 2.7, section.rotaryInertia2 = section.rotaryInertia3 = 1e-4;
+    for (double load : {200.0, 400.0, 600.0, 900.0}) {
+        test::BeamTestSystem t;
+        const ReducedBeam model(1.0, section, {});
+        FlexibleBeam beam(t.beams, t.matter.updGround(), Transform(), model);
+        State state = t.system.realizeTopology();
+        t.system.realizeModel(state);
+        const StaticEquilibriumResult r = solveStaticEquilibrium(
+            t.beams, state, {{beam.getTipBody(), Vec3(0), Vec3(0, -load, 0)}});
+        ASSERT_TRUE(beam.isWithinValidityRange(state)) << load;
+        EXPECT_TRUE(r.converged) << load << " N: residual " << r.residual << " after " << r.iterations;
+        t.system.realize(state, Stage::Position);
+        const double deflection = -beam.getTipBody().getBodyOriginLocation(state)[1];
+        const double linear = load / (3 * 1575.0);
+        EXPECT_NEAR(deflection / linear, 1, 0.02 * (load / 200) * (load / 200)) << load;
+    }
+}
+
 }  // namespace
 }  // namespace flexbeam

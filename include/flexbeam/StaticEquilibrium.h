@@ -14,8 +14,8 @@ elements are not included: express them as DeadForce or CoordinateMoment loads.
 
 Convergence: the largest generalized force falls below `forceTolerance`. Derivatives are finite
 differences, so the force has a noise floor; within 1000 times the tolerance the solver also
-stops, converged, when a Newton step no longer changes the coordinates or lowers the energy
-(`residual` says what is left). A trial configuration a beam cannot represent (its tip map not
+stops, converged, when a Newton step no longer halves the force, changes the coordinates or
+lowers the energy (`residual` says what is left). A trial configuration a beam cannot represent (its tip map not
 invertible) counts as infinite energy, so the line search backs off. Quaternion (Ball, Free)
 mobilizers are rejected: use Euler-angle ones (Gimbal, Bushing). */
 

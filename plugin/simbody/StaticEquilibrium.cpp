@@ -156,6 +156,7 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
     StaticEquilibriumResult result;
     Eigen::VectorXd x = coords.get();
     double energy = energyAt(x);
+    double previousResidual = std::numeric_limits<double>::infinity();
     for (result.iterations = 0; result.iterations < options.maxIterations; ++result.iterations) {
         const Eigen::VectorXd g = gradientAt(x);
         result.residual = g.lpNorm<Eigen::Infinity>();
@@ -164,6 +165,15 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
             result.converged = true;
             break;
         }
+        // Within the noise band a Newton step that no longer halves the force is moving in the
+        // gradient's noise (each such step "lowers" the energy by its rounding): stop there.
+        // Newton's quadratic convergence halves it at every step until the noise floor.
+        if (result.residual < 1e3 * options.forceTolerance &&
+            result.residual > 0.5 * previousResidual) {
+            result.converged = true;
+            break;
+        }
+        previousResidual = result.residual;
         const double hh = 1e-4;
         Eigen::MatrixXd H(n, n);
         for (int i = 0; i < n; ++i) {

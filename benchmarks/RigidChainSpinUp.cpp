@@ -44,11 +44,16 @@ RigidChain addRigidChain(GeneralForceSubsystem& forces, MobilizedBody& hub, int 
         // Trapezoidal rule for 1/2 int EI kappa^2 dx (file comment of the header): the root
         // node has half the weight but its joint angle is only half the curvature times h.
         const double stiffness = (j == 0 ? 2 : 1) * EI / h;
+        if (j == 0) chain.rootStiffness = stiffness;
         Force::MobilityLinearSpring(forces, chain.segments.back(), 0, stiffness, 0);
         if (stiffnessDamping > 0)
             Force::MobilityLinearDamper(forces, chain.segments.back(), 0, stiffnessDamping * stiffness);
     }
     return chain;
+}
+
+double RigidChain::calcRootMoment(const State& state) const {
+    return rootStiffness * segments.front().getOneQ(state, 0);
 }
 
 RigidChainResult runRigidChainSpinUp(
@@ -76,7 +81,7 @@ RigidChainResult runRigidChainSpinUp(
             // Tip point in the hub (root) frame, which rotates with the prescribed angle.
             const Vec3 tipInHub = tip.findStationLocationInAnotherBody(s, chain.tipStation, hub);
             return examples::SpinUpSample{s.getTime(), tipInHub[1], tipInHub[0] - kLength,
-                                          hub.getOneQ(s, 0)};
+                                          hub.getOneQ(s, 0), chain.calcRootMoment(s)};
         },
         onSample);
 }

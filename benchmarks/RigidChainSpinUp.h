@@ -51,7 +51,11 @@ using RigidChainResult = examples::SpinUpResult;
 struct RigidChain {
     std::vector<SimTK::MobilizedBody::Pin> segments;
     double segmentLength = 0;
+    double rootStiffness = 0;  ///< of the root joint's spring [N m/rad]
     SimTK::Vec3 tipStation;  ///< on segments.back(), in its body frame
+    /** The root joint's spring moment k theta_1 (what the chain exerts on the hub; its damper,
+    if any, excluded) [N m]: the chain's root bending moment (RootMomentConvergence.h). */
+    double calcRootMoment(const SimTK::State& state) const;
 };
 
 /** Adds the benchmark beam (L = 8 m, classic section data) as a rigid chain along the hub's +x,

@@ -29,6 +29,7 @@ rho Omega^2 L^2 / E = 4e-5 of the length's effect: far below the 0.5 % accuracy 
 
 #include "CommandLine.h"
 #include "RigidChainSpinUp.h"
+#include "RootMomentConvergence.h"
 #include "SpatialBladeSpinUp.h"
 #include "SpinUp.h"
 #include "Timing.h"
@@ -188,7 +189,7 @@ Timed timeRigidBodySpinUp(const Settings& settings) {
             flexbeam::examples::integrateSpinUp(
                 rigid.system, run,
                 [](const SimTK::State& s) {
-                    return flexbeam::examples::SpinUpSample{s.getTime(), 0, 0, 0};
+                    return flexbeam::examples::SpinUpSample{s.getTime(), 0, 0, 0, 0};
                 },
                 nullptr);
         },
@@ -560,9 +561,37 @@ void compareSpatialBlade(const Settings& settings) {
     }
 }
 
+/** How fast the root bending moment converges with modes and beams (RootMomentConvergence.h);
+accuracy only, nothing is timed. */
+void compareRootMoments(const Settings& settings) {
+    const double duration = settings.quick ? 2 : 10;
+    const std::vector<int> segments = settings.quick ? std::vector<int>{8, 16}
+                                                     : std::vector<int>{16, 32, 64};
+    const std::vector<std::pair<int, int>> cases =
+        settings.quick ? std::vector<std::pair<int, int>>{{1, 2}, {2, 2}}
+                       : std::vector<std::pair<int, int>>{{1, 1}, {1, 2}, {1, 3}, {1, 4},
+                                                          {2, 2}, {4, 2}};
+    const flexbeam::benchmarks::RootMomentStudy study =
+        flexbeam::benchmarks::studyRootMoment(duration, segments, cases);
+    std::printf("\nRoot bending moment, spin-up, %.0f s simulated (Runge-Kutta-Merson, accuracy "
+                "1e-6):\n", duration);
+    for (std::size_t i = 0; i < study.segments.size(); ++i)
+        std::printf("  rigid chain %3d segments: peak %.4f N m\n", study.segments[i],
+                    study.chainPeaks[i]);
+    std::printf("  reference (Richardson, O(1/N^2)): peak %.4f N m", study.referencePeak);
+    if (study.observedRatio != 0)
+        std::printf("; observed convergence ratio %.2f (4 for O(1/N^2))", study.observedRatio);
+    std::printf("\n%-22s %12s %14s %22s\n", "FlexBeam", "peak_Nm", "peak_error_%",
+                "largest_history_error_%");
+    for (const flexbeam::benchmarks::RootMomentRow& r : study.beams)
+        std::printf("%d beam(s) x %d mode(s)  %12.4f %14.3f %22.3f\n", r.beams, r.modes, r.peak,
+                    100 * r.peakError, 100 * r.historyError);
+}
+
 void run(const Settings& settings) {
     if (settings.section == "headline") return printHeadline(settings);
     if (settings.section == "spatial") return compareSpatialBlade(settings);
+    if (settings.section == "loads") return compareRootMoments(settings);
     const bool all = settings.section == "all";
     double reference = std::nan("");
     if (all || settings.section == "accuracy") reference = compareAccuracyAndCost(settings);
@@ -571,6 +600,7 @@ void run(const Settings& settings) {
     if (all || settings.section == "flexibility") measurePriceOfFlexibility(settings);
     if (all || settings.section == "integrators") compareIntegrators(settings, reference);
     if (all) compareSpatialBlade(settings);
+    if (all) compareRootMoments(settings);
 }
 
 }  // namespace
@@ -595,7 +625,7 @@ int main(int argc, char** argv) {
                       "meaningful)");
     command.addChoice("--section", settings.section,
                       {"all", "accuracy", "linear", "series", "flexibility", "integrators",
-                       "spatial", "headline"},
+                       "spatial", "loads", "headline"},
                       "only one part (headline: the headline ratios in a few minutes, not part "
                       "of all)");
     return runExample(command, argc, argv, [&] {

@@ -12,7 +12,8 @@ trap 'rm -rf "$out"' EXIT
 bin=build/examples
 "$bin/spinup/spinup" --out "$out/spinup1.csv" | tail -1
 "$bin/spinup/spinup" --beams 4 --out "$out/spinup4.csv" | tail -1
-"$bin/spinup/spinup" --linear --out "$out/spinuplinear.csv" | tail -1
+# The linear model diverges (exit status 1, by design): its CSV up to the divergence is plotted.
+"$bin/spinup/spinup" --linear --out "$out/spinuplinear.csv" | tail -1 || true
 "$bin/princeton/princeton" --out "$out/princeton.csv" > /dev/null
 "$bin/campbell/campbell" --out "$out/campbell.csv" > /dev/null
 

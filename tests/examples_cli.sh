@@ -13,7 +13,7 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 out=$("$bin/spinup/spinup" --duration 0.5 --out s.csv) || fail "spinup short run exited $?"
 echo "$out" | tail -1 | grep -Eq '^max_tip_deflection_m=-?[0-9.e+-]+ at_t_s=[0-9.]+$' ||
   fail "spinup's last line: '$(echo "$out" | tail -1)'"
-[ "$(head -1 s.csv)" = "t,tip_transverse_m,tip_axial_m,theta_rad" ] || fail "spinup CSV header"
+[ "$(head -1 s.csv)" = "t,tip_transverse_m,tip_axial_m,theta_rad,root_moment_Nm" ] || fail "spinup CSV header"
 [ "$(wc -l < s.csv)" -eq 52 ] || fail "spinup CSV rows: $(wc -l < s.csv), expected 52"
 "$bin/spinup/spinup" --duration 0.1 > /dev/null && [ -f spinup.csv ] ||
   fail "spinup default output spinup.csv in the working directory"

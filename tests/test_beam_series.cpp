@@ -63,6 +63,21 @@ TEST(BeamSeries, SmallTipForceGivesTheLinearCantileverDeflection) {
             const SpatialVec root = c.series->getBeam(0).calcRootSectionLoadsInGround(c.state);
             EXPECT_NEAR(root[1][1] / P, 1, 1e-6);
             EXPECT_NEAR(root[0][2] / (P * kLength), 1, 1e-6);
+            // Along the span: the moment P (L - x) and the shear P of statics, at stations
+            // inside each beam of the series (x measured along that beam).
+            for (int b = 0; b < count; ++b) {
+                const FlexibleBeam& beam = c.series->getBeam(b);
+                const double length = beam.getModel().getLength();
+                for (double fraction : {0.25, 0.6}) {
+                    const double x = fraction * length, fromRoot = b * length + x;
+                    const SpatialVec inGround = beam.calcSectionLoadsInGround(c.state, x);
+                    EXPECT_NEAR(inGround[0][2] / (P * (kLength - fromRoot)), 1, 1e-5)
+                        << count << " beams, beam " << b << ", x " << x;
+                    EXPECT_NEAR(inGround[1][1] / P, 1, 1e-5) << count << " beams, beam " << b;
+                    const SpatialVec inSection = beam.calcSectionLoads(c.state, x);
+                    EXPECT_NEAR(inSection[0][2], inGround[0][2], 1e-9 * P * kLength);
+                }
+            }
         }
 }
 

@@ -106,7 +106,9 @@ SpinUpSample SpinUpModel::sample(const State& s) const {
     // Tip centroid in the hub (root) frame, which rotates with the prescribed angle.
     const MobilizedBody& hub = getHub();
     const Vec3 tipInHub = ~hub.getBodyTransform(s) * getTip().getBodyOriginLocation(s);
-    return SpinUpSample{s.getTime(), tipInHub[1], tipInHub[0] - kLength, hub.getOneQ(s, 0)};
+    const double rootMoment = series_->getBeam(0).calcSectionLoads(s, 0)[0][2];  // M3, about b3
+    return SpinUpSample{s.getTime(), tipInHub[1], tipInHub[0] - kLength, hub.getOneQ(s, 0),
+                        rootMoment};
 }
 
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name, MultibodySystem& system) {

@@ -64,7 +64,13 @@ struct SpinUpOptions {
 };
 
 struct SpinUpSample {
-    double time, tipTransverse, tipAxial, theta;
+    double time;           ///< [s]
+    double tipTransverse;  ///< tip deflection normal to the hub's x axis, in the hub frame [m]
+    double tipAxial;       ///< tip displacement along it (negative: foreshortening) [m]
+    double theta;          ///< hub angle [rad]
+    /** Bending moment at the root about the spin axis: what the beam exerts on the hub, from
+    its elastic strains (FlexibleBeam::calcSectionLoads at x = 0) [N m]. */
+    double rootMoment;
 };
 
 struct SpinUpResult {

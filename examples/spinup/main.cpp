@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
         options.axial = axial == "dynamic" ? flexbeam::AxialModel::Dynamic
                                            : flexbeam::AxialModel::Inextensible;
         AtomicOutputFile csv(out, "--out");  // fails here, before simulating, if unwritable
-        csv.stream() << "t,tip_transverse_m,tip_axial_m,theta_rad\n";
+        csv.stream() << "t,tip_transverse_m,tip_axial_m,theta_rad,root_moment_Nm\n";
         csv.stream().precision(10);
         std::cout << "FlexBeam planar spin-up: " << options.beams << " beam(s) x "
                   << options.modes << " mode(s), "
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
                   << options.run.duration << " s simulated\n";
         const SpinUpResult result = runSpinUp(options, [&](const SpinUpSample& s) {
             csv.stream() << s.time << ',' << s.tipTransverse << ',' << s.tipAxial << ','
-                         << s.theta << '\n';
+                         << s.theta << ',' << s.rootMoment << '\n';
         });
         csv.commit();
         std::cout << "wrote " << out << " (" << result.samples.size() << " samples, "

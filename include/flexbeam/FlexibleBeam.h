@@ -106,8 +106,16 @@ public:
     /** Deformed section at x in [0, L]: axis point and orientation, in Ground. */
     SimTK::Transform calcSectionTransformInGround(const SimTK::State& state, double x) const;
     SimTK::Real calcStrainEnergy(const SimTK::State& state) const;
-    /** What the beam exerts on its frame body at the root section, from the elastic strains
-    (ReducedBeam::calcSectionLoads at x = 0): moment then force, in Ground (Position stage). */
+    /** Internal loads at station x in [0, L] from the elastic strains
+    (ReducedBeam::calcSectionLoads): what the part beyond x exerts on the part before it,
+    moment then force, in the deformed section's axes (x along its normal, y and z its
+    principal axes; Position stage). Exact for tip loads; under distributed and inertial loads
+    they carry the modal truncation and converge with modes and beams in series. */
+    SimTK::SpatialVec calcSectionLoads(const SimTK::State& state, double x) const;
+    /** The same loads resolved in Ground. */
+    SimTK::SpatialVec calcSectionLoadsInGround(const SimTK::State& state, double x) const;
+    /** What the beam exerts on its frame body at the root section: calcSectionLoadsInGround at
+    x = 0 (Position stage). */
     SimTK::SpatialVec calcRootSectionLoadsInGround(const SimTK::State& state) const;
 
     /** The model's validity range, ReducedBeam::kMaxTipRotation: the tip section's rotation

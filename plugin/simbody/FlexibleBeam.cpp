@@ -191,12 +191,21 @@ SimTK::SpatialVec FlexibleBeam::calcMomentumInGround(const SimTK::State& state) 
     return element_->calcMomentum(state, element_->getZ(state));
 }
 
-SimTK::SpatialVec FlexibleBeam::calcRootSectionLoadsInGround(const SimTK::State& state) const {
+SimTK::SpatialVec FlexibleBeam::calcSectionLoads(const SimTK::State& state, double x) const {
     const Eigen::Matrix<double, 6, 1> loads =
-        getModel().calcSectionLoads(0, calcElasticCoordinates(state));
-    const SimTK::Rotation R_GB = element_->calcBeamFrame(state).R();  // a copy: the frame is a temporary
-    return SimTK::SpatialVec(R_GB * internal::toVec3(loads.head<3>()),
-                             R_GB * internal::toVec3(loads.tail<3>()));
+        getModel().calcSectionLoads(x, calcElasticCoordinates(state));
+    return SimTK::SpatialVec(internal::toVec3(loads.head<3>()), internal::toVec3(loads.tail<3>()));
+}
+
+SimTK::SpatialVec FlexibleBeam::calcSectionLoadsInGround(const SimTK::State& state,
+                                                         double x) const {
+    const SimTK::SpatialVec inSection = calcSectionLoads(state, x);
+    const SimTK::Rotation R_GS = calcSectionTransformInGround(state, x).R();  // a copy
+    return SimTK::SpatialVec(R_GS * inSection[0], R_GS * inSection[1]);
+}
+
+SimTK::SpatialVec FlexibleBeam::calcRootSectionLoadsInGround(const SimTK::State& state) const {
+    return calcSectionLoadsInGround(state, 0);
 }
 
 double FlexibleBeam::calcTipRotation(const SimTK::State& state) const {

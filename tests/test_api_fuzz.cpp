@@ -82,6 +82,19 @@ TEST(ApiFuzz, EverySectionPropertyAndLength) {
     }
 }
 
+TEST(ApiFuzz, RectangleSection) {
+    const double good[5] = {7e10, 2.6e10, 2700, 0.04, 0.008};
+    for (int slot = 0; slot < 5; ++slot)
+        for (double value : adversarialNumbers()) {
+            double a[5];
+            for (int i = 0; i < 5; ++i) a[i] = i == slot ? value : good[i];
+            expectDocumentedOutcome("rectangle argument " + std::to_string(slot) + " = " + toText(value), [&] {
+                const BeamSection s = BeamSection::rectangle(a[0], a[1], a[2], a[3], a[4]);
+                return reducesToFiniteModel(BeamDefinition::uniform(1.0, s), {});
+            });
+        }
+}
+
 TEST(ApiFuzz, DampingAndReductionOptions) {
     const BeamSection section = test::distinctSection();
     for (double value : adversarialNumbers()) {

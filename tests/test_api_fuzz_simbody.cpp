@@ -148,9 +148,20 @@ TEST(ApiFuzzSimbody, CallsAtEveryStageAndWithAdversarialArguments) {
                                     [&] { return std::isfinite(c.beams.calcEnergy(*state)); });
             expectDocumentedOutcome("getCouplingResidual " + at,
                                     [&] { return std::isfinite(c.beams.getCouplingResidual(*state)); });
-            for (double x : adversarialNumbers())
+            expectDocumentedOutcome("calcBeamFrameInGround " + at,
+                                    [&] { return finite(c.beam.calcBeamFrameInGround(*state)); });
+            expectDocumentedOutcome("calcTipRotationVector " + at,
+                                    [&] { return c.beam.calcTipRotationVector(*state).isFinite(); });
+            expectDocumentedOutcome("calcTipTwist " + at,
+                                    [&] { return std::isfinite(c.beam.calcTipTwist(*state)); });
+            for (double x : adversarialNumbers()) {
                 expectDocumentedOutcome("calcSectionTransformInGround " + at + " x " + toText(x),
                                         [&] { return finite(c.beam.calcSectionTransformInGround(*state, x)); });
+                expectDocumentedOutcome("calcSectionLoads " + at + " x " + toText(x),
+                                        [&] { return finite(c.beam.calcSectionLoads(*state, x)); });
+                expectDocumentedOutcome("calcSectionLoadsInGround " + at + " x " + toText(x),
+                                        [&] { return finite(c.beam.calcSectionLoadsInGround(*state, x)); });
+            }
         }
         State copy = s;
         expectDocumentedOutcome(std::string("projectConstraints ") + stage.getName(), [&] {
@@ -173,6 +184,13 @@ TEST(ApiFuzzSimbody, CallsAtEveryStageAndWithAdversarialArguments) {
             return true;
         });
         c.beam.setUniformLoad(Vec3(0));
+        expectDocumentedOutcome("setDistributedLoad " + toText(value), [&] {
+            c.beam.setDistributedLoad([value](double x, double) { return Vec3(0, x * value, 0); });
+            State loaded = model;
+            c.system.realize(loaded, Stage::Acceleration);
+            return std::isfinite(c.beams.calcEnergy(loaded));
+        });
+        c.beam.setDistributedLoad(nullptr);
     }
     State s = model;
     for (int size : {0, n - 1, n + 1})
@@ -184,6 +202,30 @@ TEST(ApiFuzzSimbody, CallsAtEveryStageAndWithAdversarialArguments) {
         c.beam.setElasticState(foreign, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
         return true;
     });
+}
+
+TEST(ApiFuzzSimbody, SeriesAccessorsAtEveryStage) {
+    test::BeamTestSystem t;
+    ReductionOptions spatial;
+    spatial.elements = 4;
+    const FlexibleBeamSeries series(t.beams, t.matter.updGround(), Transform(),
+                                    BeamDefinition::uniform(1.0, test::softSection(1)), 2, spatial);
+    State state = t.system.realizeTopology();
+    for (Stage stage : {Stage::Model, Stage::Time, Stage::Position, Stage::Acceleration}) {
+        t.system.realize(state, stage);
+        const std::string at = stage.getName();
+        expectDocumentedOutcome("calcTipTransformInRootFrame " + at,
+                                [&] { return finite(series.calcTipTransformInRootFrame(state)); });
+        expectDocumentedOutcome("calcTipRotationVectorInRootFrame " + at,
+                                [&] { return series.calcTipRotationVectorInRootFrame(state).isFinite(); });
+        expectDocumentedOutcome("series calcTipTwist " + at,
+                                [&] { return std::isfinite(series.calcTipTwist(state)); });
+    }
+    for (int i : {-1, 2, 1000})
+        expectDocumentedOutcome("getBeam " + std::to_string(i), [&] {
+            series.getBeam(i);
+            return true;
+        });
 }
 
 TEST(ApiFuzzSimbody, StaticEquilibriumArguments) {

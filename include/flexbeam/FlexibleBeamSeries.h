@@ -29,7 +29,8 @@ public:
                        const FlexibleBeamOptions& bodyOptions = FlexibleBeamOptions());
 
     int size() const { return int(beams_.size()); }
-    const FlexibleBeam& getBeam(int i) const { return beams_.at(i); }
+    /** Beam i, 0 at the root; throws std::invalid_argument unless 0 <= i < size(). */
+    const FlexibleBeam& getBeam(int i) const;
     const SimTK::MobilizedBody& getTipBody() const { return beams_.back().getTipBody(); }
     SimTK::MobilizedBody& updTipBody() { return beams_.back().updTipBody(); }
 

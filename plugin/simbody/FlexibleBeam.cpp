@@ -97,7 +97,9 @@ FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, const ReducedBeam& mode
 }
 
 void FlexibleBeam::setUniformLoad(const SimTK::Vec3& f) {
-    if (!f.isFinite()) throw std::invalid_argument("FlexibleBeam::setUniformLoad: load must be finite");
+    if (!f.isFinite() || max(abs(f)) > ReducedBeam::kMaxMagnitude)
+        throw std::invalid_argument("FlexibleBeam::setUniformLoad: load must be finite, each "
+                                    "entry within +-" + toText(ReducedBeam::kMaxMagnitude));
     element_->setUniformLoad(f);
 }
 void FlexibleBeam::setDistributedLoad(const std::function<SimTK::Vec3(double, double)>& f) {
@@ -106,10 +108,11 @@ void FlexibleBeam::setDistributedLoad(const std::function<SimTK::Vec3(double, do
     // at each evaluation.
     if (f)
         for (double x : {0.0, 0.5 * getModel().getLength(), getModel().getLength()})
-            if (!f(x, 0).isFinite())
+            if (!f(x, 0).isFinite() || max(abs(f(x, 0))) > ReducedBeam::kMaxMagnitude)
                 throw std::invalid_argument(
                     "FlexibleBeam::setDistributedLoad: the load function returned a non-finite "
-                    "force per length at x = " + toText(x) + " m, t = 0");
+                    "force per length (or one beyond +-" + toText(ReducedBeam::kMaxMagnitude) +
+                    ") at x = " + toText(x) + " m, t = 0");
     element_->setDistributedLoad(f);
 }
 

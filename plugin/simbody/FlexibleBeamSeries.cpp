@@ -1,5 +1,8 @@
 #include "flexbeam/FlexibleBeamSeries.h"
 
+#include <stdexcept>
+#include <string>
+
 #include "EigenSimTK.h"
 
 namespace flexbeam {
@@ -31,6 +34,13 @@ void FlexibleBeamSeries::appendRest(FlexibleBeamSubsystem& beams,
     for (std::size_t i = 1; i < pieces.size(); ++i)
         beams_.emplace_back(beams, beams_.back().updTipBody(), SimTK::Transform(),
                             ReducedBeam(pieces[i], options), bodyOptions);
+}
+
+const FlexibleBeam& FlexibleBeamSeries::getBeam(int i) const {
+    if (i < 0 || i >= size())
+        throw std::invalid_argument("FlexibleBeamSeries::getBeam: i must be in [0, " +
+                                    std::to_string(size()) + "); got " + std::to_string(i));
+    return beams_[std::size_t(i)];
 }
 
 SimTK::Transform FlexibleBeamSeries::calcTipTransformInRootFrame(const SimTK::State& state) const {

@@ -69,7 +69,8 @@ FrameMotion BeamElement::calcFrameMotion(const SimTK::State& state) const {
     return frame;
 }
 
-Eigen::VectorXd BeamElement::calcGeneralizedVelocity(const SimTK::State& state, const Elastic& e) const {
+Eigen::VectorXd BeamElement::calcGeneralizedVelocity(const SimTK::State& state,
+                                                     const Elastic& e) const {
     const FrameMotion frame = calcFrameMotion(state);
     Eigen::VectorXd w(6 + e.qdot.size());
     w << frame.angularVelocity, frame.linearVelocity, e.qdot;

@@ -4,8 +4,9 @@
 #include <stdexcept>
 
 #include "BeamElement.h"
-#include "NumberText.h"
 #include "EigenSimTK.h"
+#include "InputBounds.h"
+#include "NumberText.h"
 #include "SubsystemAccess.h"
 
 namespace flexbeam {
@@ -61,8 +62,7 @@ FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& f
                            const FlexibleBeamOptions& options)
 {
     validate(options), validate(model);
-    if (!X_FB.p().isFinite() || max(abs(X_FB.p())) > ReducedBeam::kMaxMagnitude ||
-        !X_FB.R().asMat33().isFinite())
+    if (!internal::isBounded(X_FB.p()) || !X_FB.R().asMat33().isFinite())
         throw std::invalid_argument("FlexibleBeam: X_FB must be finite, its translation within +-" +
                                     toText(ReducedBeam::kMaxMagnitude) + " m");
     if (!frameBody.isInSubsystem())
@@ -97,7 +97,7 @@ FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, const ReducedBeam& mode
 }
 
 void FlexibleBeam::setUniformLoad(const SimTK::Vec3& f) {
-    if (!f.isFinite() || max(abs(f)) > ReducedBeam::kMaxMagnitude)
+    if (!internal::isBounded(f))
         throw std::invalid_argument("FlexibleBeam::setUniformLoad: load must be finite, each "
                                     "entry within +-" + toText(ReducedBeam::kMaxMagnitude));
     element_->setUniformLoad(f);
@@ -108,7 +108,7 @@ void FlexibleBeam::setDistributedLoad(const std::function<SimTK::Vec3(double, do
     // at each evaluation.
     if (f)
         for (double x : {0.0, 0.5 * getModel().getLength(), getModel().getLength()})
-            if (!f(x, 0).isFinite() || max(abs(f(x, 0))) > ReducedBeam::kMaxMagnitude)
+            if (!internal::isBounded(f(x, 0)))
                 throw std::invalid_argument(
                     "FlexibleBeam::setDistributedLoad: the load function returned a non-finite "
                     "force per length (or one beyond +-" + toText(ReducedBeam::kMaxMagnitude) +

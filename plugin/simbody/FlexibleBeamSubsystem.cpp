@@ -83,18 +83,16 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
 
     const SimTK::MultibodySystem& mbs = getMultibodySystem();
     findGravityForces();
-    zStart_.assign(elements_.size(), 0);
     int z = 0;
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         elements_[e]->checkTopology(mbs);
         elements_[e]->assignZ(getMySubsystemIndex(), z);
-        zStart_[e] = z;
         z += elements_[e]->getNumZ();
     }
     SimTK::Vector zInit(z, 0.0);
     for (std::size_t e = 0; e < elements_.size(); ++e) {
         const Eigen::VectorXd d = elements_[e]->getDefaultZ();
-        for (int i = 0; i < d.size(); ++i) zInit[zStart_[e] + i] = d(i);
+        for (int i = 0; i < d.size(); ++i) zInit[elements_[e]->getZStart() + i] = d(i);
     }
     if (z > 0) allocateZ(s, zInit);
     for (const auto& element : elements_) element->allocateCache(s, getMySubsystemIndex());
@@ -164,7 +162,7 @@ void FlexibleBeamSubsystem::Guts::writeZDot(const State& s, const CouplingCache&
         const int mc = elements_[e]->getNumConstraints();
         if (mc > 0)
             ze += lin.zdotConstraintGain * cache.multipliers.segment(constraintStart_[e], mc);
-        for (int i = 0; i < ze.size(); ++i) zdot[zStart_[e] + i] = ze(i);
+        for (int i = 0; i < ze.size(); ++i) zdot[elements_[e]->getZStart() + i] = ze(i);
     }
 }
 

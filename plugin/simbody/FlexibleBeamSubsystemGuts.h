@@ -82,10 +82,10 @@ private:
     mutable std::vector<GravityForce> gravityForces_;
 
     std::vector<std::shared_ptr<internal::FlexibleElement>> elements_;
-    // Topology-stage results.
-    mutable std::vector<int> zStart_, interfaceStart_;
+    // Model-stage results: where each element's interface accelerations and constraint
+    // multipliers start (each element owns its Z slice, assigned at Topology stage).
+    mutable std::vector<int> interfaceStart_;
     mutable int interfaceSize_ = 0;
-    // Model-stage results: where each element's constraint multipliers start.
     mutable std::vector<int> constraintStart_;
     mutable int numConstraints_ = 0;
     struct CouplingCache {  // Dynamics stage

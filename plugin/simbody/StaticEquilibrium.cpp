@@ -7,8 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "SubsystemAccess.h"
+#include "InputBounds.h"
 #include "NumberText.h"
+#include "SubsystemAccess.h"
 #include "flexbeam/ReducedBeam.h"
 
 namespace flexbeam {
@@ -86,16 +87,14 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
             std::to_string(options.maxIterations));
     for (const DeadForce& f : forces) {
         requireBodyOfSystem(f.body, "DeadForce");
-        if (!f.force.isFinite() || !f.station.isFinite() ||
-            max(abs(f.force)) > ReducedBeam::kMaxMagnitude ||
-            max(abs(f.station)) > ReducedBeam::kMaxMagnitude)
+        if (!internal::isBounded(f.force) || !internal::isBounded(f.station))
             throw std::invalid_argument(
                 "solveStaticEquilibrium: a DeadForce's force and station must be finite, each "
                 "entry within +-" + toText(ReducedBeam::kMaxMagnitude));
     }
     for (const CoordinateMoment& m : moments) {
         requireBodyOfSystem(m.body, "CoordinateMoment");
-        if (!(std::abs(m.moment) <= ReducedBeam::kMaxMagnitude))
+        if (!internal::isBounded(m.moment))
             throw std::invalid_argument(
                 "solveStaticEquilibrium: a CoordinateMoment's moment must be finite, within +-" +
                 toText(ReducedBeam::kMaxMagnitude) + "; got " + toText(m.moment));

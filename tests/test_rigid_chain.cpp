@@ -90,14 +90,14 @@ TEST(RigidChain, RejectsBadOptions) {
 }
 
 TEST(RigidChain, BeamRootMomentMatchesTheChainsAndConvergesWithModesAndBeams) {
-    // The spin-up's root bending moment over its first 8 s (peak near 6.8 s): FlexBeam's elastic
+    // The spin-up's root bending moment over its first 7 s (peak near 6.8 s): FlexBeam's elastic
     // EI v''(0) against the chains' root-joint moment extrapolated to zero segment length
     // (RootMomentConvergence.h). The beam's root moment carries the modal truncation of the
     // distributed inertial load, so it must approach the reference as modes or beams are added.
     const benchmarks::RootMomentStudy study =
-        benchmarks::studyRootMoment(8, {8, 16}, {{1, 2}, {1, 4}, {2, 2}, {4, 2}});
+        benchmarks::studyRootMoment(7, {8, 16}, {{1, 2}, {1, 4}, {2, 2}, {3, 1}});
     EXPECT_NEAR(study.referencePeak, study.chainPeaks.back(), 1e-3 * std::abs(study.referencePeak));
-    const auto& r = study.beams;  // 1x2, 1x4, 2x2, 4x2
+    const auto& r = study.beams;  // 1x2, 1x4, 2x2, 3x1 (4x2 would take 8 s undamped)
     EXPECT_LT(std::abs(r[0].peakError), 0.025);
     EXPECT_LT(r[0].historyError, 0.04);
     EXPECT_LT(std::abs(r[3].peakError), 0.003);

@@ -55,10 +55,8 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
     if (o.segments < 0) throw std::invalid_argument("segments must be >= 0 (0: FlexBeam)");
     if (o.beams < 1) throw std::invalid_argument("beams must be at least 1");
     if (o.modes < 0) throw std::invalid_argument("modes must be >= 0");
-    if (!(o.run.accuracy > 0 && o.run.accuracy < 1))
-        throw std::invalid_argument("accuracy must be in (0, 1)");
     if (!(o.stiffnessDamping >= 0)) throw std::invalid_argument("stiffnessDamping must be >= 0");
-    examples::checkReportSchedule(o.run.duration, o.run.reportInterval);
+    examples::checkRun(o.run);
 
     MultibodySystem system;
     SimbodyMatterSubsystem matter(system);

@@ -117,9 +117,7 @@ std::unique_ptr<Integrator> makeIntegrator(const std::string& name, MultibodySys
     throw std::invalid_argument("integrator must be rkmerson or cpodes; got '" + name + "'");
 }
 
-SpinUpResult integrateSpinUp(MultibodySystem& system, const SpinUpRun& run,
-                             const std::function<SpinUpSample(const State&)>& sample,
-                             const std::function<void(const SpinUpSample&)>& onSample) {
+void checkRun(const SpinUpRun& run) {
     if (!(run.accuracy > 0 && run.accuracy < 1)) {
         char text[120];
         std::snprintf(text, sizeof text, "integrator accuracy must be in (0, 1); got %.17g",
@@ -127,6 +125,12 @@ SpinUpResult integrateSpinUp(MultibodySystem& system, const SpinUpRun& run,
         throw std::invalid_argument(text);
     }
     checkReportSchedule(run.duration, run.reportInterval);
+}
+
+SpinUpResult integrateSpinUp(MultibodySystem& system, const SpinUpRun& run,
+                             const std::function<SpinUpSample(const State&)>& sample,
+                             const std::function<void(const SpinUpSample&)>& onSample) {
+    checkRun(run);
     State state = system.realizeTopology();
     system.realizeModel(state);
     const std::unique_ptr<Integrator> integrator = makeIntegrator(run.integrator, system);

@@ -115,6 +115,11 @@ std::invalid_argument for a non-finite omega or a T that is not positive and fin
 void prescribeSpinUp(SimTK::MobilizedBody::Pin& pin, const SpinUpManoeuvre& manoeuvre);
 
 
+/** Throws std::invalid_argument naming the setting when `run`'s accuracy is not in (0, 1) or
+its report schedule is not valid (checkReportSchedule); the integrator name is checked by
+makeIntegrator. */
+void checkRun(const SpinUpRun& run);
+
 /** Integrates `system` from its default state and reports every `run.reportInterval`: each
 accepted state is realized through Report, turned into a sample by `sample`, passed to
 `onSample` and tracked for the peak. Shared by the flexible beam and the benchmark's rigid chain,

@@ -65,6 +65,8 @@ public:
     /** The largest magnitude of any number a call accepts: far beyond any physical coordinate,
     rate or load, and small enough that their squares stay finite. */
     static constexpr double kMaxMagnitude = 1e50;
+    /** Whether x is a number a call accepts: finite and within +-kMaxMagnitude. */
+    static bool isWithinMagnitude(double x) { return x >= -kMaxMagnitude && x <= kMaxMagnitude; }
     /** Validity range of the second-order field (docs/simbody.md §5): the tip section's
     rotation relative to the beam frame, |vartheta(L)|, at most this [rad]. Beyond it the
     field's third-order error exceeds about 1 % of the deflection: put more beams in series. */

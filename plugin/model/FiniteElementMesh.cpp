@@ -116,17 +116,20 @@ void FiniteElementMesh::checkFrequencyScales(const BeamDefinition& beam) const {
     for (int e = 0; e < getNumElements(); ++e) {
         const BeamSection& s = elementSection_[e];
         const double h = elementLength_[e], m = s.massPerLength;
-        const double stiffest = std::max({s.axialStiffness / h / h, s.bendingStiffness2 / h / h / h / h,
-                                          s.bendingStiffness3 / h / h / h / h,
-                                          s.torsionalStiffness / h / h}) / m;
-        const double softest = std::min(s.bendingStiffness2, s.bendingStiffness3) / m / L / L / L / L;
+        const double h2 = h * h, L4 = L * L * L * L;
+        const double stiffest = std::max({s.axialStiffness / h2, s.bendingStiffness2 / (h2 * h2),
+                                          s.bendingStiffness3 / (h2 * h2),
+                                          s.torsionalStiffness / h2}) / m;
+        const double softest = std::min(s.bendingStiffness2, s.bendingStiffness3) / m / L4;
         if (!(stiffest <= kHighest && softest >= kLowest))
             throw std::invalid_argument(
-                "BeamDefinition (length " + toText(L) + " m, " + std::to_string(beam.segments.size()) +
-                " segment(s)): the element frequencies it implies (omega^2 from " + toText(softest) +
-                " to " + toText(stiffest) + " 1/s^2 at element " + std::to_string(e) +
-                ") are outside what double precision can reduce ([" + toText(kLowest) + ", " +
-                toText(kHighest) + "]); check the units of the lengths, stiffnesses and masses");
+                "BeamDefinition (length " + toText(L) + " m, " +
+                std::to_string(beam.segments.size()) +
+                " segment(s)): the element frequencies it implies (omega^2 from " +
+                toText(softest) + " to " + toText(stiffest) + " 1/s^2 at element " +
+                std::to_string(e) + ") are outside what double precision can reduce ([" +
+                toText(kLowest) + ", " + toText(kHighest) +
+                "]); check the units of the lengths, stiffnesses and masses");
     }
 }
 

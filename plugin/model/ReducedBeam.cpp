@@ -30,14 +30,21 @@ const ReductionOptions& validated(const ReductionOptions& options) {
 
 /** Every number given to a ReducedBeam call: finite and within +-kMaxMagnitude. */
 template <class Derived>
+bool isBounded(const Eigen::MatrixBase<Derived>& x) {
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        if (!ReducedBeam::isWithinMagnitude(x(i))) return false;
+    return true;
+}
+
+template <class Derived>
 void requireBounded(const Eigen::MatrixBase<Derived>& x, const char* name) {
-    if (!x.allFinite() || x.cwiseAbs().maxCoeff() > ReducedBeam::kMaxMagnitude)
+    if (!isBounded(x))
         throw std::invalid_argument(std::string(name) + " must be finite, each entry within +-" +
                                     toText(ReducedBeam::kMaxMagnitude));
 }
 
 void requireBounded(double x, const char* name) {
-    if (!(std::abs(x) <= ReducedBeam::kMaxMagnitude))
+    if (!ReducedBeam::isWithinMagnitude(x))
         throw std::invalid_argument(std::string(name) + " must be finite, within +-" +
                                     toText(ReducedBeam::kMaxMagnitude) + "; got " + toText(x));
 }
@@ -250,7 +257,7 @@ Eigen::VectorXd ReducedBeam::calcDistributedLoadForces(
     Eigen::VectorXd Q = Eigen::VectorXd::Zero(6 + getNumCoordinates());
     for (const Impl::AxisSample& p : impl_->axisSamples) {
         const Eigen::Vector3d load = f(p.x);
-        if (!load.allFinite() || load.cwiseAbs().maxCoeff() > kMaxMagnitude)
+        if (!isBounded(load))
             throw std::invalid_argument(
                 "calcDistributedLoadForces: the load function returned a non-finite force per "
                 "length (or one beyond +-" + toText(kMaxMagnitude) + ") at x = " + toText(p.x) +

@@ -34,6 +34,8 @@
 //    - -g . ∫rho r dV equals BeamDynamics::gravityEnergy, order by order and in total (exact: r
 //      is quadratic in q); getMass() = ∫rho dV.
 //  * InvariantsBruteForce.*: the brute force's own rule and equivalent rectangle are right.
+//  * MonomialBasis.*: the products with S = ds/dq that the evaluation forms from S's structure
+//    equal those with the dense S, so the energies above test the same contractions.
 //  * InvariantsSensitivity.*: the orders of T beyond the second are O(eps^3) and far above the
 //    tolerance, and the second-order field and the linear one differ at eps^2 (kinetic and
 //    gravity), so the comparisons above can fail.
@@ -457,6 +459,28 @@ void expectInvariantsMatchBruteForce(const BeamDefinition& definition,
 }
 
 // ---------------------------------------------------------------------------------------------
+
+TEST(MonomialBasis, StructuredProductsEqualDenseJacobian) {
+    for (const bool quadratic : {true, false}) {
+        const int n = 5;
+        const model::MonomialBasis basis(n, quadratic);
+        const int Ns = basis.size();
+        const Eigen::VectorXd q = test::randomVector(n, 0.7, 3), qdot = test::randomVector(n, 1.3, 4);
+        const Eigen::VectorXd y = test::randomVector(Ns, 1.1, 5);
+        Eigen::MatrixXd X(4, Ns);
+        for (int r = 0; r < 4; ++r) X.row(r) = test::randomVector(Ns, 0.9, 6 + r).transpose();
+        const Eigen::MatrixXd S = basis.jacobian(q);
+        // S itself, against a central difference of s (exact: s is quadratic in q).
+        for (int c = 0; c < n; ++c) {
+            const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, c);
+            const Eigen::VectorXd column = (basis.value(q + e) - basis.value(q - e)) / 2;
+            EXPECT_LT((S.col(c) - column).norm(), 1e-14) << "column " << c;
+        }
+        EXPECT_LT((basis.jacobianTimes(q, qdot) - S * qdot).norm(), 1e-14);
+        EXPECT_LT((basis.jacobianTransposeTimes(q, y) - S.transpose() * y).norm(), 1e-14);
+        EXPECT_LT((basis.timesJacobian(X, q) - X * S).norm(), 1e-14);
+    }
+}
 
 TEST(InvariantsBruteForce, OwnGaussRuleIsExactToDegree2nMinus1) {
     // The brute force's own quadrature: int_a^b x^k dx for k <= 15 with 8 points.

@@ -4,59 +4,48 @@
 
 namespace flexbeam {
 namespace model {
-namespace {
-
-// (i, j, l) with epsilon_ijl = +1: row i of a x b is a_j b_l - a_l b_j.
-const int kCyclic[3][2] = {{1, 2}, {2, 0}, {0, 1}};
-
-}  // namespace
 
 InertiaEvaluation::InertiaEvaluation(const InertiaInvariants& invariants,
                                      const MonomialBasis& basis, const Eigen::VectorXd& q,
                                      const Eigen::VectorXd& qdot)
-    : inv_(invariants), n_(int(q.size())) {
+    : inv_(invariants), basis_(basis), n_(int(q.size())), q_(q) {
     s_ = basis.value(q);
-    S_ = basis.jacobian(q);
-    sdot_ = S_ * qdot;
+    sdot_ = basis.jacobianTimes(q, qdot);
     sddotVelocity_ = basis.velocityProduct(qdot);
+    const Eigen::Index stacked = inv_.stackedMoments.rows();
+    stackedS_.resize(stacked + s_.size());
+    stackedS_.head(stacked).noalias() = inv_.stackedMoments * s_;
+    stackedS_.tail(s_.size()).setZero();
+}
+
+Eigen::Matrix3d InertiaEvaluation::secondMomentOfMass() const {
+    Eigen::Matrix3d Pi;  // Pi_ij = s^T P_ij s: symmetric, as P_ji = P_ij^T
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-            if (inv_.secondMomentIsZero[i][j]) {
-                Ps_[i][j].setZero(s_.size()), Psdot_[i][j].setZero(s_.size());
-                continue;
-            }
-            Ps_[i][j].noalias() = inv_.secondMoment[i][j] * s_;
-            Psdot_[i][j].noalias() = inv_.secondMoment[i][j] * sdot_;
-        }
+        for (int j = i; j < 3; ++j) Pi(i, j) = Pi(j, i) = s_.dot(Ps(i, j));
+    return Pi;
 }
 
 Eigen::MatrixXd InertiaEvaluation::massMatrix() const {
     const int n = n_;
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(6 + n, 6 + n);
-    // J = tr(Pi) I - Pi, Pi_ij = ∫rho r_i r_j = s^T P_ij s.
-    Eigen::Matrix3d Pi;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) Pi(i, j) = s_.dot(Ps_[i][j]);
-    M.topLeftCorner<3, 3>() = Pi.trace() * Eigen::Matrix3d::Identity() - Pi;
+    const Eigen::Matrix3d Pi = secondMomentOfMass();
+    M.topLeftCorner<3, 3>() = Pi.trace() * Eigen::Matrix3d::Identity() - Pi;  // J
     const Eigen::Matrix3d mcSkew = skew(firstMoment());
     M.block<3, 3>(0, 3) = mcSkew;
     M.block<3, 3>(3, 0) = mcSkew.transpose();
     M.block<3, 3>(3, 3) = inv_.mass * Eigen::Matrix3d::Identity();
-    // ∫rho r x Shat: row i = s^T P_jl S - s^T P_lj S, with s^T P_jl = (P_lj s)^T.
-    Eigen::MatrixXd rotationCoupling(3, n);
+    // ∫rho r x Shat: row i = s^T (P_jl - P_lj) S = ((P_lj - P_jl) s)^T S.
     for (int i = 0; i < 3; ++i) {
-        const int j = kCyclic[i][0], l = kCyclic[i][1];
-        rotationCoupling.row(i) = (Ps_[l][j] - Ps_[j][l]).transpose() * S_;
+        const Eigen::VectorXd row = basis_.jacobianTransposeTimes(q_, crossS(i));
+        M.block(i, 6, 1, n) = row.transpose();
+        M.block(6, i, n, 1) = row;
     }
-    const Eigen::MatrixXd translationCoupling = inv_.firstMoment * S_;  // ∫rho Shat
-    M.block(0, 6, 3, n) = rotationCoupling;
-    M.block(6, 0, n, 3) = rotationCoupling.transpose();
+    const Eigen::MatrixXd translationCoupling = basis_.timesJacobian(inv_.firstMoment, q_);  // f S
     M.block(3, 6, 3, n) = translationCoupling;
     M.block(6, 3, n, 3) = translationCoupling.transpose();
-    Eigen::MatrixXd modal = Eigen::MatrixXd::Zero(n, n);  // ∫rho Shat^T Shat
-    for (int i = 0; i < 3; ++i)
-        if (!inv_.secondMomentIsZero[i][i])
-            modal.noalias() += S_.transpose() * (inv_.secondMoment[i][i] * S_);
+    // ∫rho Shat^T Shat = S^T (sum_i P_ii) S, both products from S's structure.
+    const Eigen::MatrixXd traceTimesS = basis_.timesJacobian(inv_.secondMomentTrace, q_);
+    const Eigen::MatrixXd modal = basis_.timesJacobian(traceTimesS.transpose(), q_);
     M.bottomRightCorner(n, n) = 0.5 * (modal + modal.transpose());
     return M;
 }
@@ -65,19 +54,14 @@ Eigen::VectorXd InertiaEvaluation::velocityForces(const Eigen::Vector3d& omega) 
     const int n = n_;
     Eigen::VectorXd b(6 + n);
     const Eigen::Matrix3d W = skew(omega), W2 = W * W;
-    Eigen::Matrix3d Pi, PiRate;  // ∫rho r r^T and ∫rho r rdot^T
+    const Eigen::Matrix3d Pi = secondMomentOfMass();
+    Eigen::Matrix3d PiRate;  // ∫rho r rdot^T: s^T P_ij sdot = (P_ji s) . sdot
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-            Pi(i, j) = s_.dot(Ps_[i][j]);
-            PiRate(i, j) = s_.dot(Psdot_[i][j]);
-        }
+        for (int j = 0; j < 3; ++j) PiRate(i, j) = Ps(j, i).dot(sdot_);
     const Eigen::Matrix3d J = Pi.trace() * Eigen::Matrix3d::Identity() - Pi;
-    // ∫rho r x rddot_v, with rddot_v = Phi sddot_v.
+    // ∫rho r x rddot_v, with rddot_v = Phi sddot_v: component i = ((P_lj - P_jl) s) . sddot_v.
     Eigen::Vector3d rCrossAccel;
-    for (int i = 0; i < 3; ++i) {
-        const int j = kCyclic[i][0], l = kCyclic[i][1];
-        rCrossAccel(i) = (Ps_[l][j] - Ps_[j][l]).dot(sddotVelocity_);
-    }
+    for (int i = 0; i < 3; ++i) rCrossAccel(i) = crossS(i).dot(sddotVelocity_);
     // Rotation: omega x J omega + 2 ∫rho r x (omega x rdot) + ∫rho r x rddot_v, where
     // ∫rho r x (omega x rdot) = omega tr(PiRate) - PiRate^T omega.
     b.head<3>() = omega.cross(J * omega) +
@@ -85,14 +69,19 @@ Eigen::VectorXd InertiaEvaluation::velocityForces(const Eigen::Vector3d& omega) 
     // Translation: omega x (omega x m c) + 2 omega x ∫rho rdot + ∫rho rddot_v.
     b.segment<3>(3) = W2 * firstMoment() + 2 * W * (inv_.firstMoment * sdot_) +
                       inv_.firstMoment * sddotVelocity_;
-    // Elastic: Shat^T ∫rho Phi_i^T b_i, b_i = sum_j (W2_ij Phi_j s + 2 W_ij Phi_j sdot) + Phi_i sddot_v.
-    Eigen::VectorXd projected = Eigen::VectorXd::Zero(s_.size());
+    // Elastic: S^T sum_i [P_ii sddot_v + sum_j (W2_ij P_ij s + 2 W_ij P_ij sdot)], where
+    // sum_ij W_ij P_ij = sum_i omega_i (P_lj - P_jl) for W = omega~.
+    const int Ns = int(s_.size()), first = inv_.firstStackedCross;
+    const Eigen::VectorXd crossSdot =  // every nonzero (P_lj - P_jl) sdot, stacked
+        inv_.stackedMoments.middleRows(first * Ns, (inv_.numStackedBlocks - first) * Ns) * sdot_;
+    Eigen::VectorXd projected = inv_.secondMomentTrace * sddotVelocity_;
     for (int i = 0; i < 3; ++i) {
-        if (!inv_.secondMomentIsZero[i][i])
-            projected.noalias() += inv_.secondMoment[i][i] * sddotVelocity_;
-        for (int j = 0; j < 3; ++j) projected += W2(i, j) * Ps_[i][j] + 2 * W(i, j) * Psdot_[i][j];
+        for (int j = 0; j < 3; ++j)
+            if (!inv_.secondMomentIsZero[i][j]) projected += W2(i, j) * Ps(i, j);
+        if (!inv_.secondMomentCrossIsZero[i])
+            projected += (2 * omega(i)) * crossSdot.segment((inv_.stackedCross[i] - first) * Ns, Ns);
     }
-    b.tail(n) = S_.transpose() * projected;
+    b.tail(n) = basis_.jacobianTransposeTimes(q_, projected);
     return b;
 }
 

@@ -9,7 +9,9 @@ delta p = delta x_O + delta phi x r + Shat delta q of the field r = Phi s(q):
   pddot = a + alpha x r + omega x (omega x r) + 2 omega x rdot + rddot,
 which are Lagrange's (Kirchhoff's for the frame) equations of T = 1/2 ∫rho |pdot|^2 dV. The mass
 matrix is ∫rho L^T L and the velocity terms are ∫rho L^T b with
-b = omega x (omega x r) + 2 omega x rdot + Phi sddot_v. Cost: O(N_s^2 n), independent of the mesh. */
+b = omega x (omega x r) + 2 omega x rdot + Phi sddot_v. Cost: 13 products of an N_s x N_s
+invariant with a vector plus O(N_s n^2) for the products with S = ds/dq, which are formed from
+S's structure and never densely (theory §5.2); independent of the mesh. */
 
 #include <Eigen/Dense>
 
@@ -31,12 +33,19 @@ public:
     Eigen::VectorXd velocityForces(const Eigen::Vector3d& omega) const;
 
 private:
+    Eigen::Matrix3d secondMomentOfMass() const;  // Pi = ∫rho r r^T
+    /** Block b of stackedS_ (zero past the invariants' blocks). */
+    Eigen::VectorBlock<const Eigen::VectorXd> stackedBlock(int b) const {
+        return stackedS_.segment(b * s_.size(), s_.size());
+    }
+    auto Ps(int i, int j) const { return stackedBlock(inv_.stackedSecondMoment[i][j]); }  // P_ij s
+    auto crossS(int i) const { return stackedBlock(inv_.stackedCross[i]); }  // (P_lj - P_jl) s
+
     const InertiaInvariants& inv_;
+    const MonomialBasis& basis_;
     int n_;
-    Eigen::VectorXd s_, sdot_, sddotVelocity_;
-    Eigen::MatrixXd S_;  // ds/dq
-    // P_ij s and P_ij sdot.
-    std::array<std::array<Eigen::VectorXd, 3>, 3> Ps_, Psdot_;
+    Eigen::VectorXd q_, s_, sdot_, sddotVelocity_;
+    Eigen::VectorXd stackedS_;  // stackedMoments s, then N_s zeros
 };
 
 }  // namespace model

@@ -2,6 +2,8 @@
 
 #include "GaussQuadrature.h"
 
+#include <vector>
+
 namespace flexbeam {
 namespace model {
 
@@ -33,6 +35,44 @@ Eigen::MatrixXd MonomialBasis::jacobian(const Eigen::VectorXd& q) const {
                 S(quadraticIndex(k, l), l) += q(k);
             }
     return S;
+}
+
+// Column c of S: a unit entry at q_c, q_k at q_k q_c (k != c) and 2 q_c at q_c q_c.
+Eigen::VectorXd MonomialBasis::jacobianTimes(const Eigen::VectorXd& q,
+                                             const Eigen::VectorXd& qdot) const {
+    Eigen::VectorXd sdot = Eigen::VectorXd::Zero(size_);
+    sdot.segment(1, n_) = qdot;
+    if (quadratic_)
+        for (int k = 0; k < n_; ++k)
+            for (int l = k; l < n_; ++l)
+                sdot(quadraticIndex(k, l)) = q(l) * qdot(k) + q(k) * qdot(l);
+    return sdot;
+}
+
+Eigen::VectorXd MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
+                                                      const Eigen::VectorXd& y) const {
+    Eigen::VectorXd out = y.segment(1, n_);
+    if (quadratic_)
+        for (int k = 0; k < n_; ++k)
+            for (int l = k; l < n_; ++l) {
+                const double yk = y(quadraticIndex(k, l));
+                out(k) += q(l) * yk;
+                out(l) += q(k) * yk;
+            }
+    return out;
+}
+
+Eigen::MatrixXd MonomialBasis::timesJacobian(const Eigen::MatrixXd& X,
+                                             const Eigen::VectorXd& q) const {
+    Eigen::MatrixXd out = X.middleCols(1, n_);
+    if (quadratic_)
+        for (int k = 0; k < n_; ++k)
+            for (int l = k; l < n_; ++l) {
+                const auto column = X.col(quadraticIndex(k, l));
+                out.col(k) += q(l) * column;
+                out.col(l) += q(k) * column;
+            }
+    return out;
 }
 
 Eigen::VectorXd MonomialBasis::velocityProduct(const Eigen::VectorXd& qdot) const {
@@ -89,6 +129,29 @@ InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
     }
     for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) inv.secondMomentIsZero[a][b] = inv.secondMoment[a][b].isZero(0);
+    const auto& P = inv.secondMoment;
+    inv.secondMomentTrace = P[0][0] + P[1][1] + P[2][2];
+    for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3, l = (i + 2) % 3;
+        inv.secondMomentCross[i] = P[l][j] - P[j][l];
+        inv.secondMomentCrossIsZero[i] = inv.secondMomentCross[i].isZero(0);
+    }
+    std::vector<const Eigen::MatrixXd*> blocks;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (!inv.secondMomentIsZero[i][j]) blocks.push_back(&P[i][j]);
+    inv.firstStackedCross = int(blocks.size());
+    for (int i = 0; i < 3; ++i)
+        if (!inv.secondMomentCrossIsZero[i]) blocks.push_back(&inv.secondMomentCross[i]);
+    inv.numStackedBlocks = int(blocks.size());
+    inv.stackedMoments.resize(inv.numStackedBlocks * Ns, Ns);
+    for (int b = 0; b < inv.numStackedBlocks; ++b) inv.stackedMoments.middleRows(b * Ns, Ns) = *blocks[b];
+    int next = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            inv.stackedSecondMoment[i][j] = inv.secondMomentIsZero[i][j] ? inv.numStackedBlocks : next++;
+    for (int i = 0; i < 3; ++i)
+        inv.stackedCross[i] = inv.secondMomentCrossIsZero[i] ? inv.numStackedBlocks : next++;
     return inv;
 }
 

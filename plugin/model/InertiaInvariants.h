@@ -40,8 +40,16 @@ public:
     int quadraticIndex(int k, int l) const;
 
     Eigen::VectorXd value(const Eigen::VectorXd& q) const;
-    /** ds/dq (N_s x n): ds/dt = (ds/dq) qdot. */
+    /** S = ds/dq (N_s x n): ds/dt = S qdot. Dense; the products below use its structure. */
     Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const;
+    /** S qdot, i.e. ds/dt. */
+    Eigen::VectorXd jacobianTimes(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
+    /** S^T y for y of N_s entries. */
+    Eigen::VectorXd jacobianTransposeTimes(const Eigen::VectorXd& q,
+                                           const Eigen::VectorXd& y) const;
+    /** X S for X with N_s columns (theory §5.2: S = (0 | I | dqq/dq) has two entries per
+    quadratic row, so this costs rows(X) n^2 instead of rows(X) N_s n). */
+    Eigen::MatrixXd timesJacobian(const Eigen::MatrixXd& X, const Eigen::VectorXd& q) const;
     /** The velocity part of d^2 s/dt^2 = (ds/dq) qddot + this: entries 2 qdot_k qdot_l. */
     Eigen::VectorXd velocityProduct(const Eigen::VectorXd& qdot) const;
     /** Column of Phi that a polynomial's coefficients map to: Phi s = p(q). */
@@ -59,6 +67,19 @@ struct InertiaInvariants {
     /** P_ij identically zero (e.g. the out-of-plane ones of a planar beam's axis terms): the
     run-time evaluation skips its products. */
     std::array<std::array<bool, 3>, 3> secondMomentIsZero{};
+    /** Combinations the evaluation contracts (theory §5.2), formed once from P_ij:
+    P_11 + P_22 + P_33, so that ∫rho Shat^T Shat = S^T (sum_i P_ii) S, and for (i, j, l) cyclic
+    the antisymmetric pair P_lj - P_jl, which carries every cross product with r. */
+    Eigen::MatrixXd secondMomentTrace;
+    std::array<Eigen::MatrixXd, 3> secondMomentCross;
+    std::array<bool, 3> secondMomentCrossIsZero{};
+    /** The nonzero P_ij, then the nonzero P_lj - P_jl, stacked by rows: one product with s
+    gives every contraction the evaluation needs. Block b occupies rows [b N_s, (b+1) N_s);
+    the index of a zero matrix is the block just past the end (`numStackedBlocks`). */
+    Eigen::MatrixXd stackedMoments;
+    int numStackedBlocks = 0, firstStackedCross = 0;
+    std::array<std::array<int, 3>, 3> stackedSecondMoment{};
+    std::array<int, 3> stackedCross{};
 };
 
 InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,

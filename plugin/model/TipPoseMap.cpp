@@ -17,10 +17,10 @@ TipPoseMap::TipPoseMap(const SecondOrderField& field, double length, BeamVariant
     const Component* components = isSpatial ? spatial : planar;
     const int nb = isSpatial ? 6 : 3, n = field.size();
     linear_.resize(nb, n);
-    quadratic_.resize(nb);
+    quadratic_.resize(nb * n, n);
     for (int j = 0; j < nb; ++j) {
         linear_.row(j) = components[j].source->linear.row(components[j].index);
-        quadratic_[j] = components[j].source->quadratic[components[j].index];
+        updQuadratic(j) = components[j].source->quadratic[components[j].index];
     }
 }
 
@@ -28,11 +28,11 @@ TipPoseMap TipPoseMap::inMobilizerCoordinates(BeamVariant variant) const {
     TipPoseMap m;
     const int nb = getNumBoundary();
     m.linear_.resize(nb, linear_.cols());
-    m.quadratic_.resize(nb);
+    m.quadratic_.resize(quadratic_.rows(), quadratic_.cols());
     if (variant == BeamVariant::Planar) {  // MobilizedBody::Planar: (angle about z, x, y)
         const int order[] = {2, 0, 1};
         for (int j = 0; j < 3; ++j)
-            m.linear_.row(j) = linear_.row(order[j]), m.quadratic_[j] = quadratic_[order[j]];
+            m.linear_.row(j) = linear_.row(order[j]), m.updQuadratic(j) = quadratic(order[j]);
         return m;
     }
     // MobilizedBody::Bushing: body-fixed X-Y-Z angles (e1, e2, e3), then translation. Their
@@ -41,29 +41,49 @@ TipPoseMap TipPoseMap::inMobilizerCoordinates(BeamVariant variant) const {
     // theta being the first-order part of vartheta (the boundary rotation coordinates).
     const int order[] = {3, 4, 5, 0, 1, 2};
     for (int j = 0; j < 6; ++j)
-        m.linear_.row(j) = linear_.row(order[j]), m.quadratic_[j] = quadratic_[order[j]];
+        m.linear_.row(j) = linear_.row(order[j]), m.updQuadratic(j) = quadratic(order[j]);
     const auto theta = [&](int i) { return Eigen::RowVectorXd(linear_.row(3 + i)); };
-    m.quadratic_[0] -= 0.5 * symmetricProduct(theta(1), theta(2));
-    m.quadratic_[1] += 0.5 * symmetricProduct(theta(0), theta(2));
-    m.quadratic_[2] -= 0.5 * symmetricProduct(theta(0), theta(1));
+    m.updQuadratic(0) -= 0.5 * symmetricProduct(theta(1), theta(2));
+    m.updQuadratic(1) += 0.5 * symmetricProduct(theta(0), theta(2));
+    m.updQuadratic(2) -= 0.5 * symmetricProduct(theta(0), theta(1));
     return m;
 }
 
 Eigen::VectorXd TipPoseMap::evaluate(const Eigen::VectorXd& q) const {
+    const Eigen::VectorXd Qq = quadratic_ * q;
     Eigen::VectorXd p = linear_ * q;
-    for (int j = 0; j < getNumBoundary(); ++j) p(j) += q.dot(quadratic_[j] * q);
+    for (int j = 0; j < getNumBoundary(); ++j) p(j) += q.dot(Qq.segment(j * size(), size()));
     return p;
 }
 
 Eigen::MatrixXd TipPoseMap::jacobian(const Eigen::VectorXd& q) const {
+    const Eigen::VectorXd Qq = quadratic_ * q;
     Eigen::MatrixXd J = linear_;
-    for (int j = 0; j < getNumBoundary(); ++j) J.row(j) += 2 * (quadratic_[j] * q).transpose();
+    for (int j = 0; j < getNumBoundary(); ++j)
+        J.row(j) += 2 * Qq.segment(j * size(), size()).transpose();
     return J;
 }
 
+void TipPoseMap::evaluateWithBoundaryJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& pose,
+                                              Eigen::MatrixXd& boundaryJacobian) const {
+    const int nb = getNumBoundary();
+    const Eigen::VectorXd Qq = quadratic_ * q;
+    pose.noalias() = linear_ * q;
+    boundaryJacobian = linear_.leftCols(nb);
+    for (int j = 0; j < nb; ++j) {
+        const auto Qjq = Qq.segment(j * size(), size());
+        pose(j) += q.dot(Qjq);
+        boundaryJacobian.row(j) += 2 * Qjq.head(nb).transpose();
+    }
+}
+
+Eigen::MatrixXd TipPoseMap::hessian(int j) const { return 2 * quadratic(j); }
+
 Eigen::VectorXd TipPoseMap::curvature(const Eigen::VectorXd& qdot) const {
+    const Eigen::VectorXd Qqdot = quadratic_ * qdot;
     Eigen::VectorXd c(getNumBoundary());
-    for (int j = 0; j < getNumBoundary(); ++j) c(j) = 2 * qdot.dot(quadratic_[j] * qdot);
+    for (int j = 0; j < getNumBoundary(); ++j)
+        c(j) = 2 * qdot.dot(Qqdot.segment(j * size(), size()));
     return c;
 }
 
@@ -74,12 +94,15 @@ Eigen::VectorXd TipPoseMap::solveBoundary(const Eigen::VectorXd& pose,
     q << Eigen::VectorXd::Zero(nb), modes;
     // First-order guess from the linear part (the identity, or a permutation of it).
     q.head(nb) = linear_.leftCols(nb).partialPivLu().solve(pose - linear_ * q);
+    Eigen::VectorXd residual(nb);
+    Eigen::MatrixXd Jb(nb, nb);
     for (int iteration = 0; iteration < 50; ++iteration) {
-        const Eigen::VectorXd residual = evaluate(q) - pose;
+        evaluateWithBoundaryJacobian(q, residual, Jb);
+        residual -= pose;
         if (residual.norm() <= 1e-15 * (1 + pose.norm())) return q.head(nb);
-        q.head(nb) -= jacobian(q).leftCols(nb).partialPivLu().solve(residual);
+        q.head(nb) -= Jb.partialPivLu().solve(residual);
     }
-    const Eigen::VectorXd residual = evaluate(q) - pose;
+    residual = evaluate(q) - pose;
     if (residual.norm() <= 1e-12 * (1 + pose.norm())) return q.head(nb);
     throw std::runtime_error(
         "TipPoseMap: the tip pose cannot be mapped back to boundary coordinates (deformation far "

@@ -7,7 +7,6 @@ P(qbar) = qbar_b + h(qbar), h quadratic. The linear part is exactly qbar_b becau
 node's coordinates are the boundary coordinates and every normal mode vanishes at the tip. */
 
 #include <Eigen/Dense>
-#include <vector>
 
 #include "SecondOrderField.h"
 
@@ -28,16 +27,30 @@ public:
     Eigen::VectorXd evaluate(const Eigen::VectorXd& q) const;
     Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const;
     /** d^2 P_j/dq^2 = 2 Q_j. */
-    Eigen::MatrixXd hessian(int j) const { return 2 * quadratic_[j]; }
+    Eigen::MatrixXd hessian(int j) const;
     /** (qdot^T H_j qdot)_j: the second derivative of P along a motion with qddot = 0. */
     Eigen::VectorXd curvature(const Eigen::VectorXd& qdot) const;
     /** qbar_b with P(qbar_b, qbar_n) = pose (Newton). */
     Eigen::VectorXd solveBoundary(const Eigen::VectorXd& pose, const Eigen::VectorXd& modes) const;
 
+    /** P(q) and the boundary columns of dP/dq in one pass (what a Newton step needs). */
+    void evaluateWithBoundaryJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& pose,
+                                      Eigen::MatrixXd& boundaryJacobian) const;
+
 private:
     TipPoseMap() = default;
-    Eigen::MatrixXd linear_;                // nb x n
-    std::vector<Eigen::MatrixXd> quadratic_;  // nb of n x n
+    /** Q_j, block j of the stacked quadratic forms. */
+    Eigen::Block<const Eigen::MatrixXd> quadratic(int j) const {
+        return quadratic_.middleRows(j * size(), size());
+    }
+    Eigen::Block<Eigen::MatrixXd> updQuadratic(int j) {
+        return quadratic_.middleRows(j * size(), size());
+    }
+    int size() const { return int(linear_.cols()); }
+
+    Eigen::MatrixXd linear_;     // nb x n
+    Eigen::MatrixXd quadratic_;  // (nb n) x n: Q_1 .. Q_nb (symmetric) stacked, so that one
+                                 // product with q gives every Q_j q
 };
 
 }  // namespace model

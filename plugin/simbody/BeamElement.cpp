@@ -118,10 +118,15 @@ BeamElement::Elastic BeamElement::computeElastic(const SimTK::State& state,
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes(),
               n = nb + k;
     Elastic e;
-    e.q.resize(n);
-    e.q.tail(k) = z.head(k);
-    e.q.head(nb) = model_.solveBoundaryFromMobilizerTipPose(toEigen(tip_.getQAsVector(state)), z.head(k));
-    if (stage < SimTK::Stage::Velocity) return e;
+    if (stage >= SimTK::Stage::Velocity) {
+        e.q = calcElastic(state, z, SimTK::Stage::Position).q;  // the Newton solve, done once
+    } else {
+        e.q.resize(n);
+        e.q.tail(k) = z.head(k);
+        e.q.head(nb) = model_.solveBoundaryFromMobilizerTipPose(toEigen(tip_.getQAsVector(state)),
+                                                                z.head(k));
+        return e;
+    }
     const Eigen::MatrixXd J = model_.calcMobilizerTipPoseJacobian(e.q);
     const Eigen::MatrixXd JbInverse = J.leftCols(nb).inverse();
     e.Gamma = Eigen::MatrixXd::Zero(n, n);

@@ -274,15 +274,22 @@ void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingC
         }
         for (SimTK::UIndex u : in.mobilities) J(k++, int(u)) = 1;
     }
-    // M^-1 column by column (zero rows and columns for prescribed mobilities), then J M^-1.
+    // M^-1 column by column, then J M^-1. Simbody's M^-1 has zero rows and columns for the
+    // mobilities whose acceleration is known (prescribed or locked), so those columns are not
+    // solved for: a prescribed hub costs nothing here.
     SimTK::Vector unit(nu, 0.0), column(nu);
     Eigen::MatrixXd& MInv = work.MInv;
-    MInv.resize(nu, nu);
-    for (int j = 0; j < nu; ++j) {
-        unit[j] = 1;
-        matter.multiplyByMInv(s, unit, column);
-        unit[j] = 0;
-        for (int u = 0; u < nu; ++u) MInv(u, j) = column[u];
+    MInv.setZero(nu, nu);
+    for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+        const SimTK::MobilizedBody& body = matter.getMobilizedBody(b);
+        if (body.getUDotMotionMethod(s) != SimTK::Motion::Free) continue;
+        const int first = int(body.getFirstUIndex(s));
+        for (int j = first; j < first + body.getNumU(s); ++j) {
+            unit[j] = 1;
+            matter.multiplyByMInv(s, unit, column);
+            unit[j] = 0;
+            for (int u = 0; u < nu; ++u) MInv(u, j) = column[u];
+        }
     }
     work.JMInv.noalias() = J * MInv;
 

@@ -12,10 +12,14 @@ InertiaEvaluation::InertiaEvaluation(const InertiaInvariants& invariants,
     s_ = basis.value(q);
     sdot_ = basis.jacobianTimes(q, qdot);
     sddotVelocity_ = basis.velocityProduct(qdot);
-    const Eigen::Index stacked = inv_.stackedMoments.rows();
+    const Eigen::Index stacked = inv_.stackedSecondMoments.rows();
     stackedS_.resize(stacked + s_.size());
-    stackedS_.head(stacked).noalias() = inv_.stackedMoments * s_;
+    stackedS_.head(stacked).noalias() = inv_.stackedSecondMoments * s_;
     stackedS_.tail(s_.size()).setZero();
+    for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3, l = (i + 2) % 3;
+        crossS_[i] = Ps(l, j) - Ps(j, l);
+    }
 }
 
 Eigen::Matrix3d InertiaEvaluation::secondMomentOfMass() const {
@@ -36,7 +40,7 @@ Eigen::MatrixXd InertiaEvaluation::massMatrix() const {
     M.block<3, 3>(3, 3) = inv_.mass * Eigen::Matrix3d::Identity();
     // ∫rho r x Shat: row i = s^T (P_jl - P_lj) S = ((P_lj - P_jl) s)^T S.
     for (int i = 0; i < 3; ++i) {
-        const Eigen::VectorXd row = basis_.jacobianTransposeTimes(q_, crossS(i));
+        const Eigen::VectorXd row = basis_.jacobianTransposeTimes(q_, crossS_[i]);
         M.block(i, 6, 1, n) = row.transpose();
         M.block(6, i, n, 1) = row;
     }
@@ -61,7 +65,7 @@ Eigen::VectorXd InertiaEvaluation::velocityForces(const Eigen::Vector3d& omega) 
     const Eigen::Matrix3d J = Pi.trace() * Eigen::Matrix3d::Identity() - Pi;
     // ∫rho r x rddot_v, with rddot_v = Phi sddot_v: component i = ((P_lj - P_jl) s) . sddot_v.
     Eigen::Vector3d rCrossAccel;
-    for (int i = 0; i < 3; ++i) rCrossAccel(i) = crossS(i).dot(sddotVelocity_);
+    for (int i = 0; i < 3; ++i) rCrossAccel(i) = crossS_[i].dot(sddotVelocity_);
     // Rotation: omega x J omega + 2 ∫rho r x (omega x rdot) + ∫rho r x rddot_v, where
     // ∫rho r x (omega x rdot) = omega tr(PiRate) - PiRate^T omega.
     b.head<3>() = omega.cross(J * omega) +
@@ -71,15 +75,14 @@ Eigen::VectorXd InertiaEvaluation::velocityForces(const Eigen::Vector3d& omega) 
                       inv_.firstMoment * sddotVelocity_;
     // Elastic: S^T sum_i [P_ii sddot_v + sum_j (W2_ij P_ij s + 2 W_ij P_ij sdot)], where
     // sum_ij W_ij P_ij = sum_i omega_i (P_lj - P_jl) for W = omega~.
-    const int Ns = int(s_.size()), first = inv_.firstStackedCross;
-    const Eigen::VectorXd crossSdot =  // every nonzero (P_lj - P_jl) sdot, stacked
-        inv_.stackedMoments.middleRows(first * Ns, (inv_.numStackedBlocks - first) * Ns) * sdot_;
+    const int Ns = int(s_.size());
+    const Eigen::VectorXd crossSdot = inv_.stackedCrossMoments * sdot_;  // nonzero (P_lj - P_jl) sdot
     Eigen::VectorXd projected = inv_.secondMomentTrace * sddotVelocity_;
     for (int i = 0; i < 3; ++i) {
         for (int j = 0; j < 3; ++j)
             if (!inv_.secondMomentIsZero[i][j]) projected += W2(i, j) * Ps(i, j);
         if (!inv_.secondMomentCrossIsZero[i])
-            projected += (2 * omega(i)) * crossSdot.segment((inv_.stackedCross[i] - first) * Ns, Ns);
+            projected += (2 * omega(i)) * crossSdot.segment(inv_.stackedCross[i] * Ns, Ns);
     }
     b.tail(n) = basis_.jacobianTransposeTimes(q_, projected);
     return b;

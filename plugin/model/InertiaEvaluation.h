@@ -34,18 +34,17 @@ public:
 
 private:
     Eigen::Matrix3d secondMomentOfMass() const;  // Pi = ∫rho r r^T
-    /** Block b of stackedS_ (zero past the invariants' blocks). */
-    Eigen::VectorBlock<const Eigen::VectorXd> stackedBlock(int b) const {
-        return stackedS_.segment(b * s_.size(), s_.size());
+    /** P_ij s: a block of stackedS_, whose last block is zero (for P_ij = 0). */
+    Eigen::VectorBlock<const Eigen::VectorXd> Ps(int i, int j) const {
+        return stackedS_.segment(inv_.stackedSecondMoment[i][j] * s_.size(), s_.size());
     }
-    auto Ps(int i, int j) const { return stackedBlock(inv_.stackedSecondMoment[i][j]); }  // P_ij s
-    auto crossS(int i) const { return stackedBlock(inv_.stackedCross[i]); }  // (P_lj - P_jl) s
 
     const InertiaInvariants& inv_;
     const MonomialBasis& basis_;
     int n_;
     Eigen::VectorXd q_, s_, sdot_, sddotVelocity_;
-    Eigen::VectorXd stackedS_;  // stackedMoments s, then N_s zeros
+    Eigen::VectorXd stackedS_;               // stackedSecondMoments s, then N_s zeros
+    std::array<Eigen::VectorXd, 3> crossS_;  // (P_lj - P_jl) s, (i, j, l) cyclic
 };
 
 }  // namespace model

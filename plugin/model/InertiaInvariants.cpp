@@ -65,13 +65,19 @@ Eigen::VectorXd MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
 Eigen::MatrixXd MonomialBasis::timesJacobian(const Eigen::MatrixXd& X,
                                              const Eigen::VectorXd& q) const {
     Eigen::MatrixXd out = X.middleCols(1, n_);
-    if (quadratic_)
-        for (int k = 0; k < n_; ++k)
-            for (int l = k; l < n_; ++l) {
-                const auto column = X.col(quadraticIndex(k, l));
-                out.col(k) += q(l) * column;
-                out.col(l) += q(k) * column;
-            }
+    if (!quadratic_) return out;
+    // Plain column loops: the columns are short and there are n(n+1) of them, so per-call
+    // overhead, not arithmetic, would dominate an expression per column.
+    const Eigen::Index rows = X.rows();
+    for (int k = 0; k < n_; ++k)
+        for (int l = k; l < n_; ++l) {
+            const double* column = X.col(quadraticIndex(k, l)).data();
+            double* outK = out.col(k).data();
+            double* outL = out.col(l).data();
+            const double qk = q(k), ql = q(l);
+            for (Eigen::Index r = 0; r < rows; ++r) outK[r] += ql * column[r];
+            for (Eigen::Index r = 0; r < rows; ++r) outL[r] += qk * column[r];
+        }
     return out;
 }
 
@@ -131,27 +137,34 @@ InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
         for (int b = 0; b < 3; ++b) inv.secondMomentIsZero[a][b] = inv.secondMoment[a][b].isZero(0);
     const auto& P = inv.secondMoment;
     inv.secondMomentTrace = P[0][0] + P[1][1] + P[2][2];
+    std::array<Eigen::MatrixXd, 3> cross;  // C_i
     for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3, l = (i + 2) % 3;
-        inv.secondMomentCross[i] = P[l][j] - P[j][l];
-        inv.secondMomentCrossIsZero[i] = inv.secondMomentCross[i].isZero(0);
+        cross[i] = P[l][j] - P[j][l];
+        inv.secondMomentCrossIsZero[i] = cross[i].isZero(0);
     }
-    std::vector<const Eigen::MatrixXd*> blocks;
+    // Stack the nonzero matrices; a zero one gets the index just past the last block.
+    const auto stack = [Ns](const std::vector<const Eigen::MatrixXd*>& blocks,
+                            Eigen::MatrixXd& stacked) {
+        stacked.resize(Eigen::Index(blocks.size()) * Ns, Ns);
+        for (std::size_t b = 0; b < blocks.size(); ++b)
+            stacked.middleRows(Eigen::Index(b) * Ns, Ns) = *blocks[b];
+    };
+    std::vector<const Eigen::MatrixXd*> moments, crosses;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
-            if (!inv.secondMomentIsZero[i][j]) blocks.push_back(&P[i][j]);
-    inv.firstStackedCross = int(blocks.size());
+            if (!inv.secondMomentIsZero[i][j]) moments.push_back(&P[i][j]);
     for (int i = 0; i < 3; ++i)
-        if (!inv.secondMomentCrossIsZero[i]) blocks.push_back(&inv.secondMomentCross[i]);
-    inv.numStackedBlocks = int(blocks.size());
-    inv.stackedMoments.resize(inv.numStackedBlocks * Ns, Ns);
-    for (int b = 0; b < inv.numStackedBlocks; ++b) inv.stackedMoments.middleRows(b * Ns, Ns) = *blocks[b];
+        if (!inv.secondMomentCrossIsZero[i]) crosses.push_back(&cross[i]);
+    stack(moments, inv.stackedSecondMoments);
+    stack(crosses, inv.stackedCrossMoments);
     int next = 0;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
-            inv.stackedSecondMoment[i][j] = inv.secondMomentIsZero[i][j] ? inv.numStackedBlocks : next++;
+            inv.stackedSecondMoment[i][j] = inv.secondMomentIsZero[i][j] ? int(moments.size()) : next++;
+    next = 0;
     for (int i = 0; i < 3; ++i)
-        inv.stackedCross[i] = inv.secondMomentCrossIsZero[i] ? inv.numStackedBlocks : next++;
+        inv.stackedCross[i] = inv.secondMomentCrossIsZero[i] ? int(crosses.size()) : next++;
     return inv;
 }
 

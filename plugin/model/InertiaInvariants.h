@@ -69,15 +69,13 @@ struct InertiaInvariants {
     std::array<std::array<bool, 3>, 3> secondMomentIsZero{};
     /** Combinations the evaluation contracts (theory §5.2), formed once from P_ij:
     P_11 + P_22 + P_33, so that ∫rho Shat^T Shat = S^T (sum_i P_ii) S, and for (i, j, l) cyclic
-    the antisymmetric pair P_lj - P_jl, which carries every cross product with r. */
+    the antisymmetric C_i = P_lj - P_jl, which carries every cross product with r. */
     Eigen::MatrixXd secondMomentTrace;
-    std::array<Eigen::MatrixXd, 3> secondMomentCross;
-    std::array<bool, 3> secondMomentCrossIsZero{};
-    /** The nonzero P_ij, then the nonzero P_lj - P_jl, stacked by rows: one product with s
-    gives every contraction the evaluation needs. Block b occupies rows [b N_s, (b+1) N_s);
-    the index of a zero matrix is the block just past the end (`numStackedBlocks`). */
-    Eigen::MatrixXd stackedMoments;
-    int numStackedBlocks = 0, firstStackedCross = 0;
+    std::array<bool, 3> secondMomentCrossIsZero{};  ///< C_i = 0
+    /** The nonzero P_ij stacked by rows, so that one product with s gives every P_ij s, and
+    likewise the nonzero C_i for their products with sdot. Block b occupies rows
+    [b N_s, (b+1) N_s); a zero matrix has the index of the block just past the end. */
+    Eigen::MatrixXd stackedSecondMoments, stackedCrossMoments;
     std::array<std::array<int, 3>, 3> stackedSecondMoment{};
     std::array<int, 3> stackedCross{};
 };

@@ -12,6 +12,7 @@ namespace flexbeam {
 using SimTK::SpatialVec;
 using SimTK::Stage;
 using SimTK::State;
+using internal::FlexibleElementIndex;
 
 // ---------------------------------------------------------------------------------------------
 // Guts
@@ -19,14 +20,16 @@ using SimTK::State;
 
 FlexibleBeamSubsystem::Guts::Guts() : SimTK::ForceSubsystem::Guts("FlexibleBeamSubsystem", "0.1") {}
 
-int FlexibleBeamSubsystem::Guts::adoptElement(std::shared_ptr<internal::FlexibleElement> element) {
+FlexibleElementIndex FlexibleBeamSubsystem::Guts::adoptElement(
+    std::shared_ptr<internal::FlexibleElement> element) {
     if (!element) throw std::invalid_argument("FlexibleBeamSubsystem::adoptElement: null element");
     elements_.push_back(std::move(element));
     invalidateSubsystemTopologyCache();
-    return int(elements_.size()) - 1;
+    return FlexibleElementIndex(getNumElements() - 1);
 }
 
-Eigen::VectorXd FlexibleBeamSubsystem::Guts::getElementZ(const State& s, int e) const {
+Eigen::VectorXd FlexibleBeamSubsystem::Guts::getElementZ(const State& s,
+                                                         FlexibleElementIndex e) const {
     return elements_[e]->getZ(s);
 }
 
@@ -83,14 +86,14 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
 
     const SimTK::MultibodySystem& mbs = getMultibodySystem();
     findGravityForces();
-    int z = 0;
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
+    SimTK::ZIndex z(0);
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         elements_[e]->checkTopology(mbs);
         elements_[e]->assignZ(getMySubsystemIndex(), z);
-        z += elements_[e]->getNumZ();
+        z = SimTK::ZIndex(z + elements_[e]->getNumZ());
     }
     SimTK::Vector zInit(z, 0.0);
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         const Eigen::VectorXd d = elements_[e]->getDefaultZ();
         for (int i = 0; i < d.size(); ++i) zInit[elements_[e]->getZStart() + i] = d(i);
     }
@@ -105,7 +108,7 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemModelImpl(State& s) const {
     // Mobility indices exist from Model stage on (Simbody assigns them in realizeModel).
     interfaceStart_.assign(elements_.size(), 0);
     int interface = 0;
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         elements_[e]->resolveInterface(s);
         interfaceStart_[e] = interface;
         interface += elements_[e]->getInterface().size();
@@ -113,7 +116,7 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemModelImpl(State& s) const {
     interfaceSize_ = interface;
     constraintStart_.assign(elements_.size(), 0);
     numConstraints_ = 0;
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         constraintStart_[e] = numConstraints_;
         numConstraints_ += elements_[e]->getNumConstraints();
     }
@@ -123,7 +126,7 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemModelImpl(State& s) const {
 Eigen::VectorXd FlexibleBeamSubsystem::Guts::gatherAccelerations(
     const SimTK::Vector& udot, const SimTK::Vector_<SpatialVec>& A_GB) const {
     Eigen::VectorXd acc(interfaceSize_);
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         const internal::ElementInterface& in = elements_[e]->getInterface();
         int k = interfaceStart_[e];
         for (SimTK::MobilizedBodyIndex b : in.bodies)
@@ -137,7 +140,7 @@ Eigen::VectorXd FlexibleBeamSubsystem::Guts::gatherAccelerations(
 void FlexibleBeamSubsystem::Guts::scatterForces(const Eigen::VectorXd& forces,
                                                 SimTK::Vector& mobilityForces,
                                                 SimTK::Vector_<SpatialVec>& bodyForces) const {
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         const internal::ElementInterface& in = elements_[e]->getInterface();
         int k = interfaceStart_[e];
         for (SimTK::MobilizedBodyIndex b : in.bodies)
@@ -148,14 +151,14 @@ void FlexibleBeamSubsystem::Guts::scatterForces(const Eigen::VectorXd& forces,
 }
 
 void FlexibleBeamSubsystem::Guts::projectConstraints(State& s) const {
-    for (std::size_t e = 0; e < elements_.size(); ++e)
-        elements_[e]->projectConstraints(s, getElementZ(s, int(e)));
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e)
+        elements_[e]->projectConstraints(s, getElementZ(s, e));
 }
 
 void FlexibleBeamSubsystem::Guts::writeZDot(const State& s, const CouplingCache& cache,
                                             const Eigen::VectorXd& acc) const {
     SimTK::Vector& zdot = updZDot(s);
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         const internal::InterfaceLinearization& lin = cache.elements[e];
         Eigen::VectorXd ze =
             lin.zdotBias + lin.zdotGain * acc.segment(interfaceStart_[e], lin.zdotGain.cols());
@@ -225,7 +228,7 @@ void FlexibleBeamSubsystem::Guts::solveByProbes(const State& s, CouplingCache& w
     Eigen::VectorXd& b = work.b;
     A.setIdentity(N + m, N + m);
     b.resize(N + m);
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
         const internal::InterfaceLinearization& lin = work.elements[e];
         A.block(k, 0, n, N).noalias() += lin.inertia * Psi.middleRows(k, n);
@@ -265,7 +268,7 @@ void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingC
     work.acc0 = gatherAccelerations(udot, A_GB);
     Eigen::MatrixXd& J = work.J;
     J.setZero(N, nu);
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         const internal::ElementInterface& in = elements_[e]->getInterface();
         int k = interfaceStart_[e];
         for (SimTK::MobilizedBodyIndex b : in.bodies) {
@@ -297,7 +300,7 @@ void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingC
     Eigen::VectorXd& b = work.b;
     A.setIdentity(nu + m, nu + m);
     b.setZero(nu + m);
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
         const internal::InterfaceLinearization& lin = work.elements[e];
         const auto Je = J.middleRows(k, n);
@@ -317,7 +320,7 @@ void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingC
     work.predicted = work.acc0;
     work.predicted.noalias() += work.JMInv * work.solution.head(nu);
     work.forces.resize(N);
-    for (std::size_t e = 0; e < elements_.size(); ++e) {
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         const int n = elements_[e]->getInterface().size(), k = interfaceStart_[e];
         const internal::InterfaceLinearization& lin = work.elements[e];
         work.forces.segment(k, n) = lin.rhs - lin.inertia * work.predicted.segment(k, n);
@@ -329,13 +332,13 @@ void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingC
 }
 
 internal::InterfaceLinearization FlexibleBeamSubsystem::Guts::linearizeElement(
-    const State& s, const internal::ElementContext& context, int e) const {
+    const State& s, const internal::ElementContext& context, FlexibleElementIndex e) const {
     const internal::FlexibleElement& element = *elements_[e];
     try {
         return element.linearize(s, context, getElementZ(s, e));
     } catch (const std::exception& failure) {
         std::ostringstream message;
-        message << "FlexBeam: element " << e << " (" << element.describe()
+        message << "FlexBeam: element " << int(e) << " (" << element.describe()
                 << ") could not be evaluated at t = " << s.getTime() << " s: " << failure.what();
         // Simbody's integrators discard the text of an exception thrown while they evaluate a
         // step and report only "Unable to advance time": say it where the user sees it, once.
@@ -354,8 +357,8 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
         SimTK::Value<CouplingCache>::updDowncast(updCacheEntry(s, couplingIndex_)).upd();
     const internal::ElementContext context = makeContext(s);
     cache.elements.resize(elements_.size());
-    for (std::size_t e = 0; e < elements_.size(); ++e)
-        cache.elements[e] = linearizeElement(s, context, int(e));
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e)
+        cache.elements[e] = linearizeElement(s, context, e);
     if (hasEnabledConstraints(s)) solveByProbes(s, cache);
     else solveInMobilitySpace(s, cache);
     scatterForces(cache.forces, mbs.updMobilityForces(s, Stage::Dynamics),
@@ -379,14 +382,14 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s
         (actual - cache.predicted).lpNorm<Eigen::Infinity>();
     markCacheValueRealized(s, residualIndex_);
     writeZDot(s, cache, actual);
-    for (std::size_t e = 0; e < elements_.size(); ++e)
-        elements_[e]->checkValidity(s, getElementZ(s, int(e)), /*accepted*/ false);
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e)
+        elements_[e]->checkValidity(s, getElementZ(s, e), /*accepted*/ false);
     return 0;
 }
 
 int FlexibleBeamSubsystem::Guts::realizeSubsystemReportImpl(const State& s) const {
-    for (std::size_t e = 0; e < elements_.size(); ++e)
-        elements_[e]->checkValidity(s, getElementZ(s, int(e)), /*accepted*/ true);
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e)
+        elements_[e]->checkValidity(s, getElementZ(s, e), /*accepted*/ true);
     return 0;
 }
 
@@ -398,23 +401,23 @@ SimTK::Real FlexibleBeamSubsystem::Guts::getCouplingResidual(const State& s) con
 SimTK::Real FlexibleBeamSubsystem::Guts::calcPotentialEnergy(const State& s) const {
     const internal::ElementContext context = makeContext(s);
     SimTK::Real energy = 0;
-    for (std::size_t e = 0; e < elements_.size(); ++e)
-        energy += elements_[e]->calcPotentialEnergy(s, context, getElementZ(s, int(e)));
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e)
+        energy += elements_[e]->calcPotentialEnergy(s, context, getElementZ(s, e));
     return energy;
 }
 
 SimTK::Real FlexibleBeamSubsystem::Guts::calcElementKineticEnergy(const State& s) const {
     SimTK::Real energy = 0;
-    for (std::size_t e = 0; e < elements_.size(); ++e)
-        energy += elements_[e]->calcKineticEnergy(s, getElementZ(s, int(e)));
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e)
+        energy += elements_[e]->calcKineticEnergy(s, getElementZ(s, e));
     return energy;
 }
 
 int FlexibleBeamSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
     const State& s, Stage stage, SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const {
     if (stage != Stage::Position) return 0;
-    for (std::size_t e = 0; e < elements_.size(); ++e)
-        elements_[e]->appendDecorations(s, getElementZ(s, int(e)), geometry);
+    for (FlexibleElementIndex e(0); e < getNumElements(); ++e)
+        elements_[e]->appendDecorations(s, getElementZ(s, e), geometry);
     return 0;
 }
 

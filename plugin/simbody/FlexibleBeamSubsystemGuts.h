@@ -20,12 +20,14 @@ public:
     Guts();
     Guts* cloneImpl() const override { return new Guts(*this); }
 
-    int adoptElement(std::shared_ptr<internal::FlexibleElement> element);
+    internal::FlexibleElementIndex adoptElement(std::shared_ptr<internal::FlexibleElement> element);
     int getNumElements() const { return int(elements_.size()); }
-    const internal::FlexibleElement& getElement(int e) const { return *elements_[e]; }
+    const internal::FlexibleElement& getElement(internal::FlexibleElementIndex e) const {
+        return *elements_[e];
+    }
 
     /** The element's slice of this subsystem's Z. */
-    Eigen::VectorXd getElementZ(const SimTK::State& s, int e) const;
+    Eigen::VectorXd getElementZ(const SimTK::State& s, internal::FlexibleElementIndex e) const;
     internal::ElementContext makeContext(const SimTK::State& s) const;
 
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
@@ -48,7 +50,7 @@ private:
     and said once on stderr (an integrator would report only that it cannot advance). */
     internal::InterfaceLinearization linearizeElement(const SimTK::State& s,
                                                       const internal::ElementContext& context,
-                                                      int e) const;
+                                                      internal::FlexibleElementIndex e) const;
     /** Interface accelerations of every element, stacked, from Simbody's results. */
     Eigen::VectorXd gatherAccelerations(const SimTK::Vector& udot,
                                         const SimTK::Vector_<SimTK::SpatialVec>& A_GB) const;

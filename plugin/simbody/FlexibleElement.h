@@ -25,6 +25,10 @@ inside a body) test the coupling against native Simbody models. */
 namespace flexbeam {
 namespace internal {
 
+/** The position of an element in its FlexibleBeamSubsystem, in the order elements were added
+(as a MobilizedBodyIndex is a body's in its matter subsystem). */
+SimTK_DEFINE_UNIQUE_INDEX_TYPE(FlexibleElementIndex);
+
 struct ElementInterface {
     std::vector<SimTK::MobilizedBodyIndex> bodies;
     std::vector<SimTK::UIndex> mobilities;
@@ -72,10 +76,10 @@ public:
     virtual int getNumZ() const = 0;
     int getNumZPositions() const { return getNumZ() / 2; }
     /** Where the element's Z lives in the State: set by its subsystem at Topology stage. */
-    void assignZ(SimTK::SubsystemIndex subsystem, int start) const {
+    void assignZ(SimTK::SubsystemIndex subsystem, SimTK::ZIndex start) const {
         zSubsystem_ = subsystem, zStart_ = start;
     }
-    int getZStart() const { return zStart_; }
+    SimTK::ZIndex getZStart() const { return zStart_; }
     /** The element's slice of its subsystem's Z (any stage from Model on). */
     Eigen::VectorXd getZ(const SimTK::State& state) const {
         const SimTK::Vector& all = state.getZ(zSubsystem_);
@@ -132,7 +136,7 @@ public:
 
 private:
     mutable SimTK::SubsystemIndex zSubsystem_;
-    mutable int zStart_ = 0;
+    mutable SimTK::ZIndex zStart_;
 };
 
 }  // namespace internal

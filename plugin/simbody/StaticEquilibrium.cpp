@@ -31,12 +31,12 @@ public:
         // are not varied: set() places them from the others (projectConstraints).
         const auto& guts = internal::SubsystemAccess::getGuts(beams);
         std::vector<bool> dependent(state.getNQ(), false);
-        for (int e = 0; e < guts.getNumElements(); ++e)
+        for (internal::FlexibleElementIndex e(0); e < guts.getNumElements(); ++e)
             for (SimTK::QIndex q : guts.getElement(e).getDependentQ(state)) dependent[q] = true;
         for (int q = 0; q < state.getNQ(); ++q)
             if (!dependent[q]) qSlots_.push_back(q);
         nq_ = int(qSlots_.size());
-        for (int e = 0; e < guts.getNumElements(); ++e) {
+        for (internal::FlexibleElementIndex e(0); e < guts.getNumElements(); ++e) {
             const int positions = guts.getElement(e).getNumZPositions();
             for (int i = 0; i < positions; ++i) zSlots_.push_back(guts.getElement(e).getZStart() + i);
         }
@@ -109,9 +109,9 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
     SimTK::Vector& zAll = state.updZ(beams.getMySubsystemIndex());
     Coordinates coords(beams, state);
     // Rates to zero: the potential energy does not depend on them.
-    for (int e = 0; e < beams.getNumElements(); ++e) {
+    for (internal::FlexibleElementIndex e(0); e < beams.getNumElements(); ++e) {
         const internal::FlexibleElement& element = internal::SubsystemAccess::getGuts(beams).getElement(e);
-        const int start = element.getZStart();
+        const SimTK::ZIndex start = element.getZStart();
         for (int i = element.getNumZPositions(); i < element.getNumZ(); ++i) zAll[start + i] = 0;
     }
 

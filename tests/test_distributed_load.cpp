@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "SimbodyTestSupport.h"
+#include "TestBeams.h"
 #include "flexbeam/FlexibleBeam.h"
 #include "flexbeam/StaticEquilibrium.h"
 
@@ -76,6 +77,16 @@ TEST(DistributedLoad, GeneralLoadPathAgreesWithTheUniformInvariant) {
     const Vector qb = general.beam->getTipBody().getQAsVector(ib.getState());
     EXPECT_GT(std::abs(qa[2]), 1e-4);  // it moved
     for (int i = 0; i < qa.size(); ++i) EXPECT_NEAR(qa[i], qb[i], 1e-9);
+    // The beam is clamped to Ground here, so the frame's share of the load (its resultant and
+    // moment) never acts: compare the generalized forces themselves, all of them, at a
+    // deformed configuration.
+    const ReducedBeam& model = uniform.beam->getModel();
+    const Eigen::Vector3d load(0.5, 3.0, -0.7);
+    const Eigen::VectorXd q = test::randomVector(model.getNumCoordinates(), 0.05, 9);
+    const Eigen::VectorXd invariant = model.calcUniformLoadForces(q, load);
+    const Eigen::VectorXd sampled = model.calcDistributedLoadForces(q, [&](double) { return load; });
+    EXPECT_LT((invariant - sampled).lpNorm<Eigen::Infinity>(), 1e-12 * sampled.lpNorm<Eigen::Infinity>());
+    EXPECT_LT((invariant.segment<3>(3) - kLength * load).norm(), 1e-12);  // the resultant, L f
 }
 
 }  // namespace

@@ -245,7 +245,11 @@ Eigen::VectorXd ReducedBeam::calcUniformLoadForces(const Eigen::VectorXd& q,
     requireSize(q, getNumCoordinates(), "calcUniformLoadForces: q");
     requireBounded(f, "calcUniformLoadForces: the load per length");
     const model::MonomialBasis& basis = impl_->monomials;
-    return pointForce(impl_->axisIntegral, basis.value(q), basis.jacobian(q), f);
+    // The invariant integrates r_a, hence the moment ∫ r_a x f and the generalized forces; the
+    // resultant is ∫ f dx = L f (pointForce's resultant is that of a single point's force).
+    Eigen::VectorXd Q = pointForce(impl_->axisIntegral, basis.value(q), basis.jacobian(q), f);
+    Q.segment<3>(3) = getLength() * f;
+    return Q;
 }
 
 Eigen::VectorXd ReducedBeam::calcDistributedLoadForces(

@@ -51,7 +51,8 @@ add_library(flexbeam
   plugin/simbody/BeamElement.cpp
   plugin/simbody/FlexibleBeam.cpp
   plugin/simbody/FlexibleBeamSeries.cpp
-  plugin/simbody/StaticEquilibrium.cpp)
+  plugin/simbody/StaticEquilibrium.cpp
+  plugin/simbody/StaticsProblem.cpp)
 target_include_directories(flexbeam
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plugin/simbody ${CMAKE_CURRENT_SOURCE_DIR}/plugin/model)

@@ -43,6 +43,7 @@ endfunction()
 flexbeam_simbody_test(test_coupling_equivalence)
 flexbeam_simbody_test(test_flexible_beam)
 flexbeam_simbody_test(test_inextensible)
+flexbeam_simbody_test(test_statics_gradient)
 flexbeam_simbody_test(test_input_validation)
 flexbeam_simbody_test(test_api_fuzz_simbody)
 

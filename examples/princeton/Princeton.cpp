@@ -27,16 +27,15 @@ flexbeam::BeamSection princetonSection() {
 }  // namespace
 
 PrincetonTip solvePrinceton(double load, double thetaDeg, int beams, int modes,
-                            double forceTolerance) {
+                            double forceTolerance, flexbeam::AxialModel axial) {
     MultibodySystem system;
     SimbodyMatterSubsystem matter(system);
     GeneralForceSubsystem forces(system);
     flexbeam::FlexibleBeamSubsystem beamSystem(system);
     flexbeam::ReductionOptions options;
-    options.elements = 8, options.normalModes = modes;
-    // The dynamic axial model: the inextensible axis pays off in dynamics (no axial vibration
-    // in the time step) and brings nothing to statics, where its projected coordinates still
-    // converge less reliably for long series (docs/simbody.md §3.5).
+    options.elements = 8, options.normalModes = modes, options.axial = axial;
+    // The example's default is the dynamic axial model: the inextensible axis pays off in
+    // dynamics (no axial vibration in the time step) and brings nothing to statics.
     // Root clamped to Ground, rotated about the beam axis: at theta = 0 the chord b2 is
     // vertical (Ground y), at 90 deg the thickness b3 is.
     const Rotation R_GB(thetaDeg * kPi / 180, XAxis);

@@ -8,6 +8,8 @@ acts along the chord (strong bending, EI = 36.28 N m^2), at 90 deg along the thi
 EI = 2.429 N m^2). Loads 4.448, 8.896 and 13.345 N (the paper's Table 1 prints kN, a typo).
 Each case is a static equilibrium solved by Newton on the total potential energy. */
 
+#include "flexbeam/BeamSection.h"
+
 namespace flexbeam {
 namespace examples {
 
@@ -21,9 +23,11 @@ struct PrincetonTip {
 };
 
 /** One case: tip `load` [N], root angle `thetaDeg`, `beams` in series with `modes` each;
-generalized forces solved below `forceTolerance`. */
+generalized forces solved below `forceTolerance`. The example uses the dynamic axial model
+(the inextensible axis pays off in dynamics only); `axial` lets a test solve the other. */
 PrincetonTip solvePrinceton(double load, double thetaDeg, int beams, int modes,
-                            double forceTolerance = 1e-6);
+                            double forceTolerance = 1e-6,
+                            flexbeam::AxialModel axial = flexbeam::AxialModel::Dynamic);
 
 }  // namespace examples
 }  // namespace flexbeam

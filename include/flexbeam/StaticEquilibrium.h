@@ -12,12 +12,15 @@ body, and the loads given here: dead forces (constant in Ground) at body station
 on a mobilizer's coordinate (potential -M q, e.g. a tip moment on a planar chain). Other force
 elements are not included: express them as DeadForce or CoordinateMoment loads.
 
-Convergence: the largest generalized force falls below `forceTolerance`. Derivatives are finite
-differences, so the force has a noise floor; within 1000 times the tolerance the solver also
-stops, converged, when a Newton step no longer halves the force, changes the coordinates or
-lowers the energy (`residual` says what is left). A trial configuration a beam cannot represent (its tip map not
-invertible) counts as infinite energy, so the line search backs off. Quaternion (Ball, Free)
-mobilizers are rejected: use Euler-angle ones (Gimbal, Bushing). */
+Convergence: the largest generalized force falls below `forceTolerance`. The force (the
+gradient) is exact, from the generalized forces of the loads at rest; the Hessian is a central
+difference of it (docs/simbody.md §5). Near the solution a full Newton step is accepted when it
+halves the force with the energy unchanged within round-off. At the force's round-off floor,
+within 1000 times the tolerance, the solver also stops, converged, when a Newton step no longer
+halves the force, changes the coordinates or lowers the energy (`residual` says what is left).
+A trial configuration a beam cannot represent (its tip map not invertible) counts as infinite
+energy, so the line search backs off. Quaternion (Ball, Free) mobilizers are rejected: use
+Euler-angle ones (Gimbal, Bushing). */
 
 #include <Simbody.h>
 

@@ -127,12 +127,8 @@ BeamElement::Elastic BeamElement::computeElastic(const SimTK::State& state,
                                                                 z.head(k));
         return e;
     }
-    const Eigen::MatrixXd J = model_.calcMobilizerTipPoseJacobian(e.q);
-    const Eigen::MatrixXd JbInverse = J.leftCols(nb).inverse();
-    e.Gamma = Eigen::MatrixXd::Zero(n, n);
-    e.Gamma.topLeftCorner(nb, nb) = JbInverse;
-    e.Gamma.topRightCorner(nb, k) = -JbInverse * J.rightCols(k);
-    e.Gamma.bottomRightCorner(k, k).setIdentity();
+    Eigen::MatrixXd JbInverse;
+    e.Gamma = calcCoordinateJacobian(e.q, &JbInverse);
     Eigen::VectorXd ydot(n);
     ydot << toEigen(tip_.getUAsVector(state)), z.tail(k);
     e.qdot = e.Gamma * ydot;
@@ -141,6 +137,20 @@ BeamElement::Elastic BeamElement::computeElastic(const SimTK::State& state,
     e.gamma = Eigen::VectorXd::Zero(n);
     e.gamma.head(nb) = -JbInverse * curvature;
     return e;
+}
+
+Eigen::MatrixXd BeamElement::calcCoordinateJacobian(const Eigen::VectorXd& q,
+                                                    Eigen::MatrixXd* JbInverseOut) const {
+    // P(qbar_b, qbar_n) = p (the mobilizer's q): d qbar_b = Jb^-1 (dp - Jn d qbar_n).
+    const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes(), n = nb + k;
+    const Eigen::MatrixXd J = model_.calcMobilizerTipPoseJacobian(q);
+    const Eigen::MatrixXd JbInverse = J.leftCols(nb).inverse();
+    Eigen::MatrixXd Gamma = Eigen::MatrixXd::Zero(n, n);
+    Gamma.topLeftCorner(nb, nb) = JbInverse;
+    Gamma.topRightCorner(nb, k) = -JbInverse * J.rightCols(k);
+    Gamma.bottomRightCorner(k, k).setIdentity();
+    if (JbInverseOut) *JbInverseOut = JbInverse;
+    return Gamma;
 }
 
 void BeamElement::calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
@@ -438,6 +448,49 @@ SimTK::Real BeamElement::calcPotentialEnergy(const SimTK::State& state,
     for (const SimTK::MobilizedBody* body : getShareBodies())  // Force::Gravity's: -m_S g . p_S
         energy += shareMass_ * g.dot(toEigen(body->getBodyOriginLocation(state)));
     return energy;
+}
+
+bool BeamElement::calcStaticForces(const SimTK::State& state, const ElementContext& context,
+                                   const Eigen::VectorXd& z, StaticForces& forces) const {
+    // -dV of calcPotentialEnergy as virtual work. At rest the model's generalized forces are
+    // those of its potential: calcDynamics at zero velocity gives (m c x g, m g, (f S)^T g - K q)
+    // in the beam frame (theory §6.1), the uniform load its own; the frame part acts on the
+    // frame body, the qbar part maps to (tip mobilities, modes) with Gamma^T, and each Simbody
+    // body's share gets back the weight Force::Gravity gave it (its -m_S g . p_S term in V).
+    const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes(), n = nb + k;
+    const Eigen::VectorXd& q = calcElastic(state, z, SimTK::Stage::Position).q;
+    const Eigen::MatrixXd Gamma = calcCoordinateJacobian(q);
+    const SimTK::Transform X_GB = calcBeamFrame(state);
+    const Eigen::Matrix3d R_BG = toEigen(X_GB.R()).transpose();
+    FrameMotion rest;
+    rest.gravity = R_BG * toEigen(context.gravity);
+    Eigen::VectorXd Q = model_.calcDynamics(q, Eigen::VectorXd::Zero(n), rest).force;
+    if (uniformLoad_ != Vec3(0)) Q += model_.calcUniformLoadForces(q, R_BG * toEigen(uniformLoad_));
+
+    const Vec3 force_G = X_GB.R() * toVec3(Q.segment<3>(3));
+    const Vec3 p_FB_G = frame_.getBodyTransform(state).R() * X_FB_.p();
+    const Vec3 moment_G = X_GB.R() * toVec3(Q.head<3>()) + p_FB_G % force_G;  // about F's origin
+    forces.bodies.push_back({frame_.getMobilizedBodyIndex(), SimTK::SpatialVec(moment_G, force_G)});
+    for (const SimTK::MobilizedBody* body : getShareBodies())
+        forces.bodies.push_back({body->getMobilizedBodyIndex(),
+                                 SimTK::SpatialVec(Vec3(0), -shareMass_ * context.gravity)});
+    const Eigen::VectorXd Qy = Gamma.transpose() * Q.tail(n);
+    const SimTK::UIndex firstU = tip_.getFirstUIndex(state);
+    for (int i = 0; i < nb; ++i) forces.mobilities.push_back({SimTK::UIndex(firstU + i), Qy(i)});
+    forces.zPositions = Qy.tail(k);
+    if (inextensible_) {
+        // ubar_b(p, qbar_n) = 0 fixes the axial mobility p_a: dp_a = -(c_j dp_j + c_n dqbar_n)/c_a
+        // with c = d ubar_b / d(p, qbar_n), Gamma's first row.
+        const int a = getAxialMobility();
+        const Eigen::RowVectorXd c = Gamma.row(0);
+        StaticForces::Dependence d;
+        const SimTK::QIndex firstQ = tip_.getFirstQIndex(state);
+        for (int j = 0; j < nb; ++j)
+            if (j != a) d.q.push_back({SimTK::QIndex(firstQ + j), -c(j) / c(a)});
+        d.zPositions = -c.tail(k).transpose() / c(a);
+        forces.dependents.push_back(d);
+    }
+    return true;
 }
 
 void BeamElement::appendDecorations(const SimTK::State& state, const Eigen::VectorXd& z,

@@ -56,6 +56,8 @@ public:
 
     InterfaceLinearization linearize(const SimTK::State& state, const ElementContext& context,
                                      const Eigen::VectorXd& z) const override;
+    bool calcStaticForces(const SimTK::State& state, const ElementContext& context,
+                          const Eigen::VectorXd& z, StaticForces& forces) const override;
     SimTK::Real calcKineticEnergy(const SimTK::State& state, const Eigen::VectorXd& z) const override;
     SimTK::Real calcPotentialEnergy(const SimTK::State& state, const ElementContext& context,
                                     const Eigen::VectorXd& z) const override;
@@ -149,6 +151,9 @@ private:
     };
     Elastic computeElastic(const SimTK::State& state, const Eigen::VectorXd& z,
                            SimTK::Stage stage) const;
+    /** Gamma = d qbar / d(p, qbar_n), p the tip mobilizer's q (and Jb^-1 if asked). */
+    Eigen::MatrixXd calcCoordinateJacobian(const Eigen::VectorXd& q,
+                                           Eigen::MatrixXd* JbInverse = nullptr) const;
     mutable SimTK::SubsystemIndex cacheSubsystem_;
     mutable SimTK::CacheEntryIndex positionCache_, velocityCache_;  // Topology stage
     /** alpha of the constraint's drift stabilization Cddot + 3 alpha Cdot + 2 alpha^2 C = 0. */

@@ -18,6 +18,7 @@ inside a body) test the coupling against native Simbody models. */
 
 #include <atomic>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "flexbeam/BuildCheck.h"
@@ -56,6 +57,22 @@ struct InterfaceLinearization {
     Eigen::MatrixXd constraintSelf;      ///< constraints x constraints
     Eigen::VectorXd constraintBias;      ///< constraints
     Eigen::MatrixXd zdotConstraintGain;  ///< numZ x constraints
+};
+
+/** What an element's potential energy V exerts at rest, -dV (the exact gradient statics
+Newton-steps on, docs/simbody.md §5): spatial forces on bodies (at the body origin, in Ground),
+forces on mobilities, and forces on the element's Z positions. For each of the element's
+dependent coordinates (getDependentQ order) its constraint gives the derivatives of that
+coordinate along the others it depends on: Simbody coordinates and the element's Z positions. */
+struct StaticForces {
+    std::vector<std::pair<SimTK::MobilizedBodyIndex, SimTK::SpatialVec>> bodies;
+    std::vector<std::pair<SimTK::UIndex, SimTK::Real>> mobilities;
+    Eigen::VectorXd zPositions;
+    struct Dependence {
+        std::vector<std::pair<SimTK::QIndex, SimTK::Real>> q;
+        Eigen::VectorXd zPositions;
+    };
+    std::vector<Dependence> dependents;
 };
 
 class FlexibleElement {
@@ -111,6 +128,13 @@ public:
     virtual InterfaceLinearization linearize(const SimTK::State& state,
                                              const ElementContext& context,
                                              const Eigen::VectorXd& z) const = 0;
+
+    /** -dV of calcPotentialEnergy at this configuration (Position stage); false if the
+    element does not provide it (statics then differences the energy). */
+    virtual bool calcStaticForces(const SimTK::State& /*state*/, const ElementContext& /*context*/,
+                                  const Eigen::VectorXd& /*z*/, StaticForces& /*forces*/) const {
+        return false;
+    }
 
     /** Kinetic energy the element adds to what Simbody's matter reports (Velocity stage). */
     virtual SimTK::Real calcKineticEnergy(const SimTK::State& state,

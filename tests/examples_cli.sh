@@ -93,6 +93,7 @@ sweep "$spinup" --integrator euler "" RKMERSON
 princeton="$bin/princeton/princeton"
 eval sweep "$princeton" --beams 0 51 "1," ",1" "1,,2" "1,x" "" $counts
 eval sweep "$princeton" --modes 13 $counts $numbers
+sweep "$princeton" --axial stretchy "" DYNAMIC
 campbell="$bin/campbell/campbell"
 eval sweep "$campbell" --beams 0 51 $counts $numbers
 eval sweep "$campbell" --modes 1 21 $counts $numbers

@@ -14,7 +14,7 @@
 
 int main(int argc, char** argv) {
     using namespace flexbeam::examples;
-    std::string out = "princeton.csv";
+    std::string out = "princeton.csv", axial = "dynamic";
     std::vector<int> beamCounts = {1, 5};
     int modes = 2;
     CommandLine command("princeton",
@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
                         "13.345 N; root angles 0-90 deg).");
     command.addCountList("--beams", beamCounts, 1, 50, "beams in series to compare");
     command.addCount("--modes", modes, 0, 12, "normal modes per beam");
+    command.addChoice("--axial", axial, {"dynamic", "inextensible"},
+                      "axial model (dynamic: the paper's; inextensible: no axial strain)");
     command.addOutputPath("--out", out, "CSV output");
 
     return runExample(command, argc, argv, [&] {
@@ -35,7 +37,10 @@ int main(int argc, char** argv) {
         for (double load : {4.448, 8.896, 13.345})
             for (int beams : beamCounts)
                 for (int theta = 0; theta <= 90; theta += 15) {
-                    const PrincetonTip t = solvePrinceton(load, theta, beams, modes);
+                    const PrincetonTip t = solvePrinceton(
+                        load, theta, beams, modes, 1e-6,
+                        axial == "dynamic" ? flexbeam::AxialModel::Dynamic
+                                           : flexbeam::AxialModel::Inextensible);
                     // A case beyond the model's range may stall at a larger residual: it is
                     // reported, but only cases within the range decide the exit status.
                     if (!t.converged && t.withinValidityRange) ++failures;

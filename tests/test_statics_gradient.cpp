@@ -8,13 +8,17 @@
 //  - two planar inextensible beams in series under gravity and a tip force: the dependent axial
 //    mobilities enter through their constraints;
 //  - one spatial inextensible beam from Ground with a tip force along and across its axis.
+// An element that does not state its static forces (the test slider) is differenced instead;
+// statics on it finds the analytic spring equilibrium.
 
 #include <gtest/gtest.h>
 #include <Simbody.h>
 
 #include <memory>
 
+#include "SliderElement.h"
 #include "StaticsProblem.h"
+#include "SubsystemAccess.h"
 #include "SimbodyTestSupport.h"
 #include "TestBeams.h"
 #include "flexbeam/FlexibleBeamSeries.h"
@@ -118,6 +122,28 @@ TEST(StaticsGradient, SpatialInextensibleBeamWithTipForce) {
     FlexibleBeam beam(*p.beams, p.matter.updGround(), Transform(Rotation(0.2, YAxis)), model);
     p.deadForces.push_back({beam.getTipBody(), Vec3(0, 0.01, 0), Vec3(3.0, 1.2, -2.0)});
     expectGradientMatchesEnergy(p, "spatial inextensible beam");
+}
+
+TEST(StaticsGradient, ElementWithoutStaticForcesIsDifferenced) {
+    // A point mass m on a spring k sliding along d in a body on a Pin: at equilibrium the pin
+    // hangs (its weight and the mass's below the axis) and k s = m g . d_G.
+    Problem p;
+    const double m = 0.4, k = 30;
+    Body::Rigid linkBody(MassProperties(1.0, Vec3(0, -0.5, 0), Inertia(Vec3(0, -0.5, 0), 1.0) +
+                                                                Inertia(0.02, 0.01, 0.02)));
+    MobilizedBody::Pin link(p.matter.Ground(), Transform(), linkBody, Transform());
+    internal::SubsystemAccess::updGuts(*p.beams).adoptElement(std::make_shared<test::SliderElement>(
+        link, Vec3(0, -0.5, 0), UnitVec3(0, -1, 0), m, k, 0.0, 0.0, 0.0));
+    p.state = p.system.realizeTopology();
+    p.system.realizeModel(p.state);
+    link.setOneQ(p.state, 0, 0.3);
+    const StaticEquilibriumResult r = solveStaticEquilibrium(*p.beams, p.state, {});
+    ASSERT_TRUE(r.converged) << r.residual;
+    p.system.realize(p.state, Stage::Position);
+    const UnitVec3 dG = link.getBodyRotation(p.state) * UnitVec3(0, -1, 0);
+    const double s = p.state.getZ(p.beams->getMySubsystemIndex())[0];
+    EXPECT_NEAR(s, m * ~p.gravity.getDefaultGravityVector() * dG / k, 1e-8);
+    EXPECT_GT(s, 0.1);  // it does stretch
 }
 
 }  // namespace

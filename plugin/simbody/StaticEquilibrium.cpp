@@ -129,7 +129,7 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
             break;
         }
     }
-    result.energy = problem.energy(x);  // leaves the state at x, realized to Position
+    result.energy = problem.energy(x);  // leaves the state at x, realized to Velocity
     return result;
 }
 

@@ -65,7 +65,9 @@ bool StaticsProblem::set(const Eigen::VectorXd& x) {
         // A tip map that cannot be inverted (or a number beyond the model's range) throws,
         // in the projection or in the first use of the beams' elastic coordinates.
         beams_.projectConstraints(state_);
-        beams_.getMultibodySystem().realize(state_, SimTK::Stage::Position);
+        // At rest (u = 0) Velocity costs little, and an element may compute its energy from
+        // kinematics it realizes together with the rates.
+        beams_.getMultibodySystem().realize(state_, SimTK::Stage::Velocity);
         SubsystemAccess::getGuts(beams_).calcPotentialEnergy(state_);
     } catch (const std::exception&) {
         return false;

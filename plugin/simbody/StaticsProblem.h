@@ -30,7 +30,7 @@ public:
 
     int size() const { return nq_ + int(zSlots_.size()); }
     Eigen::VectorXd get() const;
-    /** Moves the state to x (dependent coordinates projected) and realizes Position; false if x
+    /** Moves the state to x (dependent coordinates projected) and realizes Velocity; false if x
     is not a configuration of the model (not finite, or a beam's tip map not invertible). */
     bool set(const Eigen::VectorXd& x);
 

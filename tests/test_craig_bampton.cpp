@@ -1,9 +1,16 @@
 // The Craig-Bampton model against the full finite-element model it reduces: it is a
 // Rayleigh-Ritz approximation (frequencies from above, converging as modes are added, exact
 // with all interior modes), its static tip response is exact, and its blocks have the
-// textbook structure.
+// textbook structure. Mode selection: a mode's family is where its kinetic energy lies; on a
+// flat blade the lowest modes are all bending along the thickness, so keeping the lowest leaves
+// torsion to the tip's boundary twist (about 10 % high), while one torsion mode per beam
+// brings the first torsion frequency within 1 % of the exact clamped-free value.
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <stdexcept>
 
 #include "CraigBampton.h"
 #include "ModalAnalysis.h"
@@ -93,6 +100,92 @@ TEST(CraigBampton, InvariantModalMassEqualsProjectedFiniteElementMass) {
         const Eigen::MatrixXd& projected = beam.getImpl().basis.mass;
         EXPECT_LT((beam.getModalMassMatrix() - projected).norm(), 1e-12 * projected.norm());
     }
+}
+
+// A 1 m aluminium blade, chord 50 mm along b2, thickness 5 mm along b3.
+BeamSection flatBlade() { return BeamSection::rectangle(7.0e10, 2.6e10, 2700, 0.05, 0.005); }
+
+ReductionOptions bladeOptions(ModeSelection selection) {
+    ReductionOptions o;
+    o.elements = 16, o.variant = BeamVariant::Spatial, o.modeSelection = selection;
+    return o;
+}
+
+/** The reduced model's lowest clamped-free frequency whose mode shape is of `family`. */
+double lowestOfFamily(const ReducedBeam& beam, ModeFamily family) {
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> modes(beam.getStiffnessMatrix(),
+                                                                    beam.getModalMassMatrix());
+    for (int i = 0; i < modes.eigenvalues().size(); ++i) {
+        const Eigen::VectorXd x = beam.getImpl().basis.transformation * modes.eigenvectors().col(i);
+        if (model::classifyModeFamily(beam.getImpl().mesh, x) == family)
+            return std::sqrt(modes.eigenvalues()(i));
+    }
+    return NAN;
+}
+
+TEST(ModeSelection, FlatBladeTorsionWithinOnePercentWithATorsionMode) {
+    const BeamSection s = flatBlade();
+    const double exact =  // first clamped-free torsion frequency of a uniform shaft
+        M_PI / 2 * std::sqrt(s.torsionalStiffness / (s.rotaryInertia2 + s.rotaryInertia3));
+
+    ReductionOptions lowest = bladeOptions(ModeSelection::Lowest);
+    lowest.normalModes = 4;
+    const ReducedBeam byFrequency(1.0, s, lowest);
+    for (ModeFamily f : byFrequency.getNormalModeFamilies()) EXPECT_EQ(f, ModeFamily::BendingB3);
+    // Torsion from the boundary twist alone: the Rayleigh quotient of a linear twist, sqrt(3)
+    // against pi/2, 10 % high.
+    EXPECT_NEAR(lowestOfFamily(byFrequency, ModeFamily::Torsion) / exact, std::sqrt(3) / (M_PI / 2),
+                0.01);
+
+    ReductionOptions perFamily = bladeOptions(ModeSelection::PerFamily);
+    perFamily.modesPerFamily = {0, 1, 2, 1};  // lag, 2 flap, torsion
+    const ReducedBeam byFamily(1.0, s, perFamily);
+    ASSERT_EQ(byFamily.getNumNormalModes(), 4);
+    int torsion = 0;
+    for (ModeFamily f : byFamily.getNormalModeFamilies()) torsion += f == ModeFamily::Torsion;
+    EXPECT_EQ(torsion, 1);
+    EXPECT_NEAR(lowestOfFamily(byFamily, ModeFamily::Torsion) / exact, 1, 0.01);
+    std::cout << "[flat blade] first torsion frequency / exact (" << exact
+              << " rad/s): lowest 4 modes " << lowestOfFamily(byFrequency, ModeFamily::Torsion) / exact
+              << ", per family (1 lag, 2 flap, 1 torsion) "
+              << lowestOfFamily(byFamily, ModeFamily::Torsion) / exact << "\n";
+    // Frequencies ascend in the kept order.
+    const Eigen::VectorXd& w = byFamily.getNormalModeFrequencies();
+    for (int i = 1; i < w.size(); ++i) EXPECT_GT(w(i), w(i - 1));
+}
+
+TEST(ModeSelection, BelowFrequencyKeepsExactlyTheModesUnderTheCutoff) {
+    ReductionOptions all = bladeOptions(ModeSelection::Lowest);
+    all.normalModes = 12;
+    const Eigen::VectorXd reference = ReducedBeam(1.0, flatBlade(), all).getNormalModeFrequencies();
+    const double cutoff = 0.5 * (reference(4) + reference(5));
+    ReductionOptions below = bladeOptions(ModeSelection::BelowFrequency);
+    below.frequencyCutoff = cutoff;
+    const ReducedBeam beam(1.0, flatBlade(), below);
+    ASSERT_EQ(beam.getNumNormalModes(), 5);
+    for (int i = 0; i < 5; ++i)
+        EXPECT_NEAR(beam.getNormalModeFrequencies()(i), reference(i), 1e-9 * reference(i));
+}
+
+TEST(ModeSelection, ClearErrors) {
+    const auto message = [](const ReductionOptions& o) {
+        try {
+            ReducedBeam(1.0, flatBlade(), o);
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string("no exception");
+    };
+    ReductionOptions o = bladeOptions(ModeSelection::PerFamily);
+    o.modesPerFamily = {0, -1, 0, 0};
+    EXPECT_NE(message(o).find("modesPerFamily"), std::string::npos) << message(o);
+    o.modesPerFamily = {0, 0, 0, 40};
+    EXPECT_NE(message(o).find("Torsion"), std::string::npos) << message(o);
+    o.modesPerFamily = {1, 0, 0, 0};
+    o.axial = AxialModel::Inextensible;
+    EXPECT_NE(message(o).find("no axial modes"), std::string::npos) << message(o);
+    ReductionOptions c = bladeOptions(ModeSelection::BelowFrequency);
+    EXPECT_NE(message(c).find("frequencyCutoff"), std::string::npos) << message(c);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ axes of the cross-section. The mass centroid and the shear centre of every secti
 axis, so that ∫ρ y dA = ∫ρ z dA = ∫ρ yz dA = 0. Shear deformation is not modelled (Euler-Bernoulli
 kinematics, paper §2). */
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,28 @@ enum class AxialModel {
     Inextensible
 };
 
+/** A fixed-interface mode's family: the part of the beam's deformation that carries most of
+its kinetic energy (docs/theory.md §4.3). On a blade whose chord lies along b2, bending along
+b3 is flap and bending along b2 is lag. */
+enum class ModeFamily {
+    Axial,      ///< u
+    BendingB2,  ///< v, with its slope theta3: displacement along b2
+    BendingB3,  ///< w, with its slope theta2: displacement along b3 (Spatial only)
+    Torsion     ///< phi (Spatial only)
+};
+
+/** Which fixed-interface normal modes the reduction keeps. */
+enum class ModeSelection {
+    /** The `normalModes` lowest, whatever their family (the paper's choice). */
+    Lowest,
+    /** The lowest `modesPerFamily[f]` of each family f (ModeFamily order). On a flat blade the
+    lowest modes are all bending along its thickness, so Lowest leaves torsion to the tip's
+    boundary twist alone. */
+    PerFamily,
+    /** Every mode with a frequency below `frequencyCutoff`. */
+    BelowFrequency
+};
+
 /** How the beam is discretized and reduced. */
 struct ReductionOptions {
     /** The largest `elements`: the reduction is dense (its matrices grow as elements^2 and its
@@ -82,12 +105,19 @@ struct ReductionOptions {
     /** Finite elements along the beam being reduced, in [1, kMaxElements] (>= 1 per segment).
     A FlexibleBeamSeries reduces each piece with this many. */
     int elements = 8;
-    int normalModes = 2;   ///< fixed-interface normal modes kept, >= 0
+    int normalModes = 2;   ///< fixed-interface normal modes kept, >= 0 (ModeSelection::Lowest)
     BeamVariant variant = BeamVariant::Spatial;
     /** true: the paper's second-order field (eq. 14); false: the classical linear FFR model,
     the same equations with every second-order term of the field set to zero. */
     bool secondOrder = true;
     AxialModel axial = AxialModel::Dynamic;
+    ModeSelection modeSelection = ModeSelection::Lowest;
+    /** ModeSelection::PerFamily: modes of each ModeFamily, each >= 0 (axial modes are refused
+    with AxialModel::Inextensible, which has none). ReducedBeam::getNumNormalModes() is their
+    sum. */
+    std::array<int, 4> modesPerFamily{};
+    /** ModeSelection::BelowFrequency: the cut-off [rad/s], > 0. */
+    double frequencyCutoff = 0;
 };
 
 /** Everything that defines a beam before reduction. */

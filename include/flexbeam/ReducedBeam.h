@@ -26,6 +26,7 @@ build the model. Copies share one immutable model. */
 #include <Eigen/Dense>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "flexbeam/BeamSection.h"
 
@@ -93,6 +94,8 @@ public:
     const Eigen::MatrixXd& getDampingMatrix() const;
     /** Circular frequencies of the fixed-interface normal modes kept [rad/s]. */
     const Eigen::VectorXd& getNormalModeFrequencies() const;
+    /** The family of each normal mode kept, in the order of getNormalModeFrequencies(). */
+    const std::vector<ModeFamily>& getNormalModeFamilies() const;
     /** Lowest `count` clamped-free circular frequencies of the reduced model [rad/s]. */
     Eigen::VectorXd calcClampedFrequencies(int count) const;
 

@@ -1,5 +1,7 @@
 #include "CraigBampton.h"
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -9,8 +11,79 @@
 namespace flexbeam {
 namespace model {
 
+namespace {
+
+// Nodal coordinate -> family: Spatial (u, v, w, phi, theta2, theta3), Planar (u, v, theta3).
+ModeFamily familyOfNodalCoordinate(int local, int dofsPerNode) {
+    if (dofsPerNode == 3) return local == 0 ? ModeFamily::Axial : ModeFamily::BendingB2;
+    static const ModeFamily spatial[] = {ModeFamily::Axial,     ModeFamily::BendingB2,
+                                         ModeFamily::BendingB3, ModeFamily::Torsion,
+                                         ModeFamily::BendingB3, ModeFamily::BendingB2};
+    return spatial[local];
+}
+
+const char* familyName(ModeFamily f) {
+    switch (f) {
+        case ModeFamily::Axial: return "Axial";
+        case ModeFamily::BendingB2: return "BendingB2";
+        case ModeFamily::BendingB3: return "BendingB3";
+        case ModeFamily::Torsion: return "Torsion";
+    }
+    return "?";
+}
+
+/** Indices (into `all`, ascending frequency) of the modes `options` selects. */
+std::vector<int> selectModes(const std::vector<ModeFamily>& families,
+                             const Eigen::VectorXd& frequencies,
+                             const ReductionOptions& options) {
+    std::vector<int> chosen;
+    if (options.modeSelection == ModeSelection::BelowFrequency) {
+        for (int i = 0; i < frequencies.size(); ++i)
+            if (frequencies(i) < options.frequencyCutoff) chosen.push_back(i);
+        return chosen;
+    }
+    std::array<int, 4> wanted = options.modesPerFamily;
+    for (int i = 0; i < frequencies.size(); ++i) {
+        int& left = wanted[int(families[i])];
+        if (left > 0) chosen.push_back(i), --left;
+    }
+    for (int f = 0; f < 4; ++f)
+        if (wanted[f] > 0)
+            throw std::invalid_argument(
+                "ReductionOptions.modesPerFamily asks for " +
+                std::to_string(options.modesPerFamily[f]) + " " +
+                familyName(ModeFamily(f)) + " modes; the mesh has only " +
+                std::to_string(options.modesPerFamily[f] - wanted[f]) +
+                (options.axial == AxialModel::Inextensible && f == 0
+                     ? " (an inextensible axis has no axial modes)"
+                     : ". Use more elements or fewer modes of that family."));
+    return chosen;
+}
+
+}  // namespace
+
+ModeFamily classifyModeFamily(const FiniteElementMesh& mesh, const Eigen::VectorXd& x) {
+    const Eigen::VectorXd Mx = mesh.getMassMatrix() * x;
+    std::array<double, 4> energy{};
+    for (int i = 0; i < x.size(); ++i)
+        energy[int(familyOfNodalCoordinate(i % mesh.getNumDofsPerNode(),
+                                           mesh.getNumDofsPerNode()))] += x(i) * Mx(i);
+    return ModeFamily(std::max_element(energy.begin(), energy.end()) - energy.begin());
+}
+
 CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalModes,
                                      bool inextensible) {
+    ReductionOptions options;
+    options.normalModes = normalModes;
+    options.axial = inextensible ? AxialModel::Inextensible : AxialModel::Dynamic;
+    return reduceCraigBampton(mesh, options);
+}
+
+CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh,
+                                     const ReductionOptions& options) {
+    const bool inextensible = options.axial == AxialModel::Inextensible;
+    const bool lowest = options.modeSelection == ModeSelection::Lowest;
+    const int normalModes = options.normalModes;
     const int N = mesh.getNumFreeDofs();
     const std::vector<int> boundary = mesh.getTipDofs();
     const int nb = int(boundary.size()), ni = N - nb;
@@ -20,7 +93,7 @@ CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalMo
     for (int i = 0; i < ni; ++i)
         if (!inextensible || i % mesh.getNumDofsPerNode() != 0) modal.push_back(i);
     const int nm = int(modal.size());
-    if (normalModes < 0 || normalModes > nm)
+    if (lowest && (normalModes < 0 || normalModes > nm))
         throw std::invalid_argument(
             "ReductionOptions.normalModes must be in [0, " + std::to_string(nm) +
             "] (interior coordinates of a " + std::to_string(mesh.getNumElements()) +
@@ -35,21 +108,41 @@ CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalMo
 
     CraigBamptonBasis basis;
     basis.numBoundary = nb;
-    const int n = nb + normalModes;
-    basis.transformation.setZero(N, n);
-    basis.transformation.bottomLeftCorner(nb, nb).setIdentity();
+    // The fixed-interface modes, as columns over the free coordinates (zero on the tip).
+    Eigen::MatrixXd shapes(N, 0);
     if (ni > 0) {
-        basis.transformation.topLeftCorner(ni, nb) = -Kii.llt().solve(Kib);  // constraint modes
         Eigen::MatrixXd Mmm(nm, nm), Kmm(nm, nm);
         for (int a = 0; a < nm; ++a)
             for (int b = 0; b < nm; ++b) {
                 Mmm(a, b) = M(modal[a], modal[b]);
                 Kmm(a, b) = K(modal[a], modal[b]);
             }
-        const Modes fixedInterface = lowestModes(Mmm, Kmm, normalModes, "ReductionOptions.normalModes");
-        for (int a = 0; a < nm; ++a)
-            basis.transformation.block(modal[a], nb, 1, normalModes) = fixedInterface.shapes.row(a);
-        basis.normalModeFrequencies = fixedInterface.frequencies;
+        const Modes fixedInterface =
+            lowest ? lowestModes(Mmm, Kmm, normalModes, "ReductionOptions.normalModes")
+                   : allModesWithMass(Mmm, Kmm, "ReductionOptions.modeSelection");
+        Eigen::MatrixXd all = Eigen::MatrixXd::Zero(N, fixedInterface.frequencies.size());
+        for (int a = 0; a < nm; ++a) all.row(modal[a]) = fixedInterface.shapes.row(a);
+        std::vector<ModeFamily> families;
+        for (int i = 0; i < all.cols(); ++i) families.push_back(classifyModeFamily(mesh, all.col(i)));
+        std::vector<int> chosen(all.cols());
+        for (int i = 0; i < int(chosen.size()); ++i) chosen[i] = i;
+        if (!lowest) chosen = selectModes(families, fixedInterface.frequencies, options);
+        shapes.resize(N, int(chosen.size()));
+        basis.normalModeFrequencies.resize(int(chosen.size()));
+        for (std::size_t c = 0; c < chosen.size(); ++c) {
+            shapes.col(int(c)) = all.col(chosen[c]);
+            basis.normalModeFrequencies(int(c)) = fixedInterface.frequencies(chosen[c]);
+            basis.normalModeFamilies.push_back(families[chosen[c]]);
+        }
+    } else if (!lowest && options.modeSelection == ModeSelection::PerFamily) {
+        selectModes({}, Eigen::VectorXd(), options);  // names the family that cannot be had
+    }
+    const int n = nb + int(shapes.cols());
+    basis.transformation.setZero(N, n);
+    basis.transformation.bottomLeftCorner(nb, nb).setIdentity();
+    if (ni > 0) {
+        basis.transformation.topLeftCorner(ni, nb) = -Kii.llt().solve(Kib);  // constraint modes
+        basis.transformation.rightCols(n - nb) = shapes;
     }
     const Eigen::MatrixXd& T = basis.transformation;
     basis.mass = T.transpose() * M * T;

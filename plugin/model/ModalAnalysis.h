@@ -21,6 +21,8 @@ struct Modes {
 carry mass, naming `what` (e.g. "ReductionOptions.normalModes"). */
 Modes lowestModes(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K, int count,
                   const char* what);
+/** Every mode that carries mass, lowest first. */
+Modes allModesWithMass(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K, const char* what);
 
 }  // namespace model
 }  // namespace flexbeam

@@ -25,6 +25,25 @@ const ReductionOptions& validated(const ReductionOptions& options) {
         throw std::invalid_argument("ReductionOptions.variant must be Spatial or Planar");
     if (options.axial != AxialModel::Dynamic && options.axial != AxialModel::Inextensible)
         throw std::invalid_argument("ReductionOptions.axial must be Dynamic or Inextensible");
+    switch (options.modeSelection) {
+        case ModeSelection::Lowest: break;
+        case ModeSelection::PerFamily:
+            for (int count : options.modesPerFamily)
+                if (count < 0)
+                    throw std::invalid_argument(
+                        "ReductionOptions.modesPerFamily entries must be >= 0; got " +
+                        std::to_string(count));
+            break;
+        case ModeSelection::BelowFrequency:
+            if (!(std::isfinite(options.frequencyCutoff) && options.frequencyCutoff > 0))
+                throw std::invalid_argument(
+                    "ReductionOptions.frequencyCutoff must be finite and > 0 [rad/s] with "
+                    "ModeSelection::BelowFrequency; got " + toText(options.frequencyCutoff));
+            break;
+        default:
+            throw std::invalid_argument(
+                "ReductionOptions.modeSelection must be Lowest, PerFamily or BelowFrequency");
+    }
     return options;
 }
 
@@ -72,8 +91,7 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
     : options(validated(opts)),
       definition(beam),
       mesh(beam, opts.elements, opts.variant),
-      basis(model::reduceCraigBampton(mesh, opts.normalModes,
-                                      opts.axial == AxialModel::Inextensible)),
+      basis(model::reduceCraigBampton(mesh, opts)),
       field(mesh, basis.transformation, opts.secondOrder),
       monomials(int(basis.mass.rows()), opts.secondOrder),
       invariants(model::computeInertiaInvariants(mesh, field, monomials)),
@@ -93,7 +111,7 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
                     .bottomRightCorner(n, n);
     // D = beta K + 2 zeta omega_i on each (mass-normalized) normal mode (theory §6).
     damping = beam.damping.stiffnessProportional * basis.stiffness;
-    for (int i = 0; i < opts.normalModes; ++i)
+    for (int i = 0; i < int(basis.normalModeFrequencies.size()); ++i)
         damping(basis.numBoundary + i, basis.numBoundary + i) +=
             2 * beam.damping.modalDampingRatio * basis.normalModeFrequencies(i);
 }
@@ -118,6 +136,10 @@ const Eigen::MatrixXd& ReducedBeam::getModalMassMatrix() const {
     return impl_->modalMass;
 }
 const Eigen::MatrixXd& ReducedBeam::getDampingMatrix() const { return impl_->damping; }
+const std::vector<ModeFamily>& ReducedBeam::getNormalModeFamilies() const {
+    return impl_->basis.normalModeFamilies;
+}
+
 const Eigen::VectorXd& ReducedBeam::getNormalModeFrequencies() const {
     return impl_->basis.normalModeFrequencies;
 }

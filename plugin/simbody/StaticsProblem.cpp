@@ -62,13 +62,13 @@ bool StaticsProblem::set(const Eigen::VectorXd& x) {
     SimTK::Vector& z = state_.updZ(beams_.getMySubsystemIndex());
     for (std::size_t i = 0; i < zSlots_.size(); ++i) z[zSlots_[i]] = x(nq_ + i);
     try {
-        // A tip map that cannot be inverted (or a number beyond the model's range) throws,
-        // in the projection or in the first use of the beams' elastic coordinates.
+        // A tip map that cannot be inverted (or a number beyond the model's range) throws here
+        // for an inextensible beam, in the projection; for the others in the first use of
+        // their elastic coordinates (energy() and gradient() catch it there).
         beams_.projectConstraints(state_);
         // At rest (u = 0) Velocity costs little, and an element may compute its energy from
         // kinematics it realizes together with the rates.
         beams_.getMultibodySystem().realize(state_, SimTK::Stage::Velocity);
-        SubsystemAccess::getGuts(beams_).calcPotentialEnergy(state_);
     } catch (const std::exception&) {
         return false;
     }
@@ -77,6 +77,14 @@ bool StaticsProblem::set(const Eigen::VectorXd& x) {
 
 double StaticsProblem::energy(const Eigen::VectorXd& x) {
     if (!set(x)) return std::numeric_limits<double>::infinity();
+    try {
+        return calcEnergy();
+    } catch (const std::exception&) {  // not a configuration of the model
+        return std::numeric_limits<double>::infinity();
+    }
+}
+
+double StaticsProblem::calcEnergy() const {
     const auto& guts = SubsystemAccess::getGuts(beams_);
     const SimTK::SimbodyMatterSubsystem& matter = beams_.getMultibodySystem().getMatterSubsystem();
     const Vec3 gravity = guts.makeContext(state_).gravity;
@@ -160,10 +168,15 @@ bool StaticsProblem::calcExactGradient(Eigen::VectorXd& gradient) const {
 }
 
 Eigen::VectorXd StaticsProblem::gradient(const Eigen::VectorXd& x) {
-    if (!set(x))
-        return Eigen::VectorXd::Constant(size(), std::numeric_limits<double>::quiet_NaN());
+    const Eigen::VectorXd notAConfiguration =
+        Eigen::VectorXd::Constant(size(), std::numeric_limits<double>::quiet_NaN());
+    if (!set(x)) return notAConfiguration;
     Eigen::VectorXd g;
-    if (calcExactGradient(g)) return g;
+    try {
+        if (calcExactGradient(g)) return g;
+    } catch (const std::exception&) {
+        return notAConfiguration;
+    }
     return differenceGradient(x, 1e-6);
 }
 

@@ -31,7 +31,8 @@ public:
     int size() const { return nq_ + int(zSlots_.size()); }
     Eigen::VectorXd get() const;
     /** Moves the state to x (dependent coordinates projected) and realizes Velocity; false if x
-    is not a configuration of the model (not finite, or a beam's tip map not invertible). */
+    is not finite or an inextensible beam's tip cannot be placed (a beam whose tip map cannot be
+    inverted at x is found by energy() and gradient()). */
     bool set(const Eigen::VectorXd& x);
 
     /** V(x); +infinity where x is not a configuration, so that a line search backs off. */
@@ -49,6 +50,8 @@ public:
     Eigen::MatrixXd hessian(const Eigen::VectorXd& x, double h);
 
 private:
+    /** V at the state's configuration; throws where it is not one of the model. */
+    double calcEnergy() const;
     bool calcExactGradient(Eigen::VectorXd& gradient) const;
 
     const FlexibleBeamSubsystem& beams_;

@@ -20,19 +20,16 @@ InertiaEvaluation::InertiaEvaluation(const InertiaInvariants& invariants,
         const int j = (i + 1) % 3, l = (i + 2) % 3;
         crossS_[i] = Ps(l, j) - Ps(j, l);
     }
-}
-
-Eigen::Matrix3d InertiaEvaluation::secondMomentOfMass() const {
-    Eigen::Matrix3d Pi;  // Pi_ij = s^T P_ij s: symmetric, as P_ji = P_ij^T
+    // Pi_ij = s^T P_ij s: symmetric, as P_ji = P_ij^T. Both the mass matrix and the velocity
+    // terms need it.
     for (int i = 0; i < 3; ++i)
-        for (int j = i; j < 3; ++j) Pi(i, j) = Pi(j, i) = s_.dot(Ps(i, j));
-    return Pi;
+        for (int j = i; j < 3; ++j) Pi_(i, j) = Pi_(j, i) = s_.dot(Ps(i, j));
 }
 
 Eigen::MatrixXd InertiaEvaluation::massMatrix() const {
     const int n = n_;
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(6 + n, 6 + n);
-    const Eigen::Matrix3d Pi = secondMomentOfMass();
+    const Eigen::Matrix3d& Pi = Pi_;
     M.topLeftCorner<3, 3>() = Pi.trace() * Eigen::Matrix3d::Identity() - Pi;  // J
     const Eigen::Matrix3d mcSkew = skew(firstMoment());
     M.block<3, 3>(0, 3) = mcSkew;
@@ -58,7 +55,7 @@ Eigen::VectorXd InertiaEvaluation::velocityForces(const Eigen::Vector3d& omega) 
     const int n = n_;
     Eigen::VectorXd b(6 + n);
     const Eigen::Matrix3d W = skew(omega), W2 = W * W;
-    const Eigen::Matrix3d Pi = secondMomentOfMass();
+    const Eigen::Matrix3d& Pi = Pi_;
     Eigen::Matrix3d PiRate;  // ∫rho r rdot^T: s^T P_ij sdot = (P_ji s) . sdot
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) PiRate(i, j) = Ps(j, i).dot(sdot_);

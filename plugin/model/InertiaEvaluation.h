@@ -33,7 +33,6 @@ public:
     Eigen::VectorXd velocityForces(const Eigen::Vector3d& omega) const;
 
 private:
-    Eigen::Matrix3d secondMomentOfMass() const;  // Pi = ∫rho r r^T
     /** P_ij s: a block of stackedS_, whose last block is zero (for P_ij = 0). */
     Eigen::VectorBlock<const Eigen::VectorXd> Ps(int i, int j) const {
         return stackedS_.segment(inv_.stackedSecondMoment[i][j] * s_.size(), s_.size());
@@ -45,6 +44,7 @@ private:
     Eigen::VectorXd q_, s_, sdot_, sddotVelocity_;
     Eigen::VectorXd stackedS_;               // stackedSecondMoments s, then N_s zeros
     std::array<Eigen::VectorXd, 3> crossS_;  // (P_lj - P_jl) s, (i, j, l) cyclic
+    Eigen::Matrix3d Pi_;                     // ∫rho r r^T, the second moment of mass
 };
 
 }  // namespace model

@@ -52,11 +52,16 @@ add_library(flexbeam
   plugin/simbody/FlexibleBeam.cpp
   plugin/simbody/FlexibleBeamSeries.cpp
   plugin/simbody/StaticEquilibrium.cpp
-  plugin/simbody/StaticsProblem.cpp)
+  plugin/simbody/StaticsProblem.cpp
+  plugin/simbody/Linearization.cpp
+  plugin/simbody/LinearizationProblem.cpp
+  plugin/simbody/FlexibleBeamModes.cpp)
 target_include_directories(flexbeam
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plugin/simbody ${CMAKE_CURRENT_SOURCE_DIR}/plugin/model)
-target_link_libraries(flexbeam PUBLIC flexbeam_model SimTKsimbody SimTKmath SimTKcommon)
+# Threads: flexbeam/ParallelSweep.h runs points on std::thread.
+find_package(Threads REQUIRED)
+target_link_libraries(flexbeam PUBLIC flexbeam_model SimTKsimbody SimTKmath SimTKcommon Threads::Threads)
 # Clients inherit -UNDEBUG: a Release client of Debian's Simbody 3.7 must not define NDEBUG
 # (cmake/FlexBeamCompilerSettings.cmake says why); it comes after CMake's -DNDEBUG, so it wins.
 target_compile_options(flexbeam INTERFACE -UNDEBUG)

@@ -3,12 +3,15 @@
 
 /** @file
 Everything FlexBeam offers, in one include (as Simbody.h is for Simbody): the beam data and
-reduced model (free of Simbody), the subsystem, single beams and beams in series, and statics. */
+reduced model (free of Simbody), the subsystem, single beams and beams in series, statics,
+linearization about a steady state, and parallel sweeps. */
 
 #include "flexbeam/BeamSection.h"
 #include "flexbeam/FlexibleBeam.h"
 #include "flexbeam/FlexibleBeamSeries.h"
 #include "flexbeam/FlexibleBeamSubsystem.h"
+#include "flexbeam/Linearization.h"
+#include "flexbeam/ParallelSweep.h"
 #include "flexbeam/ReducedBeam.h"
 #include "flexbeam/StaticEquilibrium.h"
 

@@ -31,11 +31,14 @@ see FlexibleBeamSeries.h; flexbeam/FlexBeam.h includes every public header.
 #include <Eigen/Dense>
 #include <Simbody.h>
 
+#include <array>
+#include <complex>
 #include <functional>
 #include <memory>
 #include <vector>
 
 #include "flexbeam/FlexibleBeamSubsystem.h"
+#include "flexbeam/Linearization.h"
 #include "flexbeam/ReducedBeam.h"
 
 namespace flexbeam {
@@ -117,6 +120,23 @@ public:
     /** What the beam exerts on its frame body at the root section: calcSectionLoadsInGround at
     x = 0 (Position stage). */
     SimTK::SpatialVec calcRootSectionLoadsInGround(const SimTK::State& state) const;
+
+    /** A mode of `linearization` (of this beam's system) as this beam's deflected shape at x in
+    [0, L]: the change of the section's rotation vector and position relative to the beam
+    frame B per unit modal amplitude, (rotation, displacement) in B. The section moves as
+    Re(deflection e^(eigenvalue t)); the motion of B itself (a hub's, a floating frame's) is
+    not part of it. */
+    Eigen::Matrix<std::complex<double>, 6, 1> calcModeDeflection(
+        const SystemLinearization& linearization, const SystemMode& mode, double x) const;
+    /** Where the mode's motion of this beam lies: the kinetic energy of its deflection along
+    the span split by ModeFamily (indexed by int(ModeFamily)): axial (rho A |du|^2), bending
+    along b2 (rho A |dv|^2 + rho I3 |dtheta3|^2), along b3 (rho A |dw|^2 + rho I2 |dtheta2|^2),
+    torsion (rho (I2 + I3) |dphi|^2); shares summing to 1 (all 0 if the beam does not move). */
+    std::array<double, 4> calcModeFamilyShares(const SystemLinearization& linearization,
+                                               const SystemMode& mode) const;
+    /** The family of the largest share: how a Campbell diagram labels a mode flap, lag or
+    torsion. */
+    ModeFamily classifyMode(const SystemLinearization& linearization, const SystemMode& mode) const;
 
     /** The model's validity range, ReducedBeam::kMaxTipRotation: the tip section's rotation
     relative to the beam frame, |vartheta(L)| (docs/simbody.md §5). */

@@ -334,6 +334,12 @@ std::vector<SimTK::QIndex> BeamElement::getDependentQ(const SimTK::State& state)
     return {SimTK::QIndex(tip_.getFirstQIndex(state) + getAxialMobility())};
 }
 
+std::vector<SimTK::UIndex> BeamElement::getDependentU(const SimTK::State& state) const {
+    // The tip mobilizers (Planar, Bushing) have qdot = u, coordinate by coordinate.
+    if (!inextensible_) return {};
+    return {SimTK::UIndex(tip_.getFirstUIndex(state) + getAxialMobility())};
+}
+
 void BeamElement::projectConstraints(SimTK::State& state, const Eigen::VectorXd& z) const {
     if (!inextensible_) return;
     // Newton on the axial mobility alone: ubar_b(p) = 0, dubar_b/dp_axial = (Jb^-1)(0, axial).

@@ -52,6 +52,7 @@ public:
     /** Inextensible: one constraint, the axial boundary coordinate ubar_b = 0 (theory §9). */
     int getNumConstraints() const override { return inextensible_ ? 1 : 0; }
     std::vector<SimTK::QIndex> getDependentQ(const SimTK::State& state) const override;
+    std::vector<SimTK::UIndex> getDependentU(const SimTK::State& state) const override;
     void projectConstraints(SimTK::State& state, const Eigen::VectorXd& z) const override;
 
     InterfaceLinearization linearize(const SimTK::State& state, const ElementContext& context,

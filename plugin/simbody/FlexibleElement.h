@@ -118,6 +118,8 @@ public:
     /** Simbody coordinates the element's constraints determine from the others and Z (Model
     stage). */
     virtual std::vector<SimTK::QIndex> getDependentQ(const SimTK::State&) const { return {}; }
+    /** The rates of the dependent coordinates, in the same order (Model stage). */
+    virtual std::vector<SimTK::UIndex> getDependentU(const SimTK::State&) const { return {}; }
     /** Sets the dependent coordinates and their rates so the constraints hold exactly. */
     virtual void projectConstraints(SimTK::State&, const Eigen::VectorXd& /*z*/) const {}
 

@@ -1,5 +1,5 @@
 /** @file
-Accuracy per cost on the planar spin-up (README, "Benchmarks"; docs/simbody.md §7). One run measures, on this
+Accuracy per cost on the planar spin-up (README, "Benchmarks"; docs/simbody.md §8). One run measures, on this
 machine and under the same load:
   1. FlexBeam with 1, 2, 4 beams in series and 1-4 normal modes per beam;
   2. the native Simbody alternative, a chain of N rigid segments with rotational springs;

@@ -62,12 +62,13 @@ set output 'docs/campbell.png'
 set terminal pngcairo size 900,560 font ',11'
 set key default
 unset xrange
-set title 'Rotating cantilever: Campbell diagram (linearized Simbody system, 1 beam x 4 modes)'
+set title 'Rotating cantilever: Campbell diagram (library linearization, 1 spatial beam)'
 set xlabel 'delta = Omega / sqrt(EI / rho A L^4)'; set ylabel 'lambda = omega / sqrt(EI / rho A L^4)'
 plot '$out/campbell.csv' using (\$3==1 && strcol(4) eq 'flap' ? \$2 : 1/0):6 with linespoints title 'flap 1', \
      '' using (\$3==1 && strcol(4) eq 'lag' ? \$2 : 1/0):6 with linespoints title 'lag 1', \
      '' using (\$3==2 && strcol(4) eq 'flap' ? \$2 : 1/0):6 with linespoints title 'flap 2', \
      '' using (\$3==2 && strcol(4) eq 'lag' ? \$2 : 1/0):6 with linespoints title 'lag 2', \
+     '' using (\$3==1 && strcol(4) eq 'torsion' ? \$2 : 1/0):6 with linespoints title 'torsion 1', \
      x with lines dt 3 lc 'gray' title '1 per rev'
 GNUPLOT
 echo "wrote docs/spinup.png docs/princeton.png docs/campbell.png"

@@ -259,9 +259,9 @@ TEST(Linearization, ModeDeflectionAndFamiliesTellBendingFromTorsion) {
     const auto tip = clamped.beam.calcModeDeflection(linear, modes[0], 1.0);
     EXPECT_GT(std::abs(tip(5)), 100 * std::abs(tip(4)));
     EXPECT_GT(std::abs(tip(5)), 100 * std::abs(tip(0)));
-    const std::array<double, 4> shares = clamped.beam.calcModeFamilyShares(linear, modes[0]);
-    EXPECT_NEAR(shares[0] + shares[1] + shares[2] + shares[3], 1, 1e-12);
-    EXPECT_GT(shares[int(ModeFamily::BendingB3)], 0.99);
+    const std::array<double, 4> energy = clamped.beam.calcModeFamilyEnergies(linear, modes[0]);
+    const double total = energy[0] + energy[1] + energy[2] + energy[3];
+    EXPECT_GT(energy[int(ModeFamily::BendingB3)], 0.99 * total);
     EXPECT_EQ(clamped.beam.classifyMode(linear, modes[1]), ModeFamily::BendingB2);
     // The torsion mode kept shows as a torsion family mode of the system.
     int torsion = 0;

@@ -626,6 +626,36 @@ TEST(SecondOrderKinematics, TipPoseDerivativesMatchFiniteDifferences) {
     }
 }
 
+TEST(SecondOrderKinematics, SectionPoseJacobianMatchesFiniteDifferences) {
+    // The pose is quadratic in q, so central differences are exact up to round-off.
+    for (BeamVariant variant : {BeamVariant::Spatial, BeamVariant::Planar}) {
+        SCOPED_TRACE(variant == BeamVariant::Spatial ? "spatial" : "planar");
+        const ReducedBeam beam = makeBeam(variant);
+        const int n = beam.getNumCoordinates();
+        const VectorXd q = 0.2 * excitingDirection(beam, 31);
+        const double step = 1e-3;
+        for (double x : {0.0, 0.37 * beam.getLength(), beam.getLength()}) {
+            const Eigen::Matrix<double, 6, Eigen::Dynamic> J = beam.calcSectionPoseJacobian(x, q);
+            ASSERT_EQ(J.cols(), n);
+            const auto pose = [&](const VectorXd& at) {
+                const SectionPose p = beam.calcSectionPose(x, at);
+                Eigen::Matrix<double, 6, 1> v;
+                v << p.rotationVector, p.position;
+                return v;
+            };
+            for (int i = 0; i < n; ++i) {
+                VectorXd dq = VectorXd::Zero(n);
+                dq(i) = step;
+                const Eigen::Matrix<double, 6, 1> column = (pose(q + dq) - pose(q - dq)) / (2 * step);
+                EXPECT_LT((J.col(i) - column).norm(), 1e-11 * (1 + column.norm()))
+                    << "x " << x << " column " << i;
+            }
+        }
+        EXPECT_THROW(beam.calcSectionPoseJacobian(-0.1, q), std::invalid_argument);
+        EXPECT_THROW(beam.calcSectionPoseJacobian(0.5, VectorXd::Zero(n + 1)), std::invalid_argument);
+    }
+}
+
 // =============================================================================================
 // 6. The inverse map: solveBoundaryCoordinates recovers the boundary coordinates from the tip
 //    pose and the normal modes. Fails if Newton converges to the wrong root or stops early.

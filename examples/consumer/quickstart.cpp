@@ -1,6 +1,7 @@
 // The README's usage example, built in CI against the installed FlexBeam package
 // (tests/CMakeLists.txt: installed_package_consumer): a flexible blade clamped to a hub on a
-// pin, with a rigid link on an elbow pin at the blade's tip, swinging under gravity.
+// pin, with a rigid link on an elbow pin at the blade's tip, swinging under gravity; then the
+// same system linearized hanging at rest.
 #include <Simbody.h>
 
 #include <cmath>
@@ -40,5 +41,17 @@ int main() {
     const double drift = std::abs(beams.calcEnergy(integrator.getState()) / e0 - 1);
     std::printf("tip deflection %.6g m, energy drift %.2g\n",
                 blade.calcElasticCoordinates(integrator.getState())(1), drift);
-    return std::isfinite(drift) && drift < 1e-5 ? 0 : 1;
+
+    // Hanging straight down, the system's small vibrations: the double pendulum's swings and
+    // the blade's bending (flexbeam/Linearization.h).
+    State hanging = system.realizeTopology();
+    hub.setOneQ(hanging, 0, -Pi / 2);
+    const flexbeam::SteadyStateResult steady = flexbeam::solveSteadyState(beams, hanging);
+    const flexbeam::SystemLinearization linear(beams, hanging);
+    const flexbeam::SystemMode lowest = linear.getVibrationModes().at(0);
+    std::printf("at rest hanging: lowest frequency %.6g rad/s, damping ratio %.2g\n",
+                lowest.frequency, lowest.dampingRatio);
+    const bool linearOk = steady.converged && lowest.frequency > 0 &&
+                          std::abs(lowest.dampingRatio) < 1e-6;
+    return std::isfinite(drift) && drift < 1e-5 && linearOk ? 0 : 1;
 }

@@ -128,13 +128,14 @@ public:
     not part of it. */
     Eigen::Matrix<std::complex<double>, 6, 1> calcModeDeflection(
         const SystemLinearization& linearization, const SystemMode& mode, double x) const;
-    /** Where the mode's motion of this beam lies: the kinetic energy of its deflection along
-    the span split by ModeFamily (indexed by int(ModeFamily)): axial (rho A |du|^2), bending
-    along b2 (rho A |dv|^2 + rho I3 |dtheta3|^2), along b3 (rho A |dw|^2 + rho I2 |dtheta2|^2),
-    torsion (rho (I2 + I3) |dphi|^2); shares summing to 1 (all 0 if the beam does not move). */
-    std::array<double, 4> calcModeFamilyShares(const SystemLinearization& linearization,
-                                               const SystemMode& mode) const;
-    /** The family of the largest share: how a Campbell diagram labels a mode flap, lag or
+    /** Where the mode's motion of this beam lies: the kinetic energy of its deflection moving
+    at unit rate, (1/2) integral over the span, split by ModeFamily (indexed by
+    int(ModeFamily)): axial rho A |du|^2, bending along b2 rho A |dv|^2 + rho I3 |dtheta3|^2,
+    along b3 rho A |dw|^2 + rho I2 |dtheta2|^2, torsion rho (I2 + I3) |dphi|^2 [kg m^2 per
+    unit modal amplitude squared]. Energies of beams in series add up. */
+    std::array<double, 4> calcModeFamilyEnergies(const SystemLinearization& linearization,
+                                                 const SystemMode& mode) const;
+    /** The family of the largest energy: how a Campbell diagram labels a mode flap, lag or
     torsion. */
     ModeFamily classifyMode(const SystemLinearization& linearization, const SystemMode& mode) const;
 

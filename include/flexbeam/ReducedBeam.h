@@ -101,6 +101,10 @@ public:
 
     /** Deformed section at x in [0, L]. */
     SectionPose calcSectionPose(double x, const Eigen::VectorXd& q) const;
+    /** d(rotationVector, position)/dq of calcSectionPose (6 x n): how the section moves for a
+    small change of q (exact: the pose is quadratic in q). */
+    Eigen::Matrix<double, 6, Eigen::Dynamic> calcSectionPoseJacobian(double x,
+                                                                     const Eigen::VectorXd& q) const;
     /** Internal loads at station x from the generalized strains (constitutive law of eq. 26):
     what the part beyond x exerts on the part before it, in the section's axes: moments
     (M1 = GJ phi', M2 = -EI2 w'', M3 = EI3 v''), then forces (N = EA u', V2 = -EI3 v^(3),

@@ -163,6 +163,19 @@ SectionPose ReducedBeam::calcSectionPose(double x, const Eigen::VectorXd& q) con
     return {k.axis.evaluate(q), k.rotation.evaluate(q), k.directionCosines(q)};
 }
 
+Eigen::Matrix<double, 6, Eigen::Dynamic> ReducedBeam::calcSectionPoseJacobian(
+    double x, const Eigen::VectorXd& q) const {
+    if (!(x >= 0 && x <= getLength()))
+        throw std::invalid_argument("calcSectionPoseJacobian: x must be in [0, " +
+                                    toText(getLength()) + "]; got " + toText(x));
+    requireSize(q, getNumCoordinates(), "calcSectionPoseJacobian: q");
+    const model::SectionKinematics k = impl_->field.evaluate(x);
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, getNumCoordinates());
+    J.topRows<3>() = k.rotation.jacobian(q);
+    J.bottomRows<3>() = k.axis.jacobian(q);
+    return J;
+}
+
 Eigen::Matrix<double, 6, 1> ReducedBeam::calcSectionLoads(double x,
                                                           const Eigen::VectorXd& q) const {
     if (!(x >= 0 && x <= getLength()))

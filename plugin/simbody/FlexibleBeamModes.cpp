@@ -12,51 +12,43 @@
 namespace flexbeam {
 namespace {
 
-/** The mode's elastic coordinates as a linear function of the displacement: qbar at the
-linearization state displaced by +-h along Re(shape) and along Im(shape) (phase -pi/2), from
-which any quantity of the section poses is differenced. */
-struct ModeDifferences {
-    Eigen::VectorXd plusRe, minusRe, plusIm, minusIm;
-    double step = 0;
+/** The mode's change of the elastic coordinates per unit modal amplitude, complex:
+d qbar = (qbar at +h Re(shape) - qbar at -h Re(shape)) / 2h + i (the same along Im(shape)),
+with qbar0 at the linearization state. The tip map from Simbody's mobilities to qbar is
+nonlinear, so it is differenced; the section pose is then linearized exactly
+(ReducedBeam::calcSectionPoseJacobian). */
+struct ModeCoordinates {
+    Eigen::VectorXd q0;
+    Eigen::VectorXcd dq;
 };
 
-ModeDifferences differenceMode(const FlexibleBeam& beam, const SystemLinearization& linearization,
+ModeCoordinates differenceMode(const FlexibleBeam& beam, const SystemLinearization& linearization,
                                const SystemMode& mode) {
     const SimTK::System& ownSystem = beam.getTipBody().getMatterSubsystem().getSystem();
     if (&ownSystem != &linearization.getBeamSubsystem().getMultibodySystem())
         throw std::invalid_argument(
             "FlexibleBeam: the linearization is of another system than this beam's");
     const SimTK::MultibodySystem& system = linearization.getBeamSubsystem().getMultibodySystem();
-    ModeDifferences d;
     // The shape has unit norm over the state: 1e-6 is a small displacement of any coordinate,
     // and the central differences' error, O(h^2) relative, is far below what a share needs.
-    d.step = 1e-6;
+    const double h = 1e-6;
     const auto coordinatesAt = [&](double amplitude, double phase) {
         SimTK::State s = linearization.calcModeState(mode, amplitude, phase);
         system.realize(s, SimTK::Stage::Position);
         return beam.calcElasticCoordinates(s);
     };
     const double quarter = -2 * std::atan(1.0);  // Re(e^(-i pi/2) shape) = Im(shape)
-    d.plusRe = coordinatesAt(d.step, 0), d.minusRe = coordinatesAt(-d.step, 0);
-    d.plusIm = coordinatesAt(d.step, quarter), d.minusIm = coordinatesAt(-d.step, quarter);
-    return d;
-}
-
-Eigen::Matrix<double, 6, 1> sectionPose(const ReducedBeam& model, double x,
-                                        const Eigen::VectorXd& q) {
-    const SectionPose pose = model.calcSectionPose(x, q);
-    Eigen::Matrix<double, 6, 1> v;
-    v << pose.rotationVector, pose.position;
-    return v;
+    ModeCoordinates c;
+    c.q0 = beam.calcElasticCoordinates(linearization.getState());
+    const Eigen::VectorXd re = (coordinatesAt(h, 0) - coordinatesAt(-h, 0)) / (2 * h);
+    const Eigen::VectorXd im = (coordinatesAt(h, quarter) - coordinatesAt(-h, quarter)) / (2 * h);
+    c.dq = re.cast<std::complex<double>>() + std::complex<double>(0, 1) * im.cast<std::complex<double>>();
+    return c;
 }
 
 Eigen::Matrix<std::complex<double>, 6, 1> deflectionAt(const ReducedBeam& model, double x,
-                                                       const ModeDifferences& d) {
-    const Eigen::Matrix<double, 6, 1> re =
-        (sectionPose(model, x, d.plusRe) - sectionPose(model, x, d.minusRe)) / (2 * d.step);
-    const Eigen::Matrix<double, 6, 1> im =
-        (sectionPose(model, x, d.plusIm) - sectionPose(model, x, d.minusIm)) / (2 * d.step);
-    return re.cast<std::complex<double>>() + std::complex<double>(0, 1) * im.cast<std::complex<double>>();
+                                                       const ModeCoordinates& c) {
+    return model.calcSectionPoseJacobian(x, c.q0).cast<std::complex<double>>() * c.dq;
 }
 
 }  // namespace
@@ -69,9 +61,9 @@ Eigen::Matrix<std::complex<double>, 6, 1> FlexibleBeam::calcModeDeflection(
     return deflectionAt(getModel(), x, differenceMode(*this, linearization, mode));
 }
 
-std::array<double, 4> FlexibleBeam::calcModeFamilyShares(const SystemLinearization& linearization,
-                                                        const SystemMode& mode) const {
-    const ModeDifferences d = differenceMode(*this, linearization, mode);
+std::array<double, 4> FlexibleBeam::calcModeFamilyEnergies(
+    const SystemLinearization& linearization, const SystemMode& mode) const {
+    const ModeCoordinates d = differenceMode(*this, linearization, mode);
     std::array<double, 4> energy{};
     // 16 pieces per segment, 5 Gauss points each: the deflection is a cubic per finite element,
     // so the sum converges fast; a share needs a few digits.
@@ -82,7 +74,7 @@ std::array<double, 4> FlexibleBeam::calcModeFamilyShares(const SystemLinearizati
         const double h = segment.length / pieces;
         for (int p = 0; p < pieces; ++p)
             for (const model::GaussPoint& g : model::gaussLegendre5()) {
-                const double x = start + (p + g.xi) * h, w = g.weight * h;
+                const double x = start + (p + g.xi) * h, w = 0.5 * g.weight * h;
                 const Eigen::Matrix<std::complex<double>, 6, 1> D = deflectionAt(getModel(), x, d);
                 const auto sq = [&](int i) { return std::norm(D(i)); };
                 energy[int(ModeFamily::Axial)] += w * s.massPerLength * sq(3);
@@ -94,15 +86,12 @@ std::array<double, 4> FlexibleBeam::calcModeFamilyShares(const SystemLinearizati
             }
         start += segment.length;
     }
-    const double total = energy[0] + energy[1] + energy[2] + energy[3];
-    if (total > 0)
-        for (double& e : energy) e /= total;
     return energy;
 }
 
 ModeFamily FlexibleBeam::classifyMode(const SystemLinearization& linearization,
                                       const SystemMode& mode) const {
-    const std::array<double, 4> shares = calcModeFamilyShares(linearization, mode);
+    const std::array<double, 4> shares = calcModeFamilyEnergies(linearization, mode);
     int largest = 0;
     for (int f = 1; f < 4; ++f)
         if (shares[f] > shares[largest]) largest = f;

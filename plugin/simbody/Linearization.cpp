@@ -67,6 +67,8 @@ SystemLinearization::SystemLinearization(const FlexibleBeamSubsystem& beams,
     : beams_(&beams) {
     const internal::LinearizationProblem problem(beams, state, options);
     state_ = problem.getState();
+    // A copied State keeps its cache only through Instance stage.
+    beams.getMultibodySystem().realize(state_, SimTK::Stage::Acceleration);
     free_ = problem.getFreeStates();
     const Eigen::MatrixXd tangent = problem.calcTangentBasis();
     A_ = calcTangentStateMatrix(problem, tangent);

@@ -16,6 +16,12 @@ bin=build/examples
 "$bin/spinup/spinup" --linear --out "$out/spinuplinear.csv" | tail -1 || true
 "$bin/princeton/princeton" --out "$out/princeton.csv" > /dev/null
 "$bin/campbell/campbell" --out "$out/campbell.csv" > /dev/null
+# One file per family and mode number (with the header line: gnuplot reads column heads), so
+# that gnuplot joins each curve's points.
+for curve in flap:1 lag:1 flap:2 lag:2 torsion:1; do
+    awk -F, -v family="${curve%%:*}" -v mode="${curve##*:}" 'NR == 1 || ($3 == mode && $4 == family)' \
+        "$out/campbell.csv" > "$out/campbell-${curve%%:*}${curve##*:}.csv"
+done
 
 gnuplot <<GNUPLOT
 set datafile separator ','
@@ -60,15 +66,15 @@ unset multiplot
 
 set output 'docs/campbell.png'
 set terminal pngcairo size 900,560 font ',11'
-set key default
+set key left top
 unset xrange
 set title 'Rotating cantilever: Campbell diagram (library linearization, 1 spatial beam)'
 set xlabel 'delta = Omega / sqrt(EI / rho A L^4)'; set ylabel 'lambda = omega / sqrt(EI / rho A L^4)'
-plot '$out/campbell.csv' using (\$3==1 && strcol(4) eq 'flap' ? \$2 : 1/0):6 with linespoints title 'flap 1', \
-     '' using (\$3==1 && strcol(4) eq 'lag' ? \$2 : 1/0):6 with linespoints title 'lag 1', \
-     '' using (\$3==2 && strcol(4) eq 'flap' ? \$2 : 1/0):6 with linespoints title 'flap 2', \
-     '' using (\$3==2 && strcol(4) eq 'lag' ? \$2 : 1/0):6 with linespoints title 'lag 2', \
-     '' using (\$3==1 && strcol(4) eq 'torsion' ? \$2 : 1/0):6 with linespoints title 'torsion 1', \
+plot '$out/campbell-flap1.csv' using 2:6 with linespoints title 'flap 1', \
+     '$out/campbell-lag1.csv' using 2:6 with linespoints title 'lag 1', \
+     '$out/campbell-flap2.csv' using 2:6 with linespoints title 'flap 2', \
+     '$out/campbell-lag2.csv' using 2:6 with linespoints title 'lag 2', \
+     '$out/campbell-torsion1.csv' using 2:6 with linespoints title 'torsion 1', \
      x with lines dt 3 lc 'gray' title '1 per rev'
 GNUPLOT
 echo "wrote docs/spinup.png docs/princeton.png docs/campbell.png"

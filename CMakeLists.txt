@@ -29,6 +29,8 @@ endif()
 # Layer 1: the beam mathematics, free of Simbody (docs/theory.md).
 add_library(flexbeam_model
   plugin/model/BeamSection.cpp
+  plugin/model/ReferenceSection.cpp
+  plugin/model/BeamStationTable.cpp
   plugin/model/FiniteElementMesh.cpp
   plugin/model/ModalAnalysis.cpp
   plugin/model/CraigBampton.cpp

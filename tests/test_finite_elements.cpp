@@ -131,8 +131,9 @@ TEST(FiniteElements, SegmentsAreMeshedProportionally) {
     for (int e = 0; e < 13; ++e)
         if (mesh.getElementStart(e) < 0.3 - 1e-12) ++first;
     EXPECT_EQ(first, 3);
-    EXPECT_EQ(mesh.getElementSection(2).rotaryInertia2, test::distinctSection().rotaryInertia2);
-    EXPECT_EQ(mesh.getElementSection(3).rotaryInertia2, 0.0);
+    const auto middleOf = [&](int e) { return mesh.getElementStart(e) + 0.5 * mesh.getElementLength(e); };
+    EXPECT_EQ(mesh.sectionAt(middleOf(2)).rotaryInertia2, test::distinctSection().rotaryInertia2);
+    EXPECT_EQ(mesh.sectionAt(middleOf(3)).rotaryInertia2, 0.0);
 }
 
 }  // namespace

@@ -39,7 +39,38 @@ double rectangleTorsionConstant(double a, double b) {
     return a * b * b * b / 3 * (1 - 192 / std::pow(kPi, 5) * (b / a) * sum);
 }
 
+void requireFinite(const std::string& context, const char* name, double value, double bound) {
+    if (!(std::isfinite(value) && std::abs(value) <= bound))
+        throw std::invalid_argument(context + ": " + name + " must be finite, within +-" +
+                                    toText(bound) + "; got " + toText(value));
+}
+
+/** Every property of a section, for the operations that treat them alike (interpolation). */
+constexpr double BeamSection::*kProperties[] = {
+    &BeamSection::axialStiffness, &BeamSection::torsionalStiffness,
+    &BeamSection::bendingStiffness2, &BeamSection::bendingStiffness3,
+    &BeamSection::massPerLength, &BeamSection::rotaryInertia2, &BeamSection::rotaryInertia3,
+    &BeamSection::twist, &BeamSection::centroidOffset2, &BeamSection::centroidOffset3};
+
 }  // namespace
+
+BeamSection BeamSection::interpolate(const BeamSection& a, const BeamSection& b, double t) {
+    BeamSection s;
+    for (double BeamSection::*p : kProperties) s.*p = a.*p + t * (b.*p - a.*p);
+    return s;
+}
+
+BeamSection BeamSegment::sectionAt(double s) const {
+    if (!endSection) return section;
+    return BeamSection::interpolate(section, *endSection, std::min(1.0, std::max(0.0, s / length)));
+}
+
+BeamSection BeamSegment::sectionRate() const {
+    BeamSection rate;
+    if (endSection)
+        for (double BeamSection::*p : kProperties) rate.*p = ((*endSection).*p - section.*p) / length;
+    return rate;
+}
 
 BeamSection BeamSection::rectangle(double youngsModulus, double shearModulus, double density,
                                    double width, double height) {
@@ -69,8 +100,11 @@ void BeamSection::validate(const std::string& context) const {
     requirePositive(context, "bendingStiffness2 (EI2)", bendingStiffness2);
     requirePositive(context, "bendingStiffness3 (EI3)", bendingStiffness3);
     requirePositive(context, "massPerLength (rho A)", massPerLength);
-    requireNonNegative(context, "rotaryInertia2 (∫rho z^2 dA)", rotaryInertia2);
-    requireNonNegative(context, "rotaryInertia3 (∫rho y^2 dA)", rotaryInertia3);
+    requireNonNegative(context, "rotaryInertia2 (∫rho zeta^2 dA)", rotaryInertia2);
+    requireNonNegative(context, "rotaryInertia3 (∫rho eta^2 dA)", rotaryInertia3);
+    requireFinite(context, "twist [rad]", twist, kMaxTwist);
+    requireFinite(context, "centroidOffset2 [m]", centroidOffset2, kLargest);
+    requireFinite(context, "centroidOffset3 [m]", centroidOffset3, kLargest);
 }
 
 void BeamDamping::validate() const {
@@ -81,9 +115,50 @@ void BeamDamping::validate() const {
 BeamDefinition BeamDefinition::uniform(double length, const BeamSection& section,
                                        const BeamDamping& damping) {
     BeamDefinition d;
-    d.segments.push_back({length, section});
+    BeamSegment segment;
+    segment.length = length, segment.section = section;
+    d.segments.push_back(segment);
     d.damping = damping;
     return d;
+}
+
+BeamDefinition BeamDefinition::fromStations(const std::vector<BeamStation>& stations,
+                                           const BeamDamping& damping) {
+    if (stations.size() < 2)
+        throw std::invalid_argument("BeamDefinition::fromStations: give at least two stations "
+                                    "(the root at x = 0 and the tip); got " +
+                                    std::to_string(stations.size()));
+    if (stations.front().x != 0)
+        throw std::invalid_argument("BeamDefinition::fromStations: station 0 must be the root, "
+                                    "x = 0; got x = " + toText(stations.front().x));
+    BeamDefinition d;
+    d.damping = damping;
+    for (std::size_t i = 0; i < stations.size(); ++i) {
+        const std::string context = "BeamDefinition::fromStations: station " + std::to_string(i);
+        stations[i].section.validate(context);
+        if (i == 0) continue;
+        if (!(std::isfinite(stations[i].x) && stations[i].x > stations[i - 1].x))
+            throw std::invalid_argument(context + ": x must increase from station to station; "
+                                        "got " + toText(stations[i].x) + " after " +
+                                        toText(stations[i - 1].x));
+        BeamSegment segment;
+        segment.length = stations[i].x - stations[i - 1].x;
+        segment.section = stations[i - 1].section;
+        segment.endSection = stations[i].section;
+        d.segments.push_back(segment);
+    }
+    d.validate();
+    return d;
+}
+
+BeamSection BeamDefinition::sectionAt(double x) const {
+    double start = 0;
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        const double end = start + segments[i].length;
+        if (x < end || i + 1 == segments.size()) return segments[i].sectionAt(x - start);
+        start = end;
+    }
+    throw std::invalid_argument("BeamDefinition::sectionAt: the definition has no segments");
 }
 
 double BeamDefinition::getLength() const {
@@ -100,6 +175,7 @@ void BeamDefinition::validate() const {
         const std::string context = "BeamDefinition segment " + std::to_string(i);
         requirePositive(context, "length", segments[i].length);
         segments[i].section.validate(context + " section");
+        if (segments[i].endSection) segments[i].endSection->validate(context + " endSection");
     }
     damping.validate();
 }
@@ -118,7 +194,13 @@ std::vector<BeamDefinition> BeamDefinition::splitIntoEqualPieces(int count) cons
         double x = 0;
         for (const BeamSegment& segment : segments) {
             const double a = std::max(x, begin), b = std::min(x + segment.length, end);
-            if (b - a > 1e-12 * length) pieces[i].segments.push_back({b - a, segment.section});
+            if (b - a > 1e-12 * length) {
+                BeamSegment cut;
+                cut.length = b - a;
+                cut.section = segment.sectionAt(a - x);
+                if (segment.endSection) cut.endSection = segment.sectionAt(b - x);
+                pieces[i].segments.push_back(cut);
+            }
             x += segment.length;
         }
     }

@@ -8,6 +8,7 @@
 
 #include "GaussQuadrature.h"
 #include "NumberText.h"
+#include "ReferenceSection.h"
 
 namespace flexbeam {
 namespace model {
@@ -91,6 +92,16 @@ FiniteElementMesh::FiniteElementMesh(const BeamDefinition& beam, int elements,
         throw std::invalid_argument("ReductionOptions.elements must be in [1, " +
                                     std::to_string(ReductionOptions::kMaxElements) + "]; got " +
                                     std::to_string(elements));
+    if (variant == BeamVariant::Planar)
+        for (std::size_t i = 0; i < beam.segments.size(); ++i)
+            for (const BeamSection* section :
+                 {&beam.segments[i].section,
+                  beam.segments[i].endSection ? &*beam.segments[i].endSection : nullptr})
+                if (section && section->twist != 0)
+                    throw std::invalid_argument(
+                        "BeamDefinition segment " + std::to_string(i) + ": twist " +
+                        toText(section->twist) + " rad on a planar beam; a twisted section "
+                        "bends out of the beam's plane: use BeamVariant::Spatial");
     const std::vector<int> perSegment = distributeElements(beam, elements);
     double x = 0;
     for (std::size_t s = 0; s < beam.segments.size(); ++s) {
@@ -98,7 +109,8 @@ FiniteElementMesh::FiniteElementMesh(const BeamDefinition& beam, int elements,
         for (int i = 0; i < perSegment[s]; ++i) {
             elementStart_.push_back(x + i * h);
             elementLength_.push_back(h);
-            elementSection_.push_back(beam.segments[s].section);
+            elementSegment_.push_back(beam.segments[s]);
+            elementSegmentStart_.push_back(x);
         }
         x += beam.segments[s].length;
     }
@@ -113,8 +125,11 @@ void FiniteElementMesh::checkFrequencyScales(const BeamDefinition& beam) const {
     // out as "massless" and the error would blame normalModes.
     constexpr double kLowest = 1e-120, kHighest = 1e120;
     const double L = length_;
-    for (int e = 0; e < getNumElements(); ++e) {
-        const BeamSection& s = elementSection_[e];
+    // Properties vary linearly along a segment: their extremes are at the element ends.
+    for (int end = 0; end < 2 * getNumElements(); ++end) {
+        const int e = end / 2;
+        const double x = elementStart_[e] + (end % 2) * elementLength_[e];
+        const BeamSection s = elementSegment_[e].sectionAt(x - elementSegmentStart_[e]);
         const double h = elementLength_[e], m = s.massPerLength;
         const double h2 = h * h, L4 = L * L * L * L;
         const double stiffest = std::max({s.axialStiffness / h2, s.bendingStiffness2 / (h2 * h2),
@@ -136,6 +151,15 @@ void FiniteElementMesh::checkFrequencyScales(const BeamDefinition& beam) const {
 int FiniteElementMesh::findElement(double x) const {
     const auto it = std::upper_bound(elementStart_.begin(), elementStart_.end(), x);
     return std::max(0, int(it - elementStart_.begin()) - 1);
+}
+
+BeamSection FiniteElementMesh::sectionAt(double x) const {
+    const int e = findElement(x);
+    return elementSegment_[e].sectionAt(x - elementSegmentStart_[e]);
+}
+
+BeamSection FiniteElementMesh::sectionRateAt(double x) const {
+    return elementSegment_[findElement(x)].sectionRate();
 }
 
 int FiniteElementMesh::getGlobalDof(int e, int localDof) const {
@@ -191,23 +215,32 @@ void FiniteElementMesh::assemble() {
     mass_.setZero(N, N);
     stiffness_.setZero(N, N);
     for (int e = 0; e < getNumElements(); ++e) {
-        const BeamSection& s = elementSection_[e];
         const double h = elementLength_[e];
         Eigen::MatrixXd Me = Eigen::MatrixXd::Zero(n, n), Ke = Eigen::MatrixXd::Zero(n, n);
+        const auto symmetric = [](const Eigen::RowVectorXd& a, const Eigen::RowVectorXd& b) {
+            return Eigen::MatrixXd(a.transpose() * b + b.transpose() * a);
+        };
         for (const GaussPoint& g : gaussLegendre5()) {
-            const DeformationRows r = evaluateLocal(e, elementStart_[e] + g.xi * h);
+            const double x = elementStart_[e] + g.xi * h;
+            const DeformationRows r = evaluateLocal(e, x);
+            const ReferenceSection s = toReferenceAxes(sectionAt(x));
+            const Eigen::Matrix2d& D = s.bendingStiffness;
             const double w = g.weight * h;
-            // Strain energy eq. 26: EA u'^2 + GJ phi'^2 + EI2 w''^2 + EI3 v''^2.
+            // Strain energy (theory §10.2): EA u'^2 + GJ phi'^2 + kappa^T D kappa with
+            // kappa = (-w'', v''), in the reference axes.
             Ke += w * (s.axialStiffness * r.du.transpose() * r.du +
                        s.torsionalStiffness * r.dphi.transpose() * r.dphi +
-                       s.bendingStiffness2 * r.ddw.transpose() * r.ddw +
-                       s.bendingStiffness3 * r.ddv.transpose() * r.ddv);
+                       D(0, 0) * r.ddw.transpose() * r.ddw + D(1, 1) * r.ddv.transpose() * r.ddv -
+                       D(0, 1) * symmetric(r.ddw, r.ddv));
             // ∫rho |S q|^2 dA of the linear field S1 = u - y v' - z w', S2 = v - z phi,
-            // S3 = w + y phi (theory §3).
+            // S3 = w + y phi (theory §3, §10.2), with the section's moments about the axis.
             Me += w * (s.massPerLength * (r.u.transpose() * r.u + r.v.transpose() * r.v +
                                           r.w.transpose() * r.w) +
-                       s.rotaryInertia3 * (r.dv.transpose() * r.dv + r.phi.transpose() * r.phi) +
-                       s.rotaryInertia2 * (r.dw.transpose() * r.dw + r.phi.transpose() * r.phi));
+                       s.secondMomentYY * (r.dv.transpose() * r.dv + r.phi.transpose() * r.phi) +
+                       s.secondMomentZZ * (r.dw.transpose() * r.dw + r.phi.transpose() * r.phi) +
+                       s.secondMomentYZ * symmetric(r.dv, r.dw) -
+                       s.firstMomentY * (symmetric(r.u, r.dv) - symmetric(r.w, r.phi)) -
+                       s.firstMomentZ * (symmetric(r.u, r.dw) + symmetric(r.v, r.phi)));
         }
         for (int i = 0; i < n; ++i) {
             const int gi = getGlobalDof(e, i);

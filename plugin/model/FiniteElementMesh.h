@@ -44,9 +44,12 @@ public:
 
     double getElementStart(int e) const { return elementStart_[e]; }
     double getElementLength(int e) const { return elementLength_[e]; }
-    const BeamSection& getElementSection(int e) const { return elementSection_[e]; }
     /** Element containing x in [0, L] (the last one for x = L). */
     int findElement(double x) const;
+    /** The section at x in [0, L] (of the segment holding element findElement(x)), and the
+    rate at which its properties vary there (zero on a uniform segment). */
+    BeamSection sectionAt(double x) const;
+    BeamSection sectionRateAt(double x) const;
 
     /** Free-dof index of local dof i (0 .. 2*dofsPerNode-1) of element e; -1 if clamped. */
     int getGlobalDof(int e, int localDof) const;
@@ -70,7 +73,9 @@ private:
     int dofsPerNode_;
     double length_ = 0;
     std::vector<double> elementStart_, elementLength_;
-    std::vector<BeamSection> elementSection_;
+    /** The segment each element belongs to, and where that segment starts. */
+    std::vector<BeamSegment> elementSegment_;
+    std::vector<double> elementSegmentStart_;
     Eigen::MatrixXd mass_, stiffness_;
 };
 

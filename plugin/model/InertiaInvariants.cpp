@@ -1,6 +1,7 @@
 #include "InertiaInvariants.h"
 
 #include "GaussQuadrature.h"
+#include "ReferenceSection.h"
 
 #include <vector>
 
@@ -110,27 +111,36 @@ InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
     for (auto& row : inv.secondMoment)
         for (Eigen::MatrixXd& P : row) P.setZero(Ns, Ns);
 
-    const auto addSecondMoment = [&](const Eigen::Matrix<double, 3, Eigen::Dynamic>& Phi,
+    // P_ij += weight (X_i^T Y_j + Y_i^T X_j) / 2: the symmetrized product of two parts of r.
+    const auto addSecondMoment = [&](const Eigen::Matrix<double, 3, Eigen::Dynamic>& X,
+                                     const Eigen::Matrix<double, 3, Eigen::Dynamic>& Y,
                                      double weight) {
+        if (weight == 0) return;
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j)
-                inv.secondMoment[i][j] += weight * Phi.row(i).transpose() * Phi.row(j);
+                inv.secondMoment[i][j] += 0.5 * weight *
+                                          (X.row(i).transpose() * Y.row(j) +
+                                           Y.row(i).transpose() * X.row(j));
     };
     for (int e = 0; e < mesh.getNumElements(); ++e) {
-        const BeamSection& s = mesh.getElementSection(e);
         const double h = mesh.getElementLength(e);
         for (const GaussPoint& g : gaussLegendre6()) {  // degree 10 integrands
-            const double dx = g.weight * h;
-            const SectionKinematics k = field.evaluate(mesh.getElementStart(e) + g.xi * h);
-            // r = a + y b + z c: axis a, b = R b2, c = R b3 (theory §5.1).
-            const auto axis = basis.coefficients(k.axis);
+            const double dx = g.weight * h, x = mesh.getElementStart(e) + g.xi * h;
+            const ReferenceSection s = toReferenceAxes(mesh.sectionAt(x));
+            const SectionKinematics k = field.evaluate(x);
+            // r = a + y b + z c: axis a, b = R b2, c = R b3 (theory §5.1), integrated over the
+            // section with its moments about the axis (theory §10.3).
+            const auto a = basis.coefficients(k.axis);
+            const auto b = basis.coefficients(k.sectionAxis(1));
+            const auto c = basis.coefficients(k.sectionAxis(2));
             inv.mass += dx * s.massPerLength;
-            inv.firstMoment += dx * s.massPerLength * axis;
-            addSecondMoment(axis, dx * s.massPerLength);
-            if (s.rotaryInertia3 > 0)
-                addSecondMoment(basis.coefficients(k.sectionAxis(1)), dx * s.rotaryInertia3);
-            if (s.rotaryInertia2 > 0)
-                addSecondMoment(basis.coefficients(k.sectionAxis(2)), dx * s.rotaryInertia2);
+            inv.firstMoment += dx * (s.massPerLength * a + s.firstMomentY * b + s.firstMomentZ * c);
+            addSecondMoment(a, a, dx * s.massPerLength);
+            addSecondMoment(a, b, 2 * dx * s.firstMomentY);
+            addSecondMoment(a, c, 2 * dx * s.firstMomentZ);
+            addSecondMoment(b, b, dx * s.secondMomentYY);
+            addSecondMoment(c, c, dx * s.secondMomentZZ);
+            addSecondMoment(b, c, 2 * dx * s.secondMomentYZ);
         }
     }
     for (int a = 0; a < 3; ++a)

@@ -18,7 +18,9 @@ matrix: positive semi-definite for every q. The linear floating-frame option use
 s = (1, q) only.
 
 The section integrals are exact with the section moments since r is affine in (y, z):
-r = a(x) + y b(x) + z c(x) and ∫rho y dA = ∫rho z dA = ∫rho y z dA = 0. */
+r = a(x) + y b(x) + z c(x), so ∫rho r_i r_j dA needs only the section's mass, first moments
+∫rho y, ∫rho z and second moments ∫rho y^2, ∫rho z^2, ∫rho y z about the axis (theory §10.3;
+all but the mass and the squares vanish for an untwisted section centred on the axis). */
 
 #include <Eigen/Dense>
 #include <array>

@@ -9,6 +9,7 @@
 #include "ModalAnalysis.h"
 #include "NumberText.h"
 #include "ReducedBeamImpl.h"
+#include "ReferenceSection.h"
 
 namespace flexbeam {
 namespace {
@@ -182,12 +183,20 @@ Eigen::Matrix<double, 6, 1> ReducedBeam::calcSectionLoads(double x,
         throw std::invalid_argument("calcSectionLoads: x must be in [0, L]; got " + toText(x));
     requireSize(q, getNumCoordinates(), "calcSectionLoads: q");
     const model::FiniteElementMesh& mesh = impl_->mesh;
-    const BeamSection& s = mesh.getElementSection(mesh.findElement(x));
+    const BeamSection section = mesh.sectionAt(x);
+    const model::ReferenceSection s = model::toReferenceAxes(section);
     const model::DeformationRows r = impl_->field.rowsAt(x);
+    // (M2, M3) = D kappa with kappa = (-w'', v''); the shears are V2 = -M3', V3 = M2' with
+    // M' = D' kappa + D kappa' (D' from a tapered or twisted segment, theory §10.4).
+    const Eigen::Vector2d kappa(-r.ddw.dot(q), r.ddv.dot(q));
+    const Eigen::Vector2d kappaRate(-r.dddw.dot(q), r.dddv.dot(q));
+    const Eigen::Vector2d moment = s.bendingStiffness * kappa;
+    const Eigen::Vector2d momentRate =
+        model::bendingStiffnessRate(section, mesh.sectionRateAt(x)) * kappa +
+        s.bendingStiffness * kappaRate;
     Eigen::Matrix<double, 6, 1> loads;
-    loads << s.torsionalStiffness * r.dphi.dot(q), -s.bendingStiffness2 * r.ddw.dot(q),
-        s.bendingStiffness3 * r.ddv.dot(q), s.axialStiffness * r.du.dot(q),
-        -s.bendingStiffness3 * r.dddv.dot(q), -s.bendingStiffness2 * r.dddw.dot(q);
+    loads << s.torsionalStiffness * r.dphi.dot(q), moment(0), moment(1),
+        s.axialStiffness * r.du.dot(q), -momentRate(1), momentRate(0);
     return loads;
 }
 

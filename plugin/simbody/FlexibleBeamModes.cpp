@@ -7,6 +7,7 @@
 
 #include "GaussQuadrature.h"
 #include "NumberText.h"
+#include "ReferenceSection.h"
 #include "flexbeam/FlexibleBeam.h"
 
 namespace flexbeam {
@@ -66,23 +67,27 @@ std::array<double, 4> FlexibleBeam::calcModeFamilyEnergies(
     const ModeCoordinates d = differenceMode(*this, linearization, mode);
     std::array<double, 4> energy{};
     // 16 pieces per segment, 5 Gauss points each: the deflection is a cubic per finite element,
-    // so the sum converges fast; a share needs a few digits.
+    // so the sum converges fast; a share needs a few digits. The section's moments are about
+    // the axis, in b2, b3 (the cross terms of an offset or twisted section are left out: they
+    // belong to no one family).
     const int pieces = 16;
     double start = 0;
     for (const BeamSegment& segment : getModel().getDefinition().segments) {
-        const BeamSection& s = segment.section;
         const double h = segment.length / pieces;
         for (int p = 0; p < pieces; ++p)
             for (const model::GaussPoint& g : model::gaussLegendre5()) {
-                const double x = start + (p + g.xi) * h, w = 0.5 * g.weight * h;
-                const Eigen::Matrix<std::complex<double>, 6, 1> D = deflectionAt(getModel(), x, d);
+                const double s = (p + g.xi) * h, x = start + s, w = 0.5 * g.weight * h;
+                const model::ReferenceSection r = model::toReferenceAxes(segment.sectionAt(s));
+                const Eigen::Matrix<std::complex<double>, 6, 1> D =
+                    deflectionAt(getModel(), std::min(x, getModel().getLength()), d);
                 const auto sq = [&](int i) { return std::norm(D(i)); };
-                energy[int(ModeFamily::Axial)] += w * s.massPerLength * sq(3);
+                energy[int(ModeFamily::Axial)] += w * r.massPerLength * sq(3);
                 energy[int(ModeFamily::BendingB2)] +=
-                    w * (s.massPerLength * sq(4) + s.rotaryInertia3 * sq(2));
+                    w * (r.massPerLength * sq(4) + r.secondMomentYY * sq(2));
                 energy[int(ModeFamily::BendingB3)] +=
-                    w * (s.massPerLength * sq(5) + s.rotaryInertia2 * sq(1));
-                energy[int(ModeFamily::Torsion)] += w * s.getPolarRotaryInertia() * sq(0);
+                    w * (r.massPerLength * sq(5) + r.secondMomentZZ * sq(1));
+                energy[int(ModeFamily::Torsion)] +=
+                    w * (r.secondMomentYY + r.secondMomentZZ) * sq(0);
             }
         start += segment.length;
     }

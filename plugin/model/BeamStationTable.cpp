@@ -1,0 +1,151 @@
+#include "flexbeam/BeamStationTable.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "NumberText.h"
+
+namespace flexbeam {
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180;
+
+struct Column {
+    const char* name;
+    bool required;
+};
+
+// The columns a table may have, in the order they are documented.
+const Column kColumns[] = {
+    {"x", true},                  {"axialStiffness", true},   {"torsionalStiffness", true},
+    {"bendingStiffness2", true},  {"bendingStiffness3", true}, {"massPerLength", true},
+    {"rotaryInertia2", false},    {"rotaryInertia3", false},   {"twist", false},
+    {"twistDegrees", false},      {"centroidOffset2", false},  {"centroidOffset3", false}};
+
+std::string trim(const std::string& text) {
+    const auto first = text.find_first_not_of(" \t\r");
+    if (first == std::string::npos) return "";
+    const auto last = text.find_last_not_of(" \t\r");
+    return text.substr(first, last - first + 1);
+}
+
+std::vector<std::string> splitFields(const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream stream(line);
+    std::string field;
+    while (std::getline(stream, field, ',')) fields.push_back(trim(field));
+    if (!line.empty() && line.back() == ',') fields.push_back("");
+    return fields;
+}
+
+bool isSkipped(const std::string& line) {
+    const std::string t = trim(line);
+    return t.empty() || t[0] == '#';
+}
+
+void set(BeamStation& station, const std::string& column, double value) {
+    BeamSection& s = station.section;
+    if (column == "x") station.x = value;
+    else if (column == "axialStiffness") s.axialStiffness = value;
+    else if (column == "torsionalStiffness") s.torsionalStiffness = value;
+    else if (column == "bendingStiffness2") s.bendingStiffness2 = value;
+    else if (column == "bendingStiffness3") s.bendingStiffness3 = value;
+    else if (column == "massPerLength") s.massPerLength = value;
+    else if (column == "rotaryInertia2") s.rotaryInertia2 = value;
+    else if (column == "rotaryInertia3") s.rotaryInertia3 = value;
+    else if (column == "twist") s.twist = value;
+    else if (column == "twistDegrees") s.twist = value * kDegree;
+    else if (column == "centroidOffset2") s.centroidOffset2 = value;
+    else if (column == "centroidOffset3") s.centroidOffset3 = value;
+}
+
+}  // namespace
+
+std::vector<BeamStation> readBeamStationTable(std::istream& in, const std::string& source) {
+    std::string line;
+    int lineNumber = 0;
+    const auto where = [&] { return source + " line " + std::to_string(lineNumber) + ": "; };
+
+    std::vector<std::string> header;
+    while (std::getline(in, line)) {
+        ++lineNumber;
+        if (isSkipped(line)) continue;
+        header = splitFields(line);
+        break;
+    }
+    if (header.empty())
+        throw std::invalid_argument(source + ": no header line (the station table is empty)");
+    std::map<std::string, int> present;
+    for (const std::string& name : header) {
+        bool known = false;
+        for (const Column& c : kColumns) known = known || name == c.name;
+        if (!known) {
+            std::string list;
+            for (const Column& c : kColumns) list += std::string(list.empty() ? "" : ", ") + c.name;
+            throw std::invalid_argument(where() + "unknown column \"" + name + "\"; the columns are " +
+                                        list);
+        }
+        if (present.count(name))
+            throw std::invalid_argument(where() + "column " + name + " appears twice");
+        present[name] = 1;
+    }
+    for (const Column& c : kColumns)
+        if (c.required && !present.count(c.name))
+            throw std::invalid_argument(where() + "the required column " + std::string(c.name) +
+                                        " is missing");
+    if (present.count("twist") && present.count("twistDegrees"))
+        throw std::invalid_argument(where() + "give twist [rad] or twistDegrees [deg], not both");
+
+    std::vector<BeamStation> stations;
+    while (std::getline(in, line)) {
+        ++lineNumber;
+        if (isSkipped(line)) continue;
+        const std::vector<std::string> fields = splitFields(line);
+        if (fields.size() != header.size())
+            throw std::invalid_argument(where() + "expected " + std::to_string(header.size()) +
+                                        " fields (as the header), got " +
+                                        std::to_string(fields.size()));
+        BeamStation station;
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+            char* end = nullptr;
+            const double value = std::strtod(fields[i].c_str(), &end);
+            if (fields[i].empty() || *end != '\0')
+                throw std::invalid_argument(where() + "column " + header[i] + ": \"" + fields[i] +
+                                            "\" is not a number");
+            set(station, header[i], value);
+        }
+        const std::string context = where() + "station " + std::to_string(stations.size());
+        station.section.validate(context);
+        if (stations.empty() && station.x != 0)
+            throw std::invalid_argument(context + ": column x: the first station must be the "
+                                        "root, x = 0; got " + toText(station.x));
+        if (!stations.empty() && !(std::isfinite(station.x) && station.x > stations.back().x))
+            throw std::invalid_argument(context + ": column x must increase from station to "
+                                        "station; got " + toText(station.x) + " after " +
+                                        toText(stations.back().x));
+        stations.push_back(station);
+    }
+    if (stations.size() < 2)
+        throw std::invalid_argument(source + ": a beam needs at least two stations (root and "
+                                    "tip); got " + std::to_string(stations.size()));
+    return stations;
+}
+
+std::vector<BeamStation> readBeamStationTable(const std::string& path) {
+    std::ifstream file(path);
+    if (!file)
+        throw std::invalid_argument("readBeamStationTable: cannot open \"" + path +
+                                    "\" for reading");
+    return readBeamStationTable(file, path);
+}
+
+BeamDefinition BeamDefinition::fromStationTable(const std::string& path,
+                                                const BeamDamping& damping) {
+    return fromStations(readBeamStationTable(path), damping);
+}
+
+}  // namespace flexbeam

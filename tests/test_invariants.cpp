@@ -120,17 +120,25 @@ ReductionOptions options(BeamVariant variant, bool secondOrder, int normalModes)
     return o;
 }
 
-/** Homogeneous rectangle (width b along y, height h along z, density rho) with the section's
-integrals ∫rho dA, ∫rho y^2 dA, ∫rho z^2 dA. */
+/** Homogeneous rectangle (width b along p2, height h along p3, density rho) with the
+section's integrals ∫rho dA, ∫rho eta^2 dA, ∫rho zeta^2 dA about its centroid, which sits at
+the section's offset (along p2, p3); p2, p3 are b2, b3 turned by the twist. */
 struct EquivalentRectangle {
     double width, height, density;
+    double twist = 0, offset2 = 0, offset3 = 0;
+    /** The point (eta, zeta) of the rectangle (centroidal, principal) in (y, z). */
+    std::pair<double, double> place(double eta, double zeta) const {
+        const double c = std::cos(twist), s = std::sin(twist);
+        const double a = eta + offset2, b = zeta + offset3;
+        return {c * a - s * b, s * a + c * b};
+    }
 };
 
 EquivalentRectangle equivalentRectangle(const BeamSection& s) {
     // rho b h = mu, mu b^2 / 12 = rotaryInertia3, mu h^2 / 12 = rotaryInertia2.
     const double b = std::sqrt(12 * s.rotaryInertia3 / s.massPerLength);
     const double h = std::sqrt(12 * s.rotaryInertia2 / s.massPerLength);
-    return {b, h, s.massPerLength / (b * h)};
+    return {b, h, s.massPerLength / (b * h), s.twist, s.centroidOffset2, s.centroidOffset3};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -228,9 +236,15 @@ public:
 
         for (const QuadraturePoint& p : compositeRule(breaks, x, kOuterPoints)) {
             Station s{p.x, p.weight, {}, impl.field.rowsAt(p.x), {}, {}};
+            // The section at the point itself: a tapered segment's properties vary along it.
             const std::size_t segment =
                 std::upper_bound(segmentEnds.begin(), segmentEnds.end(), p.x) - segmentEnds.begin();
-            s.section = equivalentRectangle(definition.segments.at(segment).section);
+            const BeamSegment& piece = definition.segments.at(segment);
+            const double start = segment == 0 ? 0.0 : segmentEnds[segment - 1];
+            s.section = equivalentRectangle(
+                piece.endSection ? BeamSection::interpolate(piece.section, *piece.endSection,
+                                                            (p.x - start) / piece.length)
+                                 : piece.section);
             if (secondOrder_) {
                 s.upstream = compositeRule(breaks, p.x, kInnerPoints);
                 for (const QuadraturePoint& t : s.upstream)
@@ -319,9 +333,11 @@ private:
         const EquivalentRectangle& rect = s.section;
         const auto across = gaussLegendre(kSectionPoints, -rect.width / 2, rect.width / 2);
         const auto through = gaussLegendre(kSectionPoints, -rect.height / 2, rect.height / 2);
-        for (const QuadraturePoint& y : across)
-            for (const QuadraturePoint& z : through)
-                f(y.x, z.x, rect.density * s.weight * y.weight * z.weight);
+        for (const QuadraturePoint& eta : across)
+            for (const QuadraturePoint& zeta : through) {
+                const std::pair<double, double> yz = rect.place(eta.x, zeta.x);
+                f(yz.first, yz.second, rect.density * s.weight * eta.weight * zeta.weight);
+            }
     }
     template <class F>
     void forEachPoint(F f) const {
@@ -505,6 +521,39 @@ TEST(InvariantsBruteForce, EquivalentRectangleReproducesSectionIntegrals) {
 TEST(Invariants, SpatialSecondOrderTwoSegmentsMatchBruteForce) {
     expectInvariantsMatchBruteForce(twoSegmentBeam(), options(BeamVariant::Spatial, true, 3),
                                     "spatial, second order");
+}
+
+/** Sections twisted (principal axes turned) and with the mass centroid off the axis, the
+second segment tapered: every section-moment term of theory §10.3 (∫rho y, ∫rho z, ∫rho y z,
+parallel-axis terms, properties varying along x). Twist and offsets are constant along each
+segment and the taper is linear in the mass and inertias, so the integrands stay polynomials
+of degree <= 11 in x and both sides remain exact. */
+BeamDefinition twistedOffsetTaperedBeam() {
+    BeamSection a = test::distinctSection();
+    a.twist = 0.45, a.centroidOffset2 = 0.012, a.centroidOffset3 = -0.007;
+    BeamSection b = secondSegmentSection();
+    b.twist = -0.8, b.centroidOffset2 = -0.009, b.centroidOffset3 = 0.015;
+    BeamSection bEnd = b;
+    bEnd.massPerLength *= 0.55, bEnd.rotaryInertia2 *= 0.3, bEnd.rotaryInertia3 *= 0.4;
+    bEnd.bendingStiffness2 *= 0.25, bEnd.bendingStiffness3 *= 0.5;
+    BeamDefinition beam;
+    beam.segments.push_back({0.72, a});
+    beam.segments.push_back({0.48, b, bEnd});
+    return beam;
+}
+
+TEST(Invariants, SpatialTwistedOffsetTaperedSectionsMatchBruteForce) {
+    expectInvariantsMatchBruteForce(twistedOffsetTaperedBeam(),
+                                    options(BeamVariant::Spatial, true, 3),
+                                    "spatial, twisted, offset, tapered");
+}
+
+TEST(Invariants, PlanarOffsetTaperedSectionsMatchBruteForce) {
+    BeamDefinition beam = twistedOffsetTaperedBeam();  // a planar beam takes no twist
+    beam.segments[0].section.twist = 0;
+    beam.segments[1].section.twist = 0, beam.segments[1].endSection->twist = 0;
+    expectInvariantsMatchBruteForce(beam, options(BeamVariant::Planar, true, 2),
+                                    "planar, offset, tapered");
 }
 
 TEST(Invariants, SpatialLinearFfrMatchesBruteForce) {

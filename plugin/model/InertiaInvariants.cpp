@@ -111,16 +111,13 @@ InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
     for (auto& row : inv.secondMoment)
         for (Eigen::MatrixXd& P : row) P.setZero(Ns, Ns);
 
-    // P_ij += weight (X_i^T Y_j + Y_i^T X_j) / 2: the symmetrized product of two parts of r.
-    const auto addSecondMoment = [&](const Eigen::Matrix<double, 3, Eigen::Dynamic>& X,
-                                     const Eigen::Matrix<double, 3, Eigen::Dynamic>& Y,
-                                     double weight) {
+    // P_ij += weight X_i^T Y_j, written into P_ij directly (noalias: no N_s x N_s temporary).
+    const auto addOuter = [&](const Eigen::Matrix<double, 3, Eigen::Dynamic>& X,
+                              const Eigen::Matrix<double, 3, Eigen::Dynamic>& Y, double weight) {
         if (weight == 0) return;
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j)
-                inv.secondMoment[i][j] += 0.5 * weight *
-                                          (X.row(i).transpose() * Y.row(j) +
-                                           Y.row(i).transpose() * X.row(j));
+                inv.secondMoment[i][j].noalias() += weight * X.row(i).transpose() * Y.row(j);
     };
     for (int e = 0; e < mesh.getNumElements(); ++e) {
         const double h = mesh.getElementLength(e);
@@ -135,12 +132,14 @@ InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
             const auto c = basis.coefficients(k.sectionAxis(2));
             inv.mass += dx * s.massPerLength;
             inv.firstMoment += dx * (s.massPerLength * a + s.firstMomentY * b + s.firstMomentZ * c);
-            addSecondMoment(a, a, dx * s.massPerLength);
-            addSecondMoment(a, b, 2 * dx * s.firstMomentY);
-            addSecondMoment(a, c, 2 * dx * s.firstMomentZ);
-            addSecondMoment(b, b, dx * s.secondMomentYY);
-            addSecondMoment(c, c, dx * s.secondMomentZZ);
-            addSecondMoment(b, c, 2 * dx * s.secondMomentYZ);
+            // ∫rho r r^T dA = m a a^T + S_y (a b^T + b a^T) + S_z (a c^T + c a^T)
+            //                + I_yy b b^T + I_zz c c^T + I_yz (b c^T + c b^T).
+            addOuter(a, a, dx * s.massPerLength);
+            addOuter(a, b, dx * s.firstMomentY), addOuter(b, a, dx * s.firstMomentY);
+            addOuter(a, c, dx * s.firstMomentZ), addOuter(c, a, dx * s.firstMomentZ);
+            addOuter(b, b, dx * s.secondMomentYY);
+            addOuter(c, c, dx * s.secondMomentZZ);
+            addOuter(b, c, dx * s.secondMomentYZ), addOuter(c, b, dx * s.secondMomentYZ);
         }
     }
     for (int a = 0; a < 3; ++a)

@@ -94,6 +94,42 @@ TEST(FlexibleBeam, UndampedPendulumConservesEnergy) {
     }
 }
 
+TEST(FlexibleBeam, TwistedOffsetTaperedBladePendulumConservesEnergy) {
+    // A blade from stations (docs/theory.md §10): pretwisted 0 -> 0.8 rad, tapered, its mass
+    // centroid off the axis, swinging on the tilted pin under gravity. The offset centroid and
+    // the product of inertia enter every inertial term; the energy stays a conserved Lagrangian
+    // one and the coupling exact.
+    BeamSection root = test::softSection(1), tip = test::softSection(0.5);
+    root.twist = 0, tip.twist = 0.8;
+    root.centroidOffset2 = 0.03, root.centroidOffset3 = -0.01;
+    tip.centroidOffset2 = -0.01, tip.centroidOffset3 = 0.02;
+    tip.massPerLength *= 0.6, tip.rotaryInertia2 *= 0.5, tip.rotaryInertia3 *= 0.5;
+    const ReducedBeam model(BeamDefinition::fromStations({{0.0, root}, {kLength, tip}}),
+                            ReductionOptions{6, 2, BeamVariant::Spatial, true});
+    test::BeamTestSystem s;
+    Force::Gravity(s.forces, s.matter, -YAxis, 9.81);
+    FlexibleBeam beam(s.beams, model, [&](const Body& body) {
+        return MobilizedBody::Pin(s.matter.Ground(), Transform(kFrameTilt), body, Transform());
+    });
+    State state = s.system.realizeTopology();
+    beam.getFrameBody().setOneQ(state, 0, 0.4);
+    beam.getFrameBody().setOneU(state, 0, -1.0);
+    RungeKuttaMersonIntegrator integrator(s.system);
+    integrator.setAccuracy(1e-10);
+    integrator.initialize(state);
+    s.system.realize(integrator.getState(), Stage::Dynamics);
+    const double e0 = s.beams.calcEnergy(integrator.getState());
+    advanceTo(integrator, 1.0);
+    const State& end = integrator.getState();
+    s.system.realize(end, Stage::Acceleration);
+    EXPECT_GT(beam.calcStrainEnergy(end), 1e-4);
+    EXPECT_NEAR(s.beams.calcEnergy(end) / e0, 1, 1e-7);
+    EXPECT_LT(s.beams.getCouplingResidual(end), 1e-8);
+    // The offsets move the beam's mass centre off the axis: m c = integral of mu e.
+    const Eigen::Vector3d c = model.calcFirstMassMoment(Eigen::VectorXd::Zero(model.getNumCoordinates()));
+    EXPECT_GT(std::abs(c(1)) + std::abs(c(2)), 1e-4);
+}
+
 /** The flexible pendulum under Force::UniformGravity instead of Force::Gravity. */
 double swingUnderUniformGravity(double massFraction) {
     test::BeamTestSystem s;

@@ -11,8 +11,9 @@ tip is a real MobilizedBody, child of F, whose pose is the deformed tip section:
 joints, constraints, forces and further beams attach to it. Its mobilities are the physical
 tip pose (MobilizedBody::Bushing for the spatial beam, MobilizedBody::Planar for the planar
 one); the beam's normal modes are Z state of the FlexibleBeamSubsystem. The tip body's frame
-is the deformed tip section's: origin at its centroid, x along the section's normal (the
-deformed axis' tangent: no shear), y and z along its principal axes.
+is the deformed tip section's: origin on its axis point, x along the section's normal (the
+deformed axis' tangent: no shear), y and z along b2 and b3 carried by the deformation
+(the section's principal axes when it has no twist).
 
 Any body can be the frame body, Ground included (a cantilever clamped to the world). Gravity on
 the beam's own distributed mass comes from the system's Force::Gravity or Force::UniformGravity
@@ -92,11 +93,11 @@ public:
     void setElasticState(SimTK::State& state, const Eigen::VectorXd& q,
                          const Eigen::VectorXd& qdot) const;
 
-    /** X_GB: the beam frame B in Ground (the root section: origin at its centroid, b1 along
-    the undeformed axis, b2 and b3 its principal axes; Position stage). */
+    /** X_GB: the beam frame B in Ground (the root section: origin on the axis, b1 along the
+    undeformed axis, b2 and b3 the reference axes; Position stage). */
     SimTK::Transform calcBeamFrameInGround(const SimTK::State& state) const;
     /** The tip body's pose in the beam frame B: the deformed tip section relative to the root
-    (Position stage). The tip body's frame is the tip section's, origin at its centroid; its
+    (Position stage). The tip body's frame is the tip section's, origin on its axis point; its
     pose in Ground is getTipBody().getBodyTransform(). */
     SimTK::Transform calcTipTransformInBeamFrame(const SimTK::State& state) const;
     /** The tip body's rotation relative to the beam frame B as a rotation vector (angle times
@@ -111,8 +112,8 @@ public:
     SimTK::Real calcStrainEnergy(const SimTK::State& state) const;
     /** Internal loads at station x in [0, L] from the elastic strains
     (ReducedBeam::calcSectionLoads): what the part beyond x exerts on the part before it,
-    moment then force, in the deformed section's axes (x along its normal, y and z its
-    principal axes; Position stage). Exact for tip loads; under distributed and inertial loads
+    moment then force, in the deformed section's axes (x along its normal, y and z along b2
+    and b3 carried by the deformation; Position stage). Exact for tip loads; under distributed and inertial loads
     they carry the modal truncation and converge with modes and beams in series. */
     SimTK::SpatialVec calcSectionLoads(const SimTK::State& state, double x) const;
     /** The same loads resolved in Ground. */

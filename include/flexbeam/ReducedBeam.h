@@ -4,8 +4,9 @@
 /** @file
 The reduced geometrically nonlinear beam, free of Simbody (docs/theory.md).
 
-A beam of length L is described in its frame B: origin at the root section's centroid, b1 along
-the undeformed axis, b2 and b3 the section's principal axes. Its elastic coordinates are
+A beam of length L is described in its frame B: origin on the axis at the root section, b1
+along the undeformed axis, b2 and b3 the reference axes (the principal axes of an untwisted
+section; docs/theory.md §10). Its elastic coordinates are
 qbar = (qbar_b, qbar_n): the tip node's boundary coordinates (Spatial: u, v, w, phi, theta2,
 theta3 = translation and small-rotation vector of the tip section; Planar: u, v, theta3) and k
 fixed-interface normal modes. The root is clamped to B.
@@ -105,11 +106,11 @@ public:
     small change of q (exact: the pose is quadratic in q). */
     Eigen::Matrix<double, 6, Eigen::Dynamic> calcSectionPoseJacobian(double x,
                                                                      const Eigen::VectorXd& q) const;
-    /** Internal loads at station x from the generalized strains (constitutive law of eq. 26):
-    what the part beyond x exerts on the part before it, in the section's axes: moments
-    (M1 = GJ phi', M2 = -EI2 w'', M3 = EI3 v''), then forces (N = EA u', V2 = -EI3 v^(3),
-    V3 = -EI2 w^(3)). Exact for tip loads; under distributed or inertial loads they carry the
-    modal truncation. */
+    /** Internal loads at station x from the generalized strains (theory §10.4): what the part
+    beyond x exerts on the part before it, in the section's reference axes: moments
+    (M1 = GJ phi', (M2, M3) = D (-w'', v''), D the bending tensor turned by the twist), then
+    forces (N = EA u', V2 = -M3', V3 = M2'). Exact for tip loads; under distributed or inertial
+    loads they carry the modal truncation. */
     Eigen::Matrix<double, 6, 1> calcSectionLoads(double x, const Eigen::VectorXd& q) const;
     /** Place of material point (x, y, z) in the beam frame, field of eq. 14. */
     Eigen::Vector3d calcMaterialPoint(double x, double y, double z, const Eigen::VectorXd& q) const;

@@ -57,7 +57,8 @@ add_library(flexbeam
   plugin/simbody/StaticsProblem.cpp
   plugin/simbody/Linearization.cpp
   plugin/simbody/LinearizationProblem.cpp
-  plugin/simbody/FlexibleBeamModes.cpp)
+  plugin/simbody/FlexibleBeamModes.cpp
+  plugin/simbody/SpinUpMotion.cpp)
 target_include_directories(flexbeam
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plugin/simbody ${CMAKE_CURRENT_SOURCE_DIR}/plugin/model)

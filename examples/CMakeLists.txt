@@ -41,3 +41,16 @@ add_executable(flexible_arm flexible_arm/main.cpp)
 target_link_libraries(flexible_arm PRIVATE flexbeam_examples_common)
 set_target_properties(flexible_arm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/flexible_arm)
 flexbeam_set_warnings(flexible_arm)
+
+add_library(flexbeam_rotor STATIC rotor/Rotor.cpp)
+target_include_directories(flexbeam_rotor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rotor)
+target_link_libraries(flexbeam_rotor PUBLIC flexbeam_examples_common)
+# The blade table shipped with the example: the default of --table and the tests' input.
+target_compile_definitions(flexbeam_rotor PUBLIC
+                           FLEXBEAM_ROTOR_BLADE_TABLE="${CMAKE_CURRENT_SOURCE_DIR}/rotor/blade.csv")
+flexbeam_set_warnings(flexbeam_rotor)
+
+add_executable(rotor rotor/main.cpp)
+target_link_libraries(rotor PRIVATE flexbeam_rotor)
+set_target_properties(rotor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/rotor)
+flexbeam_set_warnings(rotor)

@@ -85,3 +85,8 @@ if(NOT FLEXBEAM_SANITIZE)
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(visualizer_frame PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+add_executable(test_rotor test_rotor.cpp)
+target_link_libraries(test_rotor PRIVATE flexbeam_rotor GTest::gtest_main)
+flexbeam_set_warnings(test_rotor)
+gtest_discover_tests(test_rotor DISCOVERY_TIMEOUT 60)

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "ReportLoop.h"
+#include "flexbeam/SpinUpMotion.h"
 #include "Visualization.h"
 
 namespace flexbeam {
@@ -16,64 +17,17 @@ namespace {
 
 using namespace SimTK;
 
-/** Hub angle of eq. 36 as a Simbody Motion. */
-class SpinUpMotion : public Motion::Custom::Implementation {
-public:
-    SpinUpMotion(double omega, double T) : omega_(omega), T_(T) {}
-    Implementation* clone() const override { return new SpinUpMotion(*this); }
-    Motion::Level getLevel(const State&) const override { return Motion::Position; }
-    void calcPrescribedPosition(const State& s, int, Real* q) const override {
-        double rate, accel;
-        spinUpAngle(s.getTime(), omega_, T_, q[0], rate, accel);
-    }
-    void calcPrescribedPositionDot(const State& s, int, Real* qdot) const override {
-        double theta, accel;
-        spinUpAngle(s.getTime(), omega_, T_, theta, qdot[0], accel);
-    }
-    void calcPrescribedPositionDotDot(const State& s, int, Real* qddot) const override {
-        double theta, rate;
-        spinUpAngle(s.getTime(), omega_, T_, theta, rate, qddot[0]);
-    }
-
-private:
-    double omega_, T_;
-};
-
 const double kLength = kSpinUpLength, kArea = kSpinUpArea, kSecondMoment = kSpinUpSecondMoment,
              kDensity = kSpinUpDensity;
-
-double sinc(double x) { return std::abs(x) < 1e-4 ? 1 - x * x / 6 : std::sin(x) / x; }
 
 }  // namespace
 
 void spinUpAngle(double t, double omega, double T, double& theta, double& rate, double& accel) {
-    const double pi = 3.14159265358979323846;
-    if (t < T) {
-        // Eq. 36 with c = T/2pi, theta = Omega/T [t^2/2 + c^2 (cos(t/c) - 1)], written through
-        // sinc so that no c^2 is formed: it neither overflows for a huge T nor cancels at
-        // small t. c^2 (cos(t/c) - 1) = -(t^2/2) sinc^2(t/2c) and c sin(t/c) = t sinc(t/c).
-        const double x = pi * t / T;  // t / 2c
-        const double s = sinc(x);
-        theta = omega / T * (t * t / 2) * (1 - s * s);
-        rate = omega / T * t * (1 - sinc(2 * x));
-        accel = omega / T * 2 * std::sin(x) * std::sin(x);  // 1 - cos(t/c)
-    } else {
-        theta = omega * (t - T / 2), rate = omega, accel = 0;
-    }
+    SpinUpLaw{omega, T}.evaluate(t, theta, rate, accel);
 }
 
 void prescribeSpinUp(MobilizedBody::Pin& pin, const SpinUpManoeuvre& manoeuvre) {
-    char text[160];
-    if (!(std::isfinite(manoeuvre.omega))) {
-        std::snprintf(text, sizeof text, "spin rate omega must be finite; got %.17g", manoeuvre.omega);
-        throw std::invalid_argument(text);
-    }
-    if (!(std::isfinite(manoeuvre.spinUpTime) && manoeuvre.spinUpTime > 0)) {
-        std::snprintf(text, sizeof text, "spin-up time T must be positive and finite; got %.17g",
-                      manoeuvre.spinUpTime);
-        throw std::invalid_argument(text);
-    }
-    Motion::Custom(pin, new SpinUpMotion(manoeuvre.omega, manoeuvre.spinUpTime));
+    flexbeam::prescribeSpinUp(pin, SpinUpLaw{manoeuvre.omega, manoeuvre.spinUpTime});
 }
 
 SpinUpModel::SpinUpModel(const SpinUpOptions& o)

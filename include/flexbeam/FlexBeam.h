@@ -14,6 +14,7 @@ linearization about a steady state, and parallel sweeps. */
 #include "flexbeam/Linearization.h"
 #include "flexbeam/ParallelSweep.h"
 #include "flexbeam/ReducedBeam.h"
+#include "flexbeam/SpinUpMotion.h"
 #include "flexbeam/StaticEquilibrium.h"
 
 #endif  // FLEXBEAM_FLEXBEAM_H_

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the figures in docs/ from the examples (run on demand; a few minutes): spin-up
 # tip deflection for 1 beam, 4 beams in series and the linear FFR model; Princeton flap, lag and
-# twist against the root angle with the ANSYS reference points; the Campbell diagram.
+# twist against the root angle with the ANSYS reference points; the Campbell diagram; the rotor
+# example's spin-up and its Campbell diagram.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-dependencies.sh
@@ -16,6 +17,12 @@ bin=build/examples
 "$bin/spinup/spinup" --linear --out "$out/spinuplinear.csv" | tail -1 || true
 "$bin/princeton/princeton" --out "$out/princeton.csv" > /dev/null
 "$bin/campbell/campbell" --out "$out/campbell.csv" > /dev/null
+# The rotor: a finer Campbell sweep than the example prints (its --campbell-out at 5 speeds).
+"$bin/rotor/rotor" --out "$out/rotor.csv" --campbell-out "$out/rotor-campbell.csv" > /dev/null
+for curve in flap:1 lag:1 flap:2 torsion:1; do
+    awk -F, -v family="${curve%%:*}" -v mode="${curve##*:}" 'NR == 1 || ($2 == family && $3 == mode)' \
+        "$out/rotor-campbell.csv" > "$out/rotor-${curve%%:*}${curve##*:}.csv"
+done
 # One file per family and mode number (with the header line: gnuplot reads column heads), so
 # that gnuplot joins each curve's points.
 for curve in flap:1 lag:1 flap:2 lag:2 torsion:1; do
@@ -76,5 +83,28 @@ plot '$out/campbell-flap1.csv' using 2:6 with linespoints title 'flap 1', \
      '$out/campbell-lag2.csv' using 2:6 with linespoints title 'lag 2', \
      '$out/campbell-torsion1.csv' using 2:6 with linespoints title 'torsion 1', \
      x with lines dt 3 lc 'gray' title '1 per rev'
+
+set output 'docs/rotor.png'
+set terminal pngcairo size 900,900 font ',11'
+set multiplot layout 2,1
+set key right top
+set title 'Rotor: 5 m pretwisted tapered blade (examples/rotor/blade.csv), precone 2.5 deg, spun up to 6 rad/s in 4 s'
+set xlabel 't [s]'; set ylabel 'tip in the root frame [m]'
+unset yrange
+set y2label 'root flap moment [kN m]'; set y2tics; set ytics nomirror
+plot '$out/rotor.csv' using 1:4 with lines title 'flap', \
+     '' using 1:5 with lines title 'lag', \
+     '' using 1:(\$8 / 1000) axes x1y2 with lines dt 2 title 'root flap moment'
+unset y2label; unset y2tics; set ytics mirror
+set key left top
+set title 'Rotor Campbell diagram (library linearization about the steady coned state)'
+set xlabel 'Omega [rad/s]'; set ylabel 'frequency [rad/s]'
+set yrange [0:80]
+plot '$out/rotor-flap1.csv' using 1:4 with linespoints title 'flap 1', \
+     '$out/rotor-lag1.csv' using 1:4 with linespoints title 'lag 1', \
+     '$out/rotor-flap2.csv' using 1:4 with linespoints title 'flap 2', \
+     x with lines dt 3 lc 'gray' title '1 per rev', \
+     2 * x with lines dt 3 lc 'gray' notitle, 3 * x with lines dt 3 lc 'gray' notitle
+unset multiplot
 GNUPLOT
-echo "wrote docs/spinup.png docs/princeton.png docs/campbell.png"
+echo "wrote docs/spinup.png docs/princeton.png docs/campbell.png docs/rotor.png"

@@ -99,8 +99,28 @@ eval sweep "$campbell" --beams 0 51 $counts $numbers
 eval sweep "$campbell" --modes 1 21 $counts $numbers
 eval sweep "$campbell" --elements 1 201 $counts $numbers
 eval sweep "$bin/flexible_arm/flexible_arm" --duration 0 -1 3e7 1e300 $numbers
+rotor="$bin/rotor/rotor"
+eval sweep "$rotor" --beams 0 51 $counts $numbers
+eval sweep "$rotor" --modes 0 21 $counts $numbers
+eval sweep "$rotor" --precone 30 -30 $numbers
+eval sweep "$rotor" --omega 1e3 $numbers
+eval sweep "$rotor" --T 0 -1 $numbers
+sweep "$rotor" --table /nonexistent/blade.csv ""
+# rotor: the CSV headers, the summary and the Campbell table; a bad table row names its line.
+"$rotor" --duration 0.2 --out r.csv --campbell-out rc.csv > r.txt || fail "rotor exited $?"
+[ "$(head -1 r.csv)" = "t,hub_angle_rad,hub_rate_rad_s,tip_flap_m,tip_lag_m,tip_twist_rad,root_torsion_Nm,root_flap_moment_Nm,root_lag_moment_Nm,root_axial_force_N,hub_torque_Nm,energy_J" ] ||
+  fail "rotor CSV header"
+[ "$(head -1 rc.csv)" = "spin_rad_s,family,mode,frequency_rad_s" ] || fail "rotor Campbell CSV header"
+grep -q "^spin-up to" r.txt && grep -q "flap1" r.txt || fail "rotor summary: $(cat r.txt)"
+printf 'x,axialStiffness,torsionalStiffness,bendingStiffness2,bendingStiffness3,massPerLength\n0,1,1,1,1,1\n1,1,1,-1,1,1\n' > bad.csv
+err=$("$rotor" --table bad.csv --out r2.csv --campbell-out rc2.csv 2>&1 > /dev/null)
+status=$?
+[ "$status" -eq 1 ] || fail "rotor with a bad table: exit $status, expected 1"
+echo "$err" | grep -q "bad.csv line 3" && echo "$err" | grep -q "bendingStiffness2" ||
+  fail "rotor with a bad table: message does not name the line and column: $err"
+[ ! -e r2.csv ] && [ ! -e rc2.csv ] || fail "rotor with a bad table wrote its outputs" 
 # --out itself: empty, a directory, a missing directory.
-for program in "$spinup" "$princeton" "$campbell" "$bin/flexible_arm/flexible_arm"; do
+for program in "$spinup" "$princeton" "$campbell" "$bin/flexible_arm/flexible_arm" "$rotor"; do
   for out in "" . /nonexistent-dir/x.csv; do
     err=$("$program" --out "$out" 2>&1 > /dev/null)
     status=$?

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <utility>
@@ -136,6 +137,17 @@ void CommandLine::addOutputPath(const std::string& flag, std::string& target,
     add({flag, "PATH", help + " (default " + target + ")",
          [&target, flag](const std::string& text) {
              if (text.empty()) throw UsageError(flag + " needs a file path; got ''");
+             target = text;
+         },
+         nullptr});
+}
+
+void CommandLine::addInputPath(const std::string& flag, std::string& target,
+                               const std::string& help) {
+    add({flag, "PATH", help + " (default " + target + ")",
+         [&target, flag](const std::string& text) {
+             if (!std::ifstream(text))
+                 throw UsageError(flag + " needs a readable file; cannot read '" + text + "'");
              target = text;
          },
          nullptr});

@@ -60,6 +60,8 @@ public:
                    std::vector<std::string> choices, const std::string& help);
     /** A path to write; must not be empty (it is opened before any work starts). */
     void addOutputPath(const std::string& flag, std::string& target, const std::string& help);
+    /** A file the example reads: it must exist and be readable when the flag is parsed. */
+    void addInputPath(const std::string& flag, std::string& target, const std::string& help);
     /** A flag without value that sets `target` to true. */
     void addSwitch(const std::string& flag, bool& target, const std::string& help);
 

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     CommandLine command("rotor",
                         "A pretwisted, tapered blade from a station table on a hub with precone: "
                         "spin-up history and the rotor's Campbell diagram.");
-    command.addOutputPath("--table", options.bladeTable, "blade station table (CSV)");
+    command.addInputPath("--table", options.bladeTable, "blade station table (CSV)");
     command.addCount("--beams", options.beams, 1, 50, "beams in series along the blade");
     command.addCount("--modes", options.bendingModes, 1, 20,
                      "normal modes per bending family (flap, lag) per beam");

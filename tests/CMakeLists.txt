@@ -56,7 +56,6 @@ flexbeam_simbody_test(test_beam_series)
 flexbeam_simbody_test(test_flexible_double_pendulum)
 flexbeam_simbody_test(test_distributed_load)
 flexbeam_simbody_test(test_linearization)
-flexbeam_simbody_test(test_parallel_sweep)
 
 # The installed package works for a client project outside the source tree.
 if(NOT FLEXBEAM_SANITIZE)

@@ -107,7 +107,8 @@ eval sweep "$rotor" --omega 1e3 $numbers
 eval sweep "$rotor" --T 0 -1 $numbers
 sweep "$rotor" --table /nonexistent/blade.csv ""
 # rotor: the CSV headers, the summary and the Campbell table; a bad table row names its line.
-"$rotor" --duration 0.2 --out r.csv --campbell-out rc.csv > r.txt || fail "rotor exited $?"
+"$rotor" --duration 0.2 --modes 1 --torsion-modes 0 --elements 4 --out r.csv --campbell-out rc.csv > r.txt ||
+  fail "rotor exited $?"
 [ "$(head -1 r.csv)" = "t,hub_angle_rad,hub_rate_rad_s,tip_flap_m,tip_lag_m,tip_twist_rad,root_torsion_Nm,root_flap_moment_Nm,root_lag_moment_Nm,root_axial_force_N,hub_torque_Nm,energy_J" ] ||
   fail "rotor CSV header"
 [ "$(head -1 rc.csv)" = "spin_rad_s,family,mode,frequency_rad_s" ] || fail "rotor Campbell CSV header"

@@ -6,7 +6,8 @@
 //    on the tip's flap and lag history within a stated tolerance;
 //  - at zero speed without gravity, the linearized rotor's frequencies are the clamped-free
 //    frequencies of the blade model;
-//  - the Campbell diagram stiffens flap with speed; bad options are refused.
+//  - the Campbell diagram stiffens flap with speed; the library's spin-up Motion follows its
+//    law; bad options are refused.
 
 #include <gtest/gtest.h>
 
@@ -16,6 +17,7 @@
 
 #include "Rotor.h"
 #include "flexbeam/ReducedBeam.h"
+#include "flexbeam/SpinUpMotion.h"
 
 namespace flexbeam {
 namespace {
@@ -61,7 +63,9 @@ double relativeDifference(const RotorRun& a, const RotorRun& b, double RotorSamp
 }
 
 TEST(Rotor, CoarseAndFineModelsAgree) {
-    RotorOptions coarse = shortSpinUp(), fine = shortSpinUp();
+    RotorOptions coarse = shortSpinUp();
+    coarse.duration = 1.0;  // the spin-up itself, where the blade's response is the largest
+    RotorOptions fine = coarse;
     fine.bendingModes = 3, fine.torsionModes = 2, fine.elements = 12;
     const RotorRun c = examples::runRotorSpinUp(coarse), f = examples::runRotorSpinUp(fine);
     ASSERT_EQ(c.samples.size(), f.samples.size());
@@ -113,6 +117,49 @@ TEST(Rotor, FlapStiffensWithSpeed) {
     const double s6 = (std::pow(diagram[2].flap[0], 2) - std::pow(diagram[0].flap[0], 2)) / 36;
     EXPECT_GT(s3, 1);
     EXPECT_NEAR(s6 / s3, 1, 0.05);
+}
+
+TEST(Rotor, SpinUpMotionFollowsTheLawAndRefusesOtherMobilizers) {
+    // flexbeam::prescribeSpinUp on a plain Pin: Simbody's prescribed q, u and udot are the
+    // law's, and the law's rate and acceleration are its angle's derivatives.
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    const SimTK::Body::Rigid body(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1)));
+    SimTK::MobilizedBody::Pin pin(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+    const SpinUpLaw law{6.0, 2.0};
+    prescribeSpinUp(pin, law);
+    SimTK::State state = system.realizeTopology();
+    for (double t : {0.0, 0.3, 1.0, 1.9, 2.0, 3.5}) {
+        state.setTime(t);
+        system.realize(state, SimTK::Stage::Time);
+        system.prescribe(state);
+        system.realize(state, SimTK::Stage::Acceleration);
+        double angle, rate, acceleration;
+        law.evaluate(t, angle, rate, acceleration);
+        EXPECT_DOUBLE_EQ(pin.getOneQ(state, 0), angle) << "t " << t;
+        EXPECT_DOUBLE_EQ(pin.getOneU(state, 0), rate) << "t " << t;
+        EXPECT_NEAR(pin.getOneUDot(state, 0), acceleration, 1e-12) << "t " << t;
+        const double h = 1e-6;
+        double a1, r1, c1, a0, r0, c0;
+        law.evaluate(t + h, a1, r1, c1);
+        law.evaluate(t - h, a0, r0, c0);
+        if (t > 0 && std::abs(t - 2.0) > 1e-3) {  // smooth away from the start and the end
+            EXPECT_NEAR((a1 - a0) / (2 * h), rate, 1e-8) << "t " << t;
+            EXPECT_NEAR((r1 - r0) / (2 * h), acceleration, 1e-7) << "t " << t;
+        }
+    }
+    double angle, rate, acceleration;
+    law.evaluate(2.0, angle, rate, acceleration);
+    EXPECT_DOUBLE_EQ(rate, 6.0);
+    EXPECT_DOUBLE_EQ(acceleration, 0.0);
+    EXPECT_DOUBLE_EQ(angle, 6.0 * 1.0);  // Omega (T - T / 2)
+    law.evaluate(1.0, angle, rate, acceleration);
+    EXPECT_NEAR(acceleration, 2 * 6.0 / 2.0, 1e-12);  // the peak, 2 Omega / T, at T / 2
+
+    SimTK::MobilizedBody::Ball ball(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+    EXPECT_THROW(prescribeSpinUp(ball, law), std::invalid_argument);
+    EXPECT_THROW(prescribeSpinUp(pin, SpinUpLaw{1.0, 0.0}), std::invalid_argument);
+    EXPECT_THROW(prescribeSpinUp(pin, SpinUpLaw{std::nan(""), 1.0}), std::invalid_argument);
 }
 
 TEST(Rotor, RefusesBadOptions) {

@@ -63,12 +63,17 @@ CampbellPoint calcCampbellPoint(double spin, const CampbellOptions& o) {
     const SystemLinearization linear(beams, state);
     CampbellPoint point;
     point.spin = spin;
-    for (const SystemMode& mode : linear.getVibrationModes()) {
-        std::array<double, 4> energy{};
-        for (int b = 0; b < series.size(); ++b) {
-            const std::array<double, 4> e = series.getBeam(b).calcModeFamilyEnergies(linear, mode);
-            for (int f = 0; f < 4; ++f) energy[f] += e[f];
-        }
+    const std::vector<SystemMode> modes = linear.getVibrationModes();
+    std::vector<std::array<double, 4>> energies(modes.size(), std::array<double, 4>{});
+    for (int b = 0; b < series.size(); ++b) {
+        const std::vector<std::array<double, 4>> e =
+            series.getBeam(b).calcModeFamilyEnergies(linear, modes);
+        for (std::size_t m = 0; m < modes.size(); ++m)
+            for (int f = 0; f < 4; ++f) energies[m][f] += e[m][f];
+    }
+    for (std::size_t m = 0; m < modes.size(); ++m) {
+        const SystemMode& mode = modes[m];
+        const std::array<double, 4>& energy = energies[m];
         int family = 0;
         for (int f = 1; f < 4; ++f)
             if (energy[f] > energy[family]) family = f;

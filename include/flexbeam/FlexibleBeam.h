@@ -136,6 +136,10 @@ public:
     unit modal amplitude squared]. Energies of beams in series add up. */
     std::array<double, 4> calcModeFamilyEnergies(const SystemLinearization& linearization,
                                                  const SystemMode& mode) const;
+    /** The same for several modes at once (the section geometry is evaluated once for all:
+    what a Campbell diagram labelling every mode wants). */
+    std::vector<std::array<double, 4>> calcModeFamilyEnergies(
+        const SystemLinearization& linearization, const std::vector<SystemMode>& modes) const;
     /** The family of the largest energy: how a Campbell diagram labels a mode flap, lag or
     torsion. */
     ModeFamily classifyMode(const SystemLinearization& linearization, const SystemMode& mode) const;

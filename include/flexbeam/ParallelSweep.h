@@ -6,7 +6,7 @@ Independent points of a study (the speeds of a Campbell diagram, the cases of a 
 computed on every core, one point at a time per thread. Each point must build what it changes
 for itself, its own MultibodySystem and State included: Simbody systems are not shared between
 threads, but separate ones may run concurrently, and then give bitwise the results of the
-sequential run (tests/test_parallel_sweep.cpp). A ReducedBeam may be shared: it is immutable.
+sequential run (tests/test_linearization.cpp, ParallelSweep.*). A ReducedBeam may be shared: it is immutable.
 
 @code
   std::vector<double> speeds = {0, 2, 4, 6};

@@ -62,36 +62,50 @@ Eigen::Matrix<std::complex<double>, 6, 1> FlexibleBeam::calcModeDeflection(
     return deflectionAt(getModel(), x, differenceMode(*this, linearization, mode));
 }
 
-std::array<double, 4> FlexibleBeam::calcModeFamilyEnergies(
-    const SystemLinearization& linearization, const SystemMode& mode) const {
-    const ModeCoordinates d = differenceMode(*this, linearization, mode);
-    std::array<double, 4> energy{};
+std::vector<std::array<double, 4>> FlexibleBeam::calcModeFamilyEnergies(
+    const SystemLinearization& linearization, const std::vector<SystemMode>& modes) const {
+    std::vector<ModeCoordinates> coordinates;
+    for (const SystemMode& mode : modes)
+        coordinates.push_back(differenceMode(*this, linearization, mode));
+    std::vector<std::array<double, 4>> energies(modes.size(), std::array<double, 4>{});
+    if (modes.empty()) return energies;
     // 16 pieces per segment, 5 Gauss points each: the deflection is a cubic per finite element,
     // so the sum converges fast; a share needs a few digits. The section's moments are about
     // the axis, in b2, b3 (the cross terms of an offset or twisted section are left out: they
-    // belong to no one family).
+    // belong to no one family). The pose Jacobian at each point is formed once for all modes.
     const int pieces = 16;
+    const Eigen::VectorXd& q0 = coordinates.front().q0;
     double start = 0;
     for (const BeamSegment& segment : getModel().getDefinition().segments) {
         const double h = segment.length / pieces;
         for (int p = 0; p < pieces; ++p)
             for (const model::GaussPoint& g : model::gaussLegendre5()) {
-                const double s = (p + g.xi) * h, x = start + s, w = 0.5 * g.weight * h;
+                const double s = (p + g.xi) * h, w = 0.5 * g.weight * h;
+                const double x = std::min(start + s, getModel().getLength());
                 const model::ReferenceSection r = model::toReferenceAxes(segment.sectionAt(s));
-                const Eigen::Matrix<std::complex<double>, 6, 1> D =
-                    deflectionAt(getModel(), std::min(x, getModel().getLength()), d);
-                const auto sq = [&](int i) { return std::norm(D(i)); };
-                energy[int(ModeFamily::Axial)] += w * r.massPerLength * sq(3);
-                energy[int(ModeFamily::BendingB2)] +=
-                    w * (r.massPerLength * sq(4) + r.secondMomentYY * sq(2));
-                energy[int(ModeFamily::BendingB3)] +=
-                    w * (r.massPerLength * sq(5) + r.secondMomentZZ * sq(1));
-                energy[int(ModeFamily::Torsion)] +=
-                    w * (r.secondMomentYY + r.secondMomentZZ) * sq(0);
+                const Eigen::Matrix<std::complex<double>, 6, Eigen::Dynamic> J =
+                    getModel().calcSectionPoseJacobian(x, q0).cast<std::complex<double>>();
+                for (std::size_t m = 0; m < modes.size(); ++m) {
+                    const Eigen::Matrix<std::complex<double>, 6, 1> D = J * coordinates[m].dq;
+                    const auto sq = [&](int i) { return std::norm(D(i)); };
+                    std::array<double, 4>& energy = energies[m];
+                    energy[int(ModeFamily::Axial)] += w * r.massPerLength * sq(3);
+                    energy[int(ModeFamily::BendingB2)] +=
+                        w * (r.massPerLength * sq(4) + r.secondMomentYY * sq(2));
+                    energy[int(ModeFamily::BendingB3)] +=
+                        w * (r.massPerLength * sq(5) + r.secondMomentZZ * sq(1));
+                    energy[int(ModeFamily::Torsion)] +=
+                        w * (r.secondMomentYY + r.secondMomentZZ) * sq(0);
+                }
             }
         start += segment.length;
     }
-    return energy;
+    return energies;
+}
+
+std::array<double, 4> FlexibleBeam::calcModeFamilyEnergies(
+    const SystemLinearization& linearization, const SystemMode& mode) const {
+    return calcModeFamilyEnergies(linearization, std::vector<SystemMode>{mode}).front();
 }
 
 ModeFamily FlexibleBeam::classifyMode(const SystemLinearization& linearization,

@@ -282,6 +282,9 @@ TEST(Linearization, ModeDeflectionAndFamiliesTellBendingFromTorsion) {
         const std::array<double, 4> single = clamped.beam.calcModeFamilyEnergies(linear, modes[m]);
         for (int f = 0; f < 4; ++f) EXPECT_EQ(batch[m][f], single[f]) << "mode " << m;
     }
+    const std::vector<ModeFamily> families = clamped.beam.classifyModes(linear, modes);
+    for (std::size_t m = 0; m < modes.size(); ++m)
+        EXPECT_EQ(families[m], clamped.beam.classifyMode(linear, modes[m])) << "mode " << m;
     // At the root the section is clamped: no deflection.
     EXPECT_LT(clamped.beam.calcModeDeflection(linear, modes[0], 0.0).norm(), 1e-9);
 }

@@ -2,7 +2,6 @@
 
 #include <Simbody.h>
 
-#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -64,24 +63,13 @@ CampbellPoint calcCampbellPoint(double spin, const CampbellOptions& o) {
     CampbellPoint point;
     point.spin = spin;
     const std::vector<SystemMode> modes = linear.getVibrationModes();
-    std::vector<std::array<double, 4>> energies(modes.size(), std::array<double, 4>{});
-    for (int b = 0; b < series.size(); ++b) {
-        const std::vector<std::array<double, 4>> e =
-            series.getBeam(b).calcModeFamilyEnergies(linear, modes);
-        for (std::size_t m = 0; m < modes.size(); ++m)
-            for (int f = 0; f < 4; ++f) energies[m][f] += e[m][f];
-    }
+    const std::vector<ModeFamily> families = series.classifyModes(linear, modes);
     for (std::size_t m = 0; m < modes.size(); ++m) {
-        const SystemMode& mode = modes[m];
-        const std::array<double, 4>& energy = energies[m];
-        int family = 0;
-        for (int f = 1; f < 4; ++f)
-            if (energy[f] > energy[family]) family = f;
-        switch (ModeFamily(family)) {
-            case ModeFamily::BendingB3: point.flap.push_back(mode.frequency); break;
-            case ModeFamily::BendingB2: point.lag.push_back(mode.frequency); break;
-            case ModeFamily::Torsion: point.torsion.push_back(mode.frequency); break;
-            case ModeFamily::Axial: point.axial.push_back(mode.frequency); break;
+        switch (families[m]) {
+            case ModeFamily::BendingB3: point.flap.push_back(modes[m].frequency); break;
+            case ModeFamily::BendingB2: point.lag.push_back(modes[m].frequency); break;
+            case ModeFamily::Torsion: point.torsion.push_back(modes[m].frequency); break;
+            case ModeFamily::Axial: point.axial.push_back(modes[m].frequency); break;
         }
     }
     if (point.flap.size() < 2 || point.lag.size() < 2)

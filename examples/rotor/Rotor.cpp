@@ -2,7 +2,6 @@
 
 #include <Simbody.h>
 
-#include <array>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -138,21 +137,11 @@ std::vector<RotorCampbellPoint> calcRotorCampbell(const RotorOptions& o,
         RotorCampbellPoint point;
         point.spin = spins[i];
         const std::vector<SystemMode> modes = linear.getVibrationModes();
-        std::vector<std::array<double, 4>> energies(modes.size(), std::array<double, 4>{});
-        for (int b = 0; b < rotor.series().size(); ++b) {
-            const auto e = rotor.series().getBeam(b).calcModeFamilyEnergies(linear, modes);
-            for (std::size_t m = 0; m < modes.size(); ++m)
-                for (int f = 0; f < 4; ++f) energies[m][f] += e[m][f];
-        }
-        for (std::size_t m = 0; m < modes.size(); ++m) {
-            const SystemMode& mode = modes[m];
-            const std::array<double, 4>& energy = energies[m];
-            int family = 0;
-            for (int f = 1; f < 4; ++f)
-                if (energy[f] > energy[family]) family = f;
-            std::vector<double>* into[] = {&point.axial, &point.lag, &point.flap, &point.torsion};
-            into[family]->push_back(mode.frequency);
-        }
+        const std::vector<ModeFamily> families = rotor.series().classifyModes(linear, modes);
+        // ModeFamily order: axial, bending along b2 (lag), along b3 (flap), torsion.
+        std::vector<double>* into[] = {&point.axial, &point.lag, &point.flap, &point.torsion};
+        for (std::size_t m = 0; m < modes.size(); ++m)
+            into[int(families[m])]->push_back(modes[m].frequency);
         return point;
     }, threads);
 }

@@ -58,6 +58,10 @@ struct FlexibleBeamOptions {
     static constexpr double kMinBodyMassFraction = 1e-6;
 };
 
+/** The family holding the largest of `energies` (indexed by int(ModeFamily), e.g. from
+FlexibleBeam::calcModeFamilyEnergies). */
+ModeFamily dominantFamily(const std::array<double, 4>& energies);
+
 class FlexibleBeam {
 public:
     /** Root clamped to the existing body `frameBody` at X_FB. */
@@ -143,6 +147,8 @@ public:
     /** The family of the largest energy: how a Campbell diagram labels a mode flap, lag or
     torsion. */
     ModeFamily classifyMode(const SystemLinearization& linearization, const SystemMode& mode) const;
+    std::vector<ModeFamily> classifyModes(const SystemLinearization& linearization,
+                                          const std::vector<SystemMode>& modes) const;
 
     /** The model's validity range, ReducedBeam::kMaxTipRotation: the tip section's rotation
     relative to the beam frame, |vartheta(L)| (docs/simbody.md §5). */

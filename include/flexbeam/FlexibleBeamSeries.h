@@ -44,6 +44,11 @@ public:
     /** Its component along the root's axis b1: the series' tip twist [rad]. */
     SimTK::Real calcTipTwist(const SimTK::State& state) const;
 
+    /** The family of each mode of `linearization` over the whole series: every beam's
+    FlexibleBeam::calcModeFamilyEnergies summed, then the largest (dominantFamily). */
+    std::vector<ModeFamily> classifyModes(const SystemLinearization& linearization,
+                                          const std::vector<SystemMode>& modes) const;
+
 private:
     void appendRest(FlexibleBeamSubsystem& beams, const std::vector<BeamDefinition>& pieces,
                     const ReductionOptions& options, const FlexibleBeamOptions& bodyOptions);

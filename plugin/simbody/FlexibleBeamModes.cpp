@@ -108,13 +108,24 @@ std::array<double, 4> FlexibleBeam::calcModeFamilyEnergies(
     return calcModeFamilyEnergies(linearization, std::vector<SystemMode>{mode}).front();
 }
 
-ModeFamily FlexibleBeam::classifyMode(const SystemLinearization& linearization,
-                                      const SystemMode& mode) const {
-    const std::array<double, 4> shares = calcModeFamilyEnergies(linearization, mode);
+ModeFamily dominantFamily(const std::array<double, 4>& energies) {
     int largest = 0;
     for (int f = 1; f < 4; ++f)
-        if (shares[f] > shares[largest]) largest = f;
+        if (energies[f] > energies[largest]) largest = f;
     return ModeFamily(largest);
+}
+
+ModeFamily FlexibleBeam::classifyMode(const SystemLinearization& linearization,
+                                      const SystemMode& mode) const {
+    return dominantFamily(calcModeFamilyEnergies(linearization, mode));
+}
+
+std::vector<ModeFamily> FlexibleBeam::classifyModes(const SystemLinearization& linearization,
+                                                    const std::vector<SystemMode>& modes) const {
+    std::vector<ModeFamily> families;
+    for (const std::array<double, 4>& e : calcModeFamilyEnergies(linearization, modes))
+        families.push_back(dominantFamily(e));
+    return families;
 }
 
 }  // namespace flexbeam

@@ -1,5 +1,6 @@
 #include "flexbeam/FlexibleBeamSeries.h"
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -53,6 +54,19 @@ SimTK::Vec3 FlexibleBeamSeries::calcTipRotationVectorInRootFrame(const SimTK::St
 
 SimTK::Real FlexibleBeamSeries::calcTipTwist(const SimTK::State& state) const {
     return calcTipRotationVectorInRootFrame(state)[0];
+}
+
+std::vector<ModeFamily> FlexibleBeamSeries::classifyModes(
+    const SystemLinearization& linearization, const std::vector<SystemMode>& modes) const {
+    std::vector<std::array<double, 4>> total(modes.size(), std::array<double, 4>{});
+    for (const FlexibleBeam& beam : beams_) {
+        const std::vector<std::array<double, 4>> e = beam.calcModeFamilyEnergies(linearization, modes);
+        for (std::size_t m = 0; m < modes.size(); ++m)
+            for (int f = 0; f < 4; ++f) total[m][f] += e[m][f];
+    }
+    std::vector<ModeFamily> families;
+    for (const std::array<double, 4>& e : total) families.push_back(dominantFamily(e));
+    return families;
 }
 
 }  // namespace flexbeam

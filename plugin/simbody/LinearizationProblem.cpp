@@ -93,20 +93,24 @@ Eigen::VectorXd LinearizationProblem::calcDerivative() const {
     return f;
 }
 
-Eigen::VectorXd LinearizationProblem::calcDerivative(const Eigen::VectorXd& dy) const {
+const SimTK::State& LinearizationProblem::displaced(const Eigen::VectorXd& dy,
+                                                    SimTK::Stage stage) const {
     work_.updY() = base_.getY();
     setFreeValues(work_, getFreeValues(base_) + dy);
-    system_.realize(work_, Stage::Acceleration);
+    system_.realize(work_, stage);
+    return work_;
+}
+
+Eigen::VectorXd LinearizationProblem::calcDerivative(const Eigen::VectorXd& dy) const {
+    const SimTK::Vector& ydot = displaced(dy, Stage::Acceleration).getYDot();
     Eigen::VectorXd f(free_.size());
-    for (std::size_t i = 0; i < free_.size(); ++i) f(i) = work_.getYDot()[free_[i]];
+    for (std::size_t i = 0; i < free_.size(); ++i) f(i) = ydot[free_[i]];
     return f;
 }
 
 Eigen::VectorXd LinearizationProblem::calcConstraintErrors(const Eigen::VectorXd& dy) const {
-    work_.updY() = base_.getY();
-    setFreeValues(work_, getFreeValues(base_) + dy);
-    system_.realize(work_, Stage::Velocity);
-    const SimTK::Vector &qErr = work_.getQErr(), &uErr = work_.getUErr();
+    const SimTK::State& s = displaced(dy, Stage::Velocity);
+    const SimTK::Vector &qErr = s.getQErr(), &uErr = s.getUErr();
     Eigen::VectorXd errors(qErr.size() + uErr.size());
     for (int i = 0; i < qErr.size(); ++i) errors(i) = qErr[i];
     for (int i = 0; i < uErr.size(); ++i) errors(qErr.size() + i) = uErr[i];

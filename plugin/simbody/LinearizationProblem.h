@@ -46,6 +46,9 @@ public:
     void setFreeValues(SimTK::State& state, const Eigen::VectorXd& values) const;
 
 private:
+    /** The base state displaced by `dy` on the free states, the beams' constraints projected,
+    realized to `stage` (the one work state). */
+    const SimTK::State& displaced(const Eigen::VectorXd& dy, SimTK::Stage stage) const;
     /** Simbody's position then velocity constraint errors at the displaced state. */
     Eigen::VectorXd calcConstraintErrors(const Eigen::VectorXd& dy) const;
     /** The difference step along a unit direction over the free states. */

@@ -83,7 +83,12 @@ RigidChainResult runRigidChainSpinUp(
             return examples::SpinUpSample{s.getTime(), tipInHub[1], tipInHub[0] - kLength,
                                           hub.getOneQ(s, 0), chain.calcRootMoment(s)};
         },
-        onSample);
+        onSample,
+        [&](const State& s) {
+            return examples::TipTransverseMotion{
+                tip.findStationLocationInAnotherBody(s, chain.tipStation, hub)[1],
+                tip.findStationVelocityInAnotherBody(s, chain.tipStation, hub)[1]};
+        });
 }
 
 }  // namespace benchmarks

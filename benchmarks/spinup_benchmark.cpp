@@ -49,6 +49,9 @@ struct Settings {
     int maxSegments = 128;
     int spatialMaxSegments = 16;  ///< finest undamped chain of the spatial section
     bool quick = false;
+    /** Planar runs observe the tip at the integrator's steps (SpinUpRun::observeSteps) unless
+    --reports asks for the spinup example's 100 Hz interpolated reports. */
+    bool reports = false;
     double duration = 20;
     std::string section = "all";
 };
@@ -69,6 +72,7 @@ std::string shortNumber(double x) {
 
 Row measureBeam(const Settings& settings, SpinUpOptions options, const std::string& model) {
     options.run.duration = settings.duration;
+    options.run.observeSteps = !settings.reports;
     SpinUpResult result;
     const Timed t = timeMedian([&] { result = flexbeam::examples::runSpinUp(options); },
                                settings.runs, settings.budget);
@@ -91,6 +95,7 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
     options.run.accuracy = accuracy;
     options.stiffnessDamping = stiffnessDamping;
     options.run.duration = settings.duration;
+    options.run.observeSteps = !settings.reports;
     options.run.integrator = integrator;
     flexbeam::benchmarks::RigidChainResult result;
     const Timed t = timeMedian(
@@ -178,11 +183,12 @@ struct RigidBodyOnPin {
     }
 };
 
-/** The rigid body integrated and reported exactly as the beam (integrateSpinUp, the beam's
+/** The rigid body integrated and observed exactly as the beam (integrateSpinUp, the beam's
 default run settings), so that the two times differ only by the model. */
-Timed timeRigidBodySpinUp(const Settings& settings) {
+Timed timeRigidBodySpinUp(const Settings& settings, bool reports) {
     flexbeam::examples::SpinUpRun run = SpinUpOptions().run;
     run.duration = settings.duration;
+    run.observeSteps = !reports;
     return timeMedian(
         [&] {
             RigidBodyOnPin rigid;
@@ -191,7 +197,8 @@ Timed timeRigidBodySpinUp(const Settings& settings) {
                 [](const SimTK::State& s) {
                     return flexbeam::examples::SpinUpSample{s.getTime(), 0, 0, 0, 0};
                 },
-                nullptr);
+                nullptr,
+                [](const SimTK::State&) { return flexbeam::examples::TipTransverseMotion{0, 0}; });
         },
         settings.runs, settings.budget);
 }
@@ -353,7 +360,7 @@ void measureSeriesScaling(const Settings& settings) {
 void measurePriceOfFlexibility(const Settings& settings) {
     const Row beam = measureBeam(settings, beamOptions(1, 2), "FlexBeam");
     const Row recommended = measureBeam(settings, recommendedOptions(1, 2), "FlexBeam");
-    const Timed rigid = timeRigidBodySpinUp(settings);
+    const Timed rigid = timeRigidBodySpinUp(settings, settings.reports);
     RigidBodyOnPin rigidModel;
     const double rigidEvaluation = secondsPerEvaluation(rigidModel.system, settings);
     const double beamEvaluation = beamSecondsPerEvaluation(beamOptions(1, 2), settings);
@@ -364,6 +371,26 @@ void measurePriceOfFlexibility(const Settings& settings) {
                 1e6 * beamEvaluation, 1e6 * rigidEvaluation, beamEvaluation / rigidEvaluation);
     std::printf("  recommended setting (cpodes, beta = 1e-3): whole run %.3f s: ratio %.1f\n",
                 recommended.seconds, recommended.seconds / rigid.medianSeconds);
+
+    // What the spinup example's 100 Hz reports add: each is an interpolated State (a State copy
+    // in Simbody) realized through Report and sampled. The same run with and without them.
+    Settings other = settings;
+    other.reports = !settings.reports;
+    const Row beamOther = measureBeam(other, beamOptions(1, 2), "FlexBeam");
+    const Timed rigidOther = timeRigidBodySpinUp(other, other.reports);
+    const double reportCount = std::round(settings.duration / SpinUpOptions().run.reportInterval) + 1;
+    const double beamWith = settings.reports ? beam.seconds : beamOther.seconds;
+    const double beamWithout = settings.reports ? beamOther.seconds : beam.seconds;
+    const double rigidWith = settings.reports ? rigid.medianSeconds : rigidOther.medianSeconds;
+    const double rigidWithout = settings.reports ? rigidOther.medianSeconds : rigid.medianSeconds;
+    std::printf("  the spinup example's %.0f reports (every %g s) add %.3f s to the beam's run "
+                "(%.0f us each) and %.3f s to the rigid body's (%.0f us each); the other runs of "
+                "this benchmark %s\n",
+                reportCount, SpinUpOptions().run.reportInterval, beamWith - beamWithout,
+                1e6 * (beamWith - beamWithout) / reportCount, rigidWith - rigidWithout,
+                1e6 * (rigidWith - rigidWithout) / reportCount,
+                settings.reports ? "include them (--reports)"
+                                 : "observe the integrator's steps instead (no reports)");
 }
 
 /** Explicit Runge-Kutta-Merson against implicit CPodes (BDF), undamped and damped. */
@@ -395,6 +422,8 @@ void printHeadline(const Settings& settings) {
     std::vector<Row> chains;
     for (int n : {8, 16, 32}) chains.push_back(measureChain(settings, n, "rkmerson"));
     for (int n : {8, 16, 32, 64}) chains.push_back(measureChain(settings, n, "cpodes", 1e-6, 1e-3));
+    // Each model is offered the same looser accuracy: the cheapest row in a band may be either.
+    for (int n : {16, 32, 64}) chains.push_back(measureChain(settings, n, "cpodes", 1e-4, 1e-3));
     const double d16 = chains[1].maxDeflection, d32 = chains[2].maxDeflection;
     const double reference = (32.0 * 32 * d32 - 16.0 * 16 * d16) / (32.0 * 32 - 16.0 * 16);
 
@@ -408,14 +437,22 @@ void printHeadline(const Settings& settings) {
         beams.push_back(measureBeam(settings, beamOptions(bm.first, bm.second), "FlexBeam"));
     for (const auto& bm : std::vector<std::pair<int, int>>{{1, 1}, {1, 2}, {2, 1}, {2, 2}, {4, 1}, {4, 2}})
         beams.push_back(measureBeam(settings, recommendedOptions(bm.first, bm.second), "FlexBeam"));
-    for (int b : {1, 2}) {
+    for (int b : {1, 2, 4}) {
         SpinUpOptions o = recommendedOptions(b, 1);
         o.run.accuracy = 1e-4;
         beams.push_back(measureBeam(settings, o, "FlexBeam"));
     }
+    for (int b : {1, 2}) {
+        SpinUpOptions o = beamOptions(b, 1);
+        o.run.accuracy = 1e-4;
+        beams.push_back(measureBeam(settings, o, "FlexBeam"));
+    }
     std::printf("Headline: spin-up, %.0f s simulated; accuracy 1e-6 unless acc; inextensible axis "
-                "unless 'dynamic axial'; undamped unless beta (D = beta K, joints c = beta k).\n",
-                settings.duration);
+                "unless 'dynamic axial'; undamped unless beta (D = beta K, joints c = beta k); "
+                "%s.\n",
+                settings.duration,
+                settings.reports ? "100 Hz interpolated reports, as the spinup example"
+                                 : "the tip observed at the integrator's steps (no reports)");
     std::printf("Reference (Richardson, rkmerson chains of 16 and 32 segments): %.6f m\n\n",
                 reference);
     printRows(join(beams, chains), reference);
@@ -623,6 +660,10 @@ int main(int argc, char** argv) {
     command.addSwitch("--quick", settings.quick,
                       "smoke run: 2 s simulated, few cases, one run each (numbers not "
                       "meaningful)");
+    command.addSwitch("--reports", settings.reports,
+                      "time the planar runs with the spinup example's 100 Hz interpolated "
+                      "reports (default: the tip observed at the integrator's steps, its peak "
+                      "interpolated between them)");
     command.addChoice("--section", settings.section,
                       {"all", "accuracy", "linear", "series", "flexibility", "integrators",
                        "spatial", "loads", "headline"},

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "SpinUp.h"
+#include "StepPeak.h"
 
 namespace flexbeam {
 namespace {
@@ -41,6 +42,69 @@ TEST(SpinUp, OneBeamTwoModesMatchesTheConvergedSolution) {
     EXPECT_LT(r.maxDeflection, 0);  // a lag
     EXPECT_NEAR(r.maxDeflection / -0.534, 1, 0.015);
     EXPECT_NEAR(r.timeOfMax, 6.8, 0.3);
+}
+
+TEST(StepPeak, IsExactForACubicSignal) {
+    // y = t - t^3 on [0, 1]: the Hermite cubic is the signal itself; its maximum 2/(3 sqrt 3) is
+    // at 1/sqrt 3, between the two ends where y = 0.
+    const double t = 1 / std::sqrt(3.0);
+    const examples::SignalPeak up = examples::largestOnStep({0, 0, 1}, {1, 0, -2});
+    EXPECT_NEAR(up.t, t, 1e-15);
+    EXPECT_NEAR(up.y, 2 * t / 3, 1e-15);
+    // The same shifted in time and negated: the largest |y| is the minimum.
+    const examples::SignalPeak down = examples::largestOnStep({2, 0, -1}, {3, 0, 2});
+    EXPECT_NEAR(down.t, 2 + t, 1e-15);
+    EXPECT_NEAR(down.y, -2 * t / 3, 1e-15);
+    // A monotone step: the larger end. A step of no length: its end.
+    EXPECT_EQ(examples::largestOnStep({0, 1, 1}, {1, 2, 1}).y, 2);
+    EXPECT_EQ(examples::largestOnStep({1, 5, 0}, {1, 3, 0}).y, 3);
+}
+
+TEST(StepPeak, FindsASinePeakBetweenStepsToFourthOrder) {
+    // sin(3 t + phase) sampled every h on [0, 1]: the worst peak error over the phases (where
+    // the peak falls between two samples) falls as h^4.
+    double worst[2] = {0, 0};
+    for (int refinement = 0; refinement < 2; ++refinement) {
+        const double h = 0.1 / (1 << refinement);
+        const auto point = [](double t, double phase) {
+            return examples::SignalPoint{t, std::sin(3 * t + phase), 3 * std::cos(3 * t + phase)};
+        };
+        for (int p = 0; p < 64; ++p) {
+            const double phase = 0.4 + 0.01 * p;  // the peak moves through [0.05, 0.39]
+            double largest = 0;
+            for (int i = 0; i < (10 << refinement); ++i)
+                largest = std::max(largest,
+                                   examples::largestOnStep(point(i * h, phase),
+                                                           point((i + 1) * h, phase)).y);
+            worst[refinement] = std::max(worst[refinement], 1 - largest);
+        }
+    }
+    EXPECT_GT(worst[0], 0);
+    EXPECT_LE(worst[0], std::pow(3 * 0.1, 4) / 384);  // the Hermite bound max|y(4)| h^4 / 384
+    EXPECT_NEAR(worst[0] / worst[1], 16, 3);  // h^4
+}
+
+TEST(SpinUp, ObservingTheStepsGivesThePeakOfTheReports) {
+    // The same integration observed two ways: 100 Hz interpolated reports, and the integrator's
+    // own steps with the peak interpolated between them. Both see the same trajectory, so they
+    // must agree to the reports' sampling error.
+    examples::SpinUpOptions options;
+    options.modes = 1;
+    options.run.duration = 9;
+    const examples::SpinUpResult reported = examples::runSpinUp(options);
+    options.run.observeSteps = true;
+    const examples::SpinUpResult observed = examples::runSpinUp(options);
+    EXPECT_TRUE(observed.samples.empty());
+    EXPECT_FALSE(observed.diverged);
+    EXPECT_NEAR(observed.maxDeflection / reported.maxDeflection, 1, 1e-5);
+    EXPECT_NEAR(observed.timeOfMax, reported.timeOfMax, 0.01);
+    EXPECT_NEAR(observed.steps, reported.steps, 0.02 * reported.steps);
+    // Observing the steps needs the tip's motion.
+    examples::SpinUpModel model(options);
+    EXPECT_THROW(examples::integrateSpinUp(model.updSystem(), options.run,
+                                           [&](const SimTK::State& s) { return model.sample(s); },
+                                           nullptr),
+                 std::invalid_argument);
 }
 
 TEST(SpinUp, LinearFloatingFrameModelDiverges) {

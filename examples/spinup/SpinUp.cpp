@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "ReportLoop.h"
+#include "StepPeak.h"
 #include "flexbeam/SpinUpMotion.h"
 #include "Visualization.h"
 
@@ -65,6 +66,13 @@ SpinUpSample SpinUpModel::sample(const State& s) const {
                         rootMoment};
 }
 
+TipTransverseMotion SpinUpModel::calcTipTransverseMotion(const State& s) const {
+    const MobilizedBody& hub = getHub();
+    const Vec3 tipInHub = getTip().findStationLocationInAnotherBody(s, Vec3(0), hub);
+    const Vec3 rateInHub = getTip().findStationVelocityInAnotherBody(s, Vec3(0), hub);
+    return TipTransverseMotion{tipInHub[1], rateInHub[1]};
+}
+
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name, MultibodySystem& system) {
     if (name == "rkmerson") return std::unique_ptr<Integrator>(new RungeKuttaMersonIntegrator(system));
     if (name == "cpodes") return std::unique_ptr<Integrator>(new CPodesIntegrator(system));
@@ -81,30 +89,71 @@ void checkRun(const SpinUpRun& run) {
     checkReportSchedule(run.duration, run.reportInterval);
 }
 
+namespace {
+
+/** Keeps the signed value of largest magnitude and its time, and flags divergence. */
+void trackPeak(SpinUpResult& result, const SpinUpRun& run, double time, double deflection) {
+    if (std::abs(deflection) > std::abs(result.maxDeflection))
+        result.maxDeflection = deflection, result.timeOfMax = time;
+    result.diverged = std::isfinite(run.divergenceLimit) &&
+                      (!std::isfinite(deflection) || std::abs(deflection) > run.divergenceLimit);
+}
+
+/** SpinUpRun::observeSteps: the tip at every step end, the peak between steps (StepPeak.h). */
+void observeSteps(const MultibodySystem& system, Integrator& integrator, const SpinUpRun& run,
+                  const std::function<TipTransverseMotion(const State&)>& tip,
+                  SpinUpResult& result) {
+    const auto observe = [&](const State& s) {
+        system.realize(s, Stage::Velocity);
+        const TipTransverseMotion m = tip(s);
+        return SignalPoint{s.getTime(), m.deflection, m.rate};
+    };
+    SignalPoint previous = observe(integrator.getState());
+    trackPeak(result, run, previous.t, previous.y);
+    while (!result.diverged && integrator.getTime() < run.duration) {
+        integrator.stepTo(run.duration);
+        const SignalPoint current = observe(integrator.getState());
+        const SignalPeak peak = largestOnStep(previous, current);
+        trackPeak(result, run, peak.t, peak.y);
+        if (!result.diverged) trackPeak(result, run, current.t, current.y);
+        previous = current;
+    }
+}
+
+}  // namespace
+
 SpinUpResult integrateSpinUp(MultibodySystem& system, const SpinUpRun& run,
                              const std::function<SpinUpSample(const State&)>& sample,
-                             const std::function<void(const SpinUpSample&)>& onSample) {
+                             const std::function<void(const SpinUpSample&)>& onSample,
+                             const std::function<TipTransverseMotion(const State&)>& tip) {
     checkRun(run);
+    if (run.observeSteps && !tip)
+        throw std::invalid_argument(
+            "integrateSpinUp: SpinUpRun::observeSteps needs the tip's motion (argument tip)");
     State state = system.realizeTopology();
     system.realizeModel(state);
     const std::unique_ptr<Integrator> integrator = makeIntegrator(run.integrator, system);
     integrator->setAccuracy(run.accuracy);
+    if (run.observeSteps) {
+        integrator->setReturnEveryInternalStep(true);
+        integrator->setFinalTime(run.duration);
+    }
     integrator->initialize(state);
 
     SpinUpResult result;
     result.states = state.getNY();
-    integrateWithReports(system, *integrator, run.duration, run.reportInterval,
-                         [&](const State& s) {
-        const SpinUpSample report = sample(s);
-        result.samples.push_back(report);
-        if (onSample) onSample(report);
-        if (std::abs(report.tipTransverse) > std::abs(result.maxDeflection))
-            result.maxDeflection = report.tipTransverse, result.timeOfMax = report.time;
-        result.diverged = std::isfinite(run.divergenceLimit) &&
-                          (!std::isfinite(report.tipTransverse) ||
-                           std::abs(report.tipTransverse) > run.divergenceLimit);
-        return !result.diverged;
-    });
+    if (run.observeSteps) {
+        observeSteps(system, *integrator, run, tip, result);
+    } else {
+        integrateWithReports(system, *integrator, run.duration, run.reportInterval,
+                             [&](const State& s) {
+            const SpinUpSample report = sample(s);
+            result.samples.push_back(report);
+            if (onSample) onSample(report);
+            trackPeak(result, run, report.time, report.tipTransverse);
+            return !result.diverged;
+        });
+    }
     result.steps = integrator->getNumStepsTaken();
     return result;
 }
@@ -127,7 +176,7 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
             if (visualizer) visualizer->report(s);
             return model.sample(s);
         },
-        onSample);
+        onSample, [&](const State& s) { return model.calcTipTransverseMotion(s); });
     if (visualizer && o.visualizeHold > 0)
         std::this_thread::sleep_for(std::chrono::duration<double>(o.visualizeHold));
     return result;

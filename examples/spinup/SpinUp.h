@@ -34,6 +34,12 @@ struct SpinUpRun {
     /** Stop (and report divergence) when the deflection is not finite or exceeds this [m];
     infinity: never stop. */
     double divergenceLimit = 8.0;
+    /** Benchmark mode: no reports (`samples` stays empty). The tip is observed at the
+    integrator's own steps and its peak found between them by cubic Hermite interpolation
+    (StepPeak.h), so that a timing measures the simulation and not Simbody's interpolated
+    reports, each of which copies the State (as costly as several derivative evaluations,
+    whatever the model). */
+    bool observeSteps = false;
 };
 
 /** The hub's prescribed spin-up (eq. 36). */
@@ -73,6 +79,13 @@ struct SpinUpSample {
     double rootMoment;
 };
 
+/** The tip's deflection normal to the hub's x axis, in the hub frame, and its rate measured in
+the rotating hub frame: what SpinUpRun::observeSteps observes. */
+struct TipTransverseMotion {
+    double deflection;  ///< [m]
+    double rate;        ///< [m/s]
+};
+
 struct SpinUpResult {
     std::vector<SpinUpSample> samples;
     double maxDeflection = 0;  ///< signed value of largest |tip transverse deflection| [m]
@@ -96,6 +109,9 @@ public:
     const SimTK::MobilizedBody& getTip() const { return series_->getTipBody(); }
     /** The report of state `s` (realized through Position): tip centroid in the hub frame. */
     SpinUpSample sample(const SimTK::State& s) const;
+    /** The tip centroid's transverse deflection and rate in the hub frame (`s` realized through
+    Velocity). */
+    TipTransverseMotion calcTipTransverseMotion(const SimTK::State& s) const;
 
 private:
     SimTK::MultibodySystem system_;
@@ -122,11 +138,15 @@ void checkRun(const SpinUpRun& run);
 
 /** Integrates `system` from its default state and reports every `run.reportInterval`: each
 accepted state is realized through Report, turned into a sample by `sample`, passed to
-`onSample` and tracked for the peak. Shared by the flexible beam and the benchmark's rigid chain,
-so that both do the same work per report. */
-SpinUpResult integrateSpinUp(SimTK::MultibodySystem& system, const SpinUpRun& run,
-                             const std::function<SpinUpSample(const SimTK::State&)>& sample,
-                             const std::function<void(const SpinUpSample&)>& onSample);
+`onSample` and tracked for the peak. With `run.observeSteps`, nothing is reported: `tip` is
+read at every integrator step and the peak found between steps (StepPeak.h); `tip` is then
+required (std::invalid_argument otherwise). Shared by the flexible beam and the benchmark's rigid
+chain, so that both do the same work per report. */
+SpinUpResult integrateSpinUp(
+    SimTK::MultibodySystem& system, const SpinUpRun& run,
+    const std::function<SpinUpSample(const SimTK::State&)>& sample,
+    const std::function<void(const SpinUpSample&)>& onSample,
+    const std::function<TipTransverseMotion(const SimTK::State&)>& tip = nullptr);
 
 /** Runs the benchmark; `onSample` sees each report as it is made. */
 SpinUpResult runSpinUp(const SpinUpOptions& options,

@@ -22,6 +22,27 @@ std::array<Eigen::MatrixXd, 3> zeros3(int n) {
     return {Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n)};
 }
 
+/** W_k(sigma) = ∫_0^sigma L_k, L_k the Lagrange polynomial of the k-th 5-point Gauss node on
+[0, 1] (degree 4), so that ∫_0^sigma f = sum_k W_k(sigma) f(xi_k) for any f of degree <= 4. The
+3-point rule on [0, sigma] integrates L_k exactly (degree 4 <= 5). */
+std::array<double, 5> lagrangeIntegralWeights(double sigma) {
+    const auto& nodes = gaussLegendre5();
+    static const double inner[3][2] = {{0.5 - 0.5 * 0.7745966692414834, 5.0 / 18},
+                                       {0.5, 8.0 / 18},
+                                       {0.5 + 0.5 * 0.7745966692414834, 5.0 / 18}};
+    std::array<double, 5> W{};
+    for (const auto& g : inner) {
+        const double t = sigma * g[0];
+        for (int k = 0; k < 5; ++k) {
+            double L = 1;
+            for (int j = 0; j < 5; ++j)
+                if (j != k) L *= (t - nodes[j].xi) / (nodes[k].xi - nodes[j].xi);
+            W[k] += sigma * g[1] * L;
+        }
+    }
+    return W;
+}
+
 }  // namespace
 
 QuadraticVector3 SectionKinematics::sectionAxis(int j) const {
@@ -78,6 +99,13 @@ SecondOrderField::SecondOrderField(const FiniteElementMesh& mesh,
             if (g >= 0) elementReduction_[e].row(i) = reduction.row(g);
         }
     }
+    if (secondOrder_) {
+        rotationAtGaussPoints_.resize(elements);
+        for (int e = 0; e < elements; ++e)
+            for (int k = 0; k < 5; ++k)
+                rotationAtGaussPoints_[e][k] = rotationIntegrand(rowsAt(
+                    mesh.getElementStart(e) + gaussLegendre5()[k].xi * mesh.getElementLength(e)));
+    }
     atElementStart_.resize(elements + 1);
     atElementStart_[0] = {zeros3(n_), zeros3(n_)};
     for (int e = 0; e < elements; ++e)
@@ -110,25 +138,31 @@ std::array<Eigen::MatrixXd, 3> SecondOrderField::axisIntegrand(
             symmetricProduct(r.du, r.dw) - rot[1] + 0.5 * symmetricProduct(r.phi, r.dv)};
 }
 
+std::array<Eigen::MatrixXd, 3> SecondOrderField::integrateRotation(int e, double sigma) const {
+    // The integrand (2.6) is a cubic on the element (u, phi linear; v, w cubic: theory §5.3),
+    // so its interpolant through the 5 Gauss points is exact and integrates exactly.
+    const std::array<double, 5> W = lagrangeIntegralWeights(sigma);
+    const double h = mesh_.getElementLength(e);
+    std::array<Eigen::MatrixXd, 3> integral = zeros3(n_);
+    for (int k = 0; k < 5; ++k)
+        for (int i = 0; i < 3; ++i) integral[i] += (h * W[k]) * rotationAtGaussPoints_[e][k][i];
+    return integral;
+}
+
 SecondOrderField::NestedIntegrals SecondOrderField::integrateWithin(int e, double x) const {
     const double start = mesh_.getElementStart(e), span = x - start;
+    const double h = mesh_.getElementLength(e);
     NestedIntegrals result = atElementStart_[e];
     if (span <= 0) return result;
+    const auto rotation = integrateRotation(e, span / h);
+    for (int i = 0; i < 3; ++i) result.rotation[i] += rotation[i];
     for (const GaussPoint& g : gaussLegendre5()) {
         const double s = start + g.xi * span;
-        // Rotation integral up to s (inner rule), needed inside the axis integrand.
-        std::array<Eigen::MatrixXd, 3> rotationAtS = atElementStart_[e].rotation;
-        for (const GaussPoint& h : gaussLegendre5()) {
-            const auto f = rotationIntegrand(rowsAt(start + h.xi * (s - start)));
-            for (int i = 0; i < 3; ++i) rotationAtS[i] += h.weight * (s - start) * f[i];
-        }
-        const DeformationRows r = rowsAt(s);
-        const auto rot = rotationIntegrand(r);
-        const auto ax = axisIntegrand(r, rotationAtS);
-        for (int i = 0; i < 3; ++i) {
-            result.rotation[i] += g.weight * span * rot[i];
-            result.axis[i] += g.weight * span * ax[i];
-        }
+        // The rotation integral up to s, needed inside the axis integrand.
+        std::array<Eigen::MatrixXd, 3> rotationAtS = integrateRotation(e, (s - start) / h);
+        for (int i = 0; i < 3; ++i) rotationAtS[i] += atElementStart_[e].rotation[i];
+        const auto ax = axisIntegrand(rowsAt(s), rotationAtS);
+        for (int i = 0; i < 3; ++i) result.axis[i] += g.weight * span * ax[i];
     }
     return result;
 }

@@ -62,6 +62,11 @@ struct Row {
     int states = 0, steps = 0, runs = 0;
     double seconds = 0, maxDeflection = 0, timeOfMax = 0;
     bool diverged = false;
+    /** The discretization, for finding a row's refinements (refinementsWithin): FlexBeam's
+    beams and modes per beam (segments 0), or the chain's segments (beams 0). */
+    int beams = 0, modes = 0, segments = 0;
+    double accuracy = 1e-6;
+    bool secondOrderInextensible = false;  ///< FlexBeam's default model (not linear, not dynamic axial)
 };
 
 std::string shortNumber(double x) {
@@ -83,9 +88,14 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
     if (options.axial == flexbeam::AxialModel::Dynamic) configuration += ", dynamic axial";
     if (options.elementsPerBeam != SpinUpOptions().elementsPerBeam)
         configuration += ", " + std::to_string(options.elementsPerBeam) + " elements";
-    return Row{model, configuration,
-               result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
-               result.timeOfMax, result.diverged};
+    Row row{model, configuration,
+            result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
+            result.timeOfMax, result.diverged};
+    row.beams = options.beams, row.modes = options.modes, row.accuracy = options.run.accuracy;
+    row.secondOrderInextensible = !options.linear &&
+                                  options.axial == flexbeam::AxialModel::Inextensible &&
+                                  options.elementsPerBeam == SpinUpOptions().elementsPerBeam;
+    return row;
 }
 
 Row measureChain(const Settings& settings, int segments, const std::string& integrator,
@@ -104,9 +114,11 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
     std::string configuration = std::to_string(segments) + " segments, " + integrator;
     if (stiffnessDamping > 0) configuration += ", beta=" + shortNumber(stiffnessDamping);
     if (accuracy != 1e-6) configuration += ", acc=" + shortNumber(accuracy);
-    return Row{"rigid chain", configuration,
-               result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
-               result.timeOfMax, false};
+    Row row{"rigid chain", configuration,
+            result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
+            result.timeOfMax, false};
+    row.segments = segments, row.accuracy = accuracy;
+    return row;
 }
 
 double relativeError(const Row& row, double reference) {
@@ -124,6 +136,69 @@ void printRows(const std::vector<Row>& rows, double reference) {
         else if (std::isnan(reference)) std::printf("%9s\n", "-");
         else std::printf("%9.3f\n", 100 * relativeError(r, reference));
     }
+}
+
+/** The rows that refine `r`'s discretization once, each as a user without a reference would
+check convergence: for FlexBeam the same beams with one more mode and twice the beams with the
+same modes; for the chain twice the segments. Each is, among the rows measured at the default
+accuracy 1e-6 in any integrator setting (the refinement tests the model, not the integrator),
+the one farthest from `r` (the strictest check), or nullptr when none was measured. */
+std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows) {
+    const auto best = [&](int beams, int modes, int segments) {
+        const Row* found = nullptr;
+        for (const Row& c : rows)
+            if (c.accuracy == 1e-6 && c.beams == beams && c.modes == modes &&
+                c.segments == segments && c.secondOrderInextensible == r.secondOrderInextensible &&
+                (!found || c.diverged ||
+                 std::abs(c.maxDeflection - r.maxDeflection) >
+                     std::abs(found->maxDeflection - r.maxDeflection)))
+                found = &c;
+        return found;
+    };
+    if (r.segments > 0) return {best(0, 0, 2 * r.segments)};
+    return {best(r.beams, r.modes + 1, 0), best(2 * r.beams, r.modes, 0)};
+}
+
+/** Whether `r` and each of its refinements are within `tolerance` of the reference: a row
+that is accurate only by a cancellation of errors (one beam without normal modes is, see
+docs/simbody.md §8) does not pass, since a refinement leaves the band. */
+bool convergedWithin(const Row& r, const std::vector<Row>& rows, double reference,
+                     double tolerance) {
+    if (r.diverged || relativeError(r, reference) > tolerance) return false;
+    if (r.beams == 0 && r.segments == 0) return false;  // not a discretization of the beam
+    for (const Row* refined : refinementsOf(r, rows))
+        if (!refined || refined->diverged || relativeError(*refined, reference) > tolerance)
+            return false;
+    return true;
+}
+
+/** The cheapest row of `candidates` that is convergedWithin the band (refinements looked up in
+`all`), or nullptr. */
+const Row* cheapestConvergedWithin(const std::vector<Row>& candidates, const std::vector<Row>& all,
+                                   double reference, double tolerance) {
+    const Row* cheapest = nullptr;
+    for (const Row& r : candidates)
+        if (convergedWithin(r, all, reference, tolerance) &&
+            (!cheapest || r.seconds < cheapest->seconds))
+            cheapest = &r;
+    return cheapest;
+}
+
+/** The refinements of `r` and their errors, for the printout. */
+std::string describeRefinements(const Row& r, const std::vector<Row>& rows, double reference) {
+    std::string text;
+    for (const Row* refined : refinementsOf(r, rows)) {
+        if (!refined) continue;
+        char part[96];
+        if (refined->segments > 0)
+            std::snprintf(part, sizeof part, "%d segments %.3f %%", refined->segments,
+                          100 * relativeError(*refined, reference));
+        else
+            std::snprintf(part, sizeof part, "%d x %d %.3f %%", refined->beams, refined->modes,
+                          100 * relativeError(*refined, reference));
+        text += (text.empty() ? "" : ", ") + std::string(part);
+    }
+    return text;
 }
 
 /** The cheapest row within `tolerance` of the reference, or nullptr. */
@@ -371,6 +446,17 @@ void measurePriceOfFlexibility(const Settings& settings) {
                 1e6 * beamEvaluation, 1e6 * rigidEvaluation, beamEvaluation / rigidEvaluation);
     std::printf("  recommended setting (cpodes, beta = 1e-3): whole run %.3f s: ratio %.1f\n",
                 recommended.seconds, recommended.seconds / rigid.medianSeconds);
+    // Every whole-run time includes building the model: the beam's reduction and invariants.
+    const Timed build = timeMedian(
+        [&] {
+            SpinUpModel model(beamOptions(1, 2));
+            SimTK::State s = model.updSystem().realizeTopology();
+            model.updSystem().realizeModel(s);
+        },
+        std::max(settings.runs, 5), settings.budget);
+    std::printf("  building the beam (%d elements, 2 modes, reduction and invariants) and its "
+                "system, part of every whole run: %.1f ms\n",
+                SpinUpOptions().elementsPerBeam, 1e3 * build.medianSeconds);
 
     // What the spinup example's 100 Hz reports add: each is an interpolated State (a State copy
     // in Simbody) realized through Report and sampled. The same run with and without them.
@@ -417,25 +503,32 @@ void compareIntegrators(const Settings& settings, double reference) {
 /** The headline figures in a few minutes: steps with and without the axial vibration, the cost
 of one evaluation against one rigid body, mesh independence, and the speed ratio against the
 rigid chain at equal accuracy, each model in its cheapest setting measured here. */
-void printHeadline(const Settings& settings) {
+void printHeadline(const Settings& given) {
+    // In a few minutes: a case that is slow (and so never a band's cheapest) is timed once.
+    Settings settings = given;
+    settings.budget = std::min(given.budget, 8.0);
     // Reference: Richardson extrapolation of the 16- and 32-segment chains (error O(1/N^2)).
     std::vector<Row> chains;
     for (int n : {8, 16, 32}) chains.push_back(measureChain(settings, n, "rkmerson"));
-    for (int n : {8, 16, 32, 64}) chains.push_back(measureChain(settings, n, "cpodes", 1e-6, 1e-3));
+    for (int n : {8, 16, 32, 64, 128})
+        chains.push_back(measureChain(settings, n, "cpodes", 1e-6, 1e-3));
     // Each model is offered the same looser accuracy: the cheapest row in a band may be either.
     for (int n : {16, 32, 64}) chains.push_back(measureChain(settings, n, "cpodes", 1e-4, 1e-3));
     const double d16 = chains[1].maxDeflection, d32 = chains[2].maxDeflection;
     const double reference = (32.0 * 32 * d32 - 16.0 * 16 * d16) / (32.0 * 32 - 16.0 * 16);
 
     // FlexBeam: undamped Runge-Kutta-Merson (the dynamic axial model for comparison), and the
-    // chain's best setting, CPodes with the same stiffness-proportional damping beta = 1e-3.
+    // chain's best setting, CPodes with the same stiffness-proportional damping beta = 1e-3; 0
+    // normal modes is the static (Guyan) reduction of the same element. The rows include the
+    // refinements (one more mode, twice the beams) that a band's cheapest row must pass.
     std::vector<Row> beams;
     SpinUpOptions dynamic = beamOptions(1, 2);
     dynamic.axial = flexbeam::AxialModel::Dynamic;
     beams.push_back(measureBeam(settings, dynamic, "FlexBeam"));
-    for (const auto& bm : std::vector<std::pair<int, int>>{{1, 1}, {1, 2}, {2, 1}})
+    for (const auto& bm : std::vector<std::pair<int, int>>{{1, 0}, {1, 1}, {1, 2}, {2, 0}, {2, 1}, {4, 0}, {6, 0}})
         beams.push_back(measureBeam(settings, beamOptions(bm.first, bm.second), "FlexBeam"));
-    for (const auto& bm : std::vector<std::pair<int, int>>{{1, 1}, {1, 2}, {2, 1}, {2, 2}, {4, 1}, {4, 2}})
+    for (const auto& bm : std::vector<std::pair<int, int>>{
+             {1, 0}, {1, 1}, {1, 2}, {2, 0}, {2, 1}, {2, 2}, {3, 0}, {3, 1}, {4, 0}, {4, 1}, {4, 2}})
         beams.push_back(measureBeam(settings, recommendedOptions(bm.first, bm.second), "FlexBeam"));
     for (int b : {1, 2, 4}) {
         SpinUpOptions o = recommendedOptions(b, 1);
@@ -443,7 +536,12 @@ void printHeadline(const Settings& settings) {
         beams.push_back(measureBeam(settings, o, "FlexBeam"));
     }
     for (int b : {1, 2}) {
-        SpinUpOptions o = beamOptions(b, 1);
+        SpinUpOptions o = beamOptions(b, 0);
+        o.run.accuracy = 1e-4;
+        beams.push_back(measureBeam(settings, o, "FlexBeam"));
+    }
+    for (int b : {2, 3}) {
+        SpinUpOptions o = recommendedOptions(b, 0);
         o.run.accuracy = 1e-4;
         beams.push_back(measureBeam(settings, o, "FlexBeam"));
     }
@@ -473,7 +571,25 @@ void printHeadline(const Settings& settings) {
                 e / rigid);
 
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
-                "model's cheapest row above:\n");
+                "model's cheapest row above whose refinements (FlexBeam: one more mode, twice "
+                "the beams; chain: twice the segments) stay in the band too:\n");
+    const std::vector<Row> all = join(beams, chains);
+    for (double tolerance : {0.005, 0.002, 0.0005}) {
+        const Row* beam = cheapestConvergedWithin(beams, all, reference, tolerance);
+        const Row* chain = cheapestConvergedWithin(chains, all, reference, tolerance);
+        std::printf("error <= %.2f %%: ", 100 * tolerance);
+        if (beam && chain)
+            std::printf("FlexBeam %s %.3f s (refined: %s), rigid chain %s %.3f s (refined: %s): "
+                        "speed ratio %.1f\n",
+                        beam->configuration.c_str(), beam->seconds,
+                        describeRefinements(*beam, all, reference).c_str(),
+                        chain->configuration.c_str(), chain->seconds,
+                        describeRefinements(*chain, all, reference).c_str(),
+                        chain->seconds / beam->seconds);
+        else
+            std::printf("no row of %s passes\n", beam ? "the chain" : "FlexBeam");
+    }
+    std::printf("Without the refinement check (the cheapest row whose own error is in the band):\n");
     for (double tolerance : {0.005, 0.002, 0.0005}) {
         const Row* beam = cheapestWithin(beams, reference, tolerance);
         const Row* chain = cheapestWithin(chains, reference, tolerance);

@@ -20,6 +20,16 @@ include(FlexBeamCompilerSettings)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Simbody 3.7 REQUIRED)
 
+# NDEBUG stays undefined (cmake/FlexBeamCompilerSettings.cmake), which would also keep Eigen's
+# index and size assertions in every coefficient access of the libraries' small-matrix
+# arithmetic. EIGEN_NO_DEBUG turns off only those; the sanitizer build keeps them as a check.
+# Inputs are validated by the libraries themselves (README, "Limits and errors"), not by Eigen.
+function(flexbeam_set_eigen_checks target)
+  if(NOT FLEXBEAM_SANITIZE)
+    target_compile_definitions(${target} PRIVATE EIGEN_NO_DEBUG)
+  endif()
+endfunction()
+
 if(FLEXBEAM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
@@ -46,6 +56,7 @@ target_link_libraries(flexbeam_model PUBLIC Eigen3::Eigen)
 set_target_properties(flexbeam_model PROPERTIES POSITION_INDEPENDENT_CODE ON
                       EXPORT_NAME Model OUTPUT_NAME flexbeam_model)
 flexbeam_set_warnings(flexbeam_model)
+flexbeam_set_eigen_checks(flexbeam_model)
 
 # Layer 2: the Simbody element (docs/simbody.md).
 add_library(flexbeam
@@ -73,6 +84,7 @@ set_target_properties(flexbeam PROPERTIES EXPORT_NAME FlexBeam
 set_target_properties(flexbeam_model PROPERTIES
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 flexbeam_set_warnings(flexbeam)
+flexbeam_set_eigen_checks(flexbeam)
 add_library(FlexBeam::FlexBeam ALIAS flexbeam)
 
 include(FlexBeamInstall)

@@ -8,6 +8,7 @@
 
 #include "ReportLoop.h"
 #include "SpinUp.h"
+#include "StepPeak.h"
 #include "flexbeam/FlexibleBeamSeries.h"
 
 namespace flexbeam {
@@ -94,15 +95,44 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
     result.states = state.getNY();
     const std::unique_ptr<Integrator> integrator = examples::makeIntegrator(o.run.integrator, system);
     integrator->setAccuracy(o.run.accuracy);
-    integrator->initialize(state);
-    examples::integrateWithReports(system, *integrator, o.run.duration, o.run.reportInterval,
-                                   [&](const State& s) {
-        const Vec3 p_H = ~hub.getBodyTransform(s) * tip.findStationLocationInGround(s, tipStation);
-        if (std::abs(p_H[2]) > std::abs(result.maxFlap))
-            result.maxFlap = p_H[2], result.timeOfMaxFlap = s.getTime();
-        if (std::abs(p_H[1]) > std::abs(result.maxLag)) result.maxLag = p_H[1];
-        return true;
-    });
+    const auto tipInHub = [&](const State& s) {
+        return ~hub.getBodyTransform(s) * tip.findStationLocationInGround(s, tipStation);
+    };
+    const auto track = [&](double time, double flap, double lag) {
+        if (std::abs(flap) > std::abs(result.maxFlap)) result.maxFlap = flap, result.timeOfMaxFlap = time;
+        if (std::abs(lag) > std::abs(result.maxLag)) result.maxLag = lag;
+    };
+    if (o.run.observeSteps) {
+        // As SpinUpRun::observeSteps: no reports; flap and lag at every step end, with their
+        // rates in the hub frame, and their peaks between steps (StepPeak.h).
+        integrator->setReturnEveryInternalStep(true);
+        integrator->setFinalTime(o.run.duration);
+        integrator->initialize(state);
+        const auto observe = [&](const State& s, examples::SignalPoint& flap,
+                                 examples::SignalPoint& lag) {
+            system.realize(s, Stage::Velocity);
+            const Vec3 p = tipInHub(s), v = tip.findStationVelocityInAnotherBody(s, tipStation, hub);
+            flap = {s.getTime(), p[2], v[2]}, lag = {s.getTime(), p[1], v[1]};
+        };
+        examples::SignalPoint flap0, lag0, flap1, lag1;
+        observe(integrator->getState(), flap0, lag0);
+        track(flap0.t, flap0.y, lag0.y);
+        while (integrator->getTime() < o.run.duration) {
+            integrator->stepTo(o.run.duration);
+            observe(integrator->getState(), flap1, lag1);
+            const examples::SignalPeak flapPeak = examples::largestOnStep(flap0, flap1);
+            track(flapPeak.t, flapPeak.y, examples::largestOnStep(lag0, lag1).y);
+            flap0 = flap1, lag0 = lag1;
+        }
+    } else {
+        integrator->initialize(state);
+        examples::integrateWithReports(system, *integrator, o.run.duration, o.run.reportInterval,
+                                       [&](const State& s) {
+            const Vec3 p_H = tipInHub(s);
+            track(s.getTime(), p_H[2], p_H[1]);
+            return true;
+        });
+    }
     result.steps = integrator->getNumStepsTaken();
     return result;
 }

@@ -616,7 +616,8 @@ struct BladeRow {
     }
 };
 
-BladeRow measureBlade(const Settings& settings, const flexbeam::benchmarks::SpatialBladeOptions& o) {
+BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBladeOptions o) {
+    o.run.observeSteps = !settings.reports;
     BladeRow row;
     const Timed t = timeMedian([&] { row.result = flexbeam::benchmarks::runSpatialBladeSpinUp(o); },
                                settings.runs, settings.budget);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "SpatialBladeSpinUp.h"
 
@@ -36,6 +37,24 @@ TEST(SpatialBlade, ChainConvergesAsOneOverNSquaredAndFlexBeamMatchesItsLimit) {
     EXPECT_NEAR(beam.maxLag / lag, 1, 3e-3);
     // The 16-segment chain itself is much further off than the beam (it is what is replaced).
     EXPECT_GT(std::abs(c16.maxFlap / flap - 1), 2 * std::abs(beam.maxFlap / flap - 1));
+}
+
+TEST(SpatialBlade, ObservingTheStepsFindsThePeaksOfTheReports) {
+    // The same integration observed at 5 ms reports and at the integrator's steps (the peaks
+    // interpolated between them): the step observer sees at least the sampled peaks and differs
+    // from them by no more than the reports' sampling error, (omega dt / 2)^2 / 2 ~ 2e-3 for the
+    // 26 rad/s first flap mode.
+    SpatialBladeOptions o;
+    o.run.duration = 0.3;
+    const SpatialBladeResult reported = benchmarks::runSpatialBladeSpinUp(o);
+    o.run.observeSteps = true;
+    const SpatialBladeResult observed = benchmarks::runSpatialBladeSpinUp(o);
+    for (const auto& peaks : {std::make_pair(observed.maxFlap, reported.maxFlap),
+                              std::make_pair(observed.maxLag, reported.maxLag)}) {
+        EXPECT_GE(std::abs(peaks.first), std::abs(peaks.second) * (1 - 1e-6));
+        EXPECT_NEAR(peaks.first / peaks.second, 1, 2e-3);
+    }
+    EXPECT_NEAR(observed.timeOfMaxFlap, reported.timeOfMaxFlap, 0.005);
 }
 
 TEST(SpatialBlade, RejectsBadOptions) {

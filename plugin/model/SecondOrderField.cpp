@@ -14,8 +14,8 @@ void crossWithUnit(int j, Get a, double out[3]) {
     // a x e1 = (0, a3, -a2); a x e2 = (-a3, 0, a1); a x e3 = (a2, -a1, 0)
     const double a1 = a(0), a2 = a(1), a3 = a(2);
     if (j == 0) out[0] = 0, out[1] = a3, out[2] = -a2;
-    if (j == 1) out[0] = -a3, out[1] = 0, out[2] = a1;
-    if (j == 2) out[0] = a2, out[1] = -a1, out[2] = 0;
+    else if (j == 1) out[0] = -a3, out[1] = 0, out[2] = a1;
+    else out[0] = a2, out[1] = -a1, out[2] = 0;  // j == 2
 }
 
 std::array<Eigen::MatrixXd, 3> zeros3(int n) {

@@ -140,9 +140,10 @@ void printRows(const std::vector<Row>& rows, double reference) {
 
 /** The rows that refine `r`'s discretization once, each as a user without a reference would
 check convergence: for FlexBeam the same beams with one more mode and twice the beams with the
-same modes; for the chain twice the segments. Each is, among the rows measured at the default
-accuracy 1e-6 in any integrator setting (the refinement tests the model, not the integrator),
-the one farthest from `r` (the strictest check), or nullptr when none was measured. */
+same modes; for the chain twice the segments; and for a row at a looser integrator accuracy the
+same model at the default 1e-6. Each is, among the rows measured at accuracy 1e-6 in any
+integrator setting, the one farthest from `r` (the strictest check), or nullptr when none was
+measured. */
 std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows) {
     const auto best = [&](int beams, int modes, int segments) {
         const Row* found = nullptr;
@@ -155,8 +156,11 @@ std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows
                 found = &c;
         return found;
     };
-    if (r.segments > 0) return {best(0, 0, 2 * r.segments)};
-    return {best(r.beams, r.modes + 1, 0), best(2 * r.beams, r.modes, 0)};
+    std::vector<const Row*> refined;
+    if (r.segments > 0) refined = {best(0, 0, 2 * r.segments)};
+    else refined = {best(r.beams, r.modes + 1, 0), best(2 * r.beams, r.modes, 0)};
+    if (r.accuracy != 1e-6) refined.push_back(best(r.beams, r.modes, r.segments));
+    return refined;
 }
 
 /** Whether `r` and each of its refinements are within `tolerance` of the reference: a row
@@ -190,12 +194,13 @@ std::string describeRefinements(const Row& r, const std::vector<Row>& rows, doub
     for (const Row* refined : refinementsOf(r, rows)) {
         if (!refined) continue;
         char part[96];
+        const char* accuracy = refined->accuracy != r.accuracy ? " at acc 1e-6" : "";
         if (refined->segments > 0)
-            std::snprintf(part, sizeof part, "%d segments %.3f %%", refined->segments,
+            std::snprintf(part, sizeof part, "%d segments%s %.3f %%", refined->segments, accuracy,
                           100 * relativeError(*refined, reference));
         else
-            std::snprintf(part, sizeof part, "%d x %d %.3f %%", refined->beams, refined->modes,
-                          100 * relativeError(*refined, reference));
+            std::snprintf(part, sizeof part, "%d x %d%s %.3f %%", refined->beams, refined->modes,
+                          accuracy, 100 * relativeError(*refined, reference));
         text += (text.empty() ? "" : ", ") + std::string(part);
     }
     return text;
@@ -260,22 +265,29 @@ struct RigidBodyOnPin {
 
 /** The rigid body integrated and observed exactly as the beam (integrateSpinUp, the beam's
 default run settings), so that the two times differ only by the model. */
-Timed timeRigidBodySpinUp(const Settings& settings, bool reports) {
+struct RigidBodyRun {
+    Timed timing;
+    int steps = 0;
+};
+RigidBodyRun timeRigidBodySpinUp(const Settings& settings, bool reports) {
     flexbeam::examples::SpinUpRun run = SpinUpOptions().run;
     run.duration = settings.duration;
     run.observeSteps = !reports;
-    return timeMedian(
+    RigidBodyRun measured;
+    measured.timing = timeMedian(
         [&] {
             RigidBodyOnPin rigid;
-            flexbeam::examples::integrateSpinUp(
+            measured.steps = flexbeam::examples::integrateSpinUp(
                 rigid.system, run,
                 [](const SimTK::State& s) {
                     return flexbeam::examples::SpinUpSample{s.getTime(), 0, 0, 0, 0};
                 },
                 nullptr,
-                [](const SimTK::State&) { return flexbeam::examples::TipTransverseMotion{0, 0}; });
+                [](const SimTK::State&) { return flexbeam::examples::TipTransverseMotion{0, 0}; })
+                .steps;
         },
         settings.runs, settings.budget);
+    return measured;
 }
 
 SpinUpOptions beamOptions(int beams, int modes) {
@@ -435,17 +447,20 @@ void measureSeriesScaling(const Settings& settings) {
 void measurePriceOfFlexibility(const Settings& settings) {
     const Row beam = measureBeam(settings, beamOptions(1, 2), "FlexBeam");
     const Row recommended = measureBeam(settings, recommendedOptions(1, 2), "FlexBeam");
-    const Timed rigid = timeRigidBodySpinUp(settings, settings.reports);
+    const RigidBodyRun rigid = timeRigidBodySpinUp(settings, settings.reports);
     RigidBodyOnPin rigidModel;
     const double rigidEvaluation = secondsPerEvaluation(rigidModel.system, settings);
     const double beamEvaluation = beamSecondsPerEvaluation(beamOptions(1, 2), settings);
+    // The rigid body on a prescribed pin has no free motion, so its run takes a handful of
+    // steps: the whole-run ratio is mostly a ratio of step counts; the evaluation is the measure.
     std::printf("\nPrice of flexibility (1 beam x 2 modes vs one rigid body on the same pin):\n"
-                "  whole run %.3f s vs %.4f s: ratio %.1f; per evaluation %.1f us vs %.1f us: "
-                "ratio %.1f\n",
-                beam.seconds, rigid.medianSeconds, beam.seconds / rigid.medianSeconds,
-                1e6 * beamEvaluation, 1e6 * rigidEvaluation, beamEvaluation / rigidEvaluation);
-    std::printf("  recommended setting (cpodes, beta = 1e-3): whole run %.3f s: ratio %.1f\n",
-                recommended.seconds, recommended.seconds / rigid.medianSeconds);
+                "  per evaluation %.1f us vs %.1f us: ratio %.1f; whole run %.3f s (%d steps) vs "
+                "%.4f s (%d steps, no free motion): ratio %.1f\n",
+                1e6 * beamEvaluation, 1e6 * rigidEvaluation, beamEvaluation / rigidEvaluation,
+                beam.seconds, beam.steps, rigid.timing.medianSeconds, rigid.steps,
+                beam.seconds / rigid.timing.medianSeconds);
+    std::printf("  recommended setting (cpodes, beta = 1e-3): whole run %.3f s (%d steps)\n",
+                recommended.seconds, recommended.steps);
     // Every whole-run time includes building the model: the beam's reduction and invariants.
     const Timed build = timeMedian(
         [&] {
@@ -463,12 +478,14 @@ void measurePriceOfFlexibility(const Settings& settings) {
     Settings other = settings;
     other.reports = !settings.reports;
     const Row beamOther = measureBeam(other, beamOptions(1, 2), "FlexBeam");
-    const Timed rigidOther = timeRigidBodySpinUp(other, other.reports);
+    const RigidBodyRun rigidOther = timeRigidBodySpinUp(other, other.reports);
     const double reportCount = std::round(settings.duration / SpinUpOptions().run.reportInterval) + 1;
     const double beamWith = settings.reports ? beam.seconds : beamOther.seconds;
     const double beamWithout = settings.reports ? beamOther.seconds : beam.seconds;
-    const double rigidWith = settings.reports ? rigid.medianSeconds : rigidOther.medianSeconds;
-    const double rigidWithout = settings.reports ? rigidOther.medianSeconds : rigid.medianSeconds;
+    const double rigidWith =
+        (settings.reports ? rigid : rigidOther).timing.medianSeconds;
+    const double rigidWithout =
+        (settings.reports ? rigidOther : rigid).timing.medianSeconds;
     std::printf("  the spinup example's %.0f reports (every %g s) add %.3f s to the beam's run "
                 "(%.0f us each) and %.3f s to the rigid body's (%.0f us each); the other runs of "
                 "this benchmark %s\n",
@@ -572,7 +589,8 @@ void printHeadline(const Settings& given) {
 
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
                 "model's cheapest row above whose refinements (FlexBeam: one more mode, twice "
-                "the beams; chain: twice the segments) stay in the band too:\n");
+                "the beams; chain: twice the segments; either: accuracy 1e-6) stay in the band "
+                "too:\n");
     const std::vector<Row> all = join(beams, chains);
     for (double tolerance : {0.005, 0.002, 0.0005}) {
         const Row* beam = cheapestConvergedWithin(beams, all, reference, tolerance);

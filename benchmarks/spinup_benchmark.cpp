@@ -27,6 +27,7 @@ rho Omega^2 L^2 / E = 4e-5 of the length's effect: far below the 0.5 % accuracy 
 #include <string>
 #include <vector>
 
+#include "AccuracyBands.h"
 #include "CommandLine.h"
 #include "RigidChainSpinUp.h"
 #include "RootMomentConvergence.h"
@@ -36,7 +37,12 @@ rho Omega^2 L^2 / E = 4e-5 of the length's effect: far below the 0.5 % accuracy 
 
 namespace {
 
+using flexbeam::benchmarks::Row;
 using flexbeam::benchmarks::Timed;
+using flexbeam::benchmarks::cheapestConvergedWithin;
+using flexbeam::benchmarks::cheapestWithin;
+using flexbeam::benchmarks::describeRefinements;
+using flexbeam::benchmarks::relativeError;
 using flexbeam::benchmarks::timeMedian;
 using flexbeam::examples::SpinUpModel;
 using flexbeam::examples::SpinUpOptions;
@@ -54,19 +60,6 @@ struct Settings {
     bool reports = false;
     double duration = 20;
     std::string section = "all";
-};
-
-/** One measured spin-up. */
-struct Row {
-    std::string model, configuration;
-    int states = 0, steps = 0, runs = 0;
-    double seconds = 0, maxDeflection = 0, timeOfMax = 0;
-    bool diverged = false;
-    /** The discretization, for finding a row's refinements (refinementsWithin): FlexBeam's
-    beams and modes per beam (segments 0), or the chain's segments (beams 0). */
-    int beams = 0, modes = 0, segments = 0;
-    double accuracy = 1e-6;
-    bool secondOrderInextensible = false;  ///< FlexBeam's default model (not linear, not dynamic axial)
 };
 
 std::string shortNumber(double x) {
@@ -121,10 +114,6 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
     return row;
 }
 
-double relativeError(const Row& row, double reference) {
-    return std::abs(row.maxDeflection - reference) / std::abs(reference);
-}
-
 void printRows(const std::vector<Row>& rows, double reference) {
     std::printf("%-12s %-52s %6s %8s %10s %4s %12s %7s %9s\n", "model", "configuration", "states",
                 "steps", "wall_s", "runs", "max_defl_m", "at_t_s", "error_%");
@@ -136,84 +125,6 @@ void printRows(const std::vector<Row>& rows, double reference) {
         else if (std::isnan(reference)) std::printf("%9s\n", "-");
         else std::printf("%9.3f\n", 100 * relativeError(r, reference));
     }
-}
-
-/** The rows that refine `r`'s discretization once, each as a user without a reference would
-check convergence: for FlexBeam the same beams with one more mode and twice the beams with the
-same modes; for the chain twice the segments; and for a row at a looser integrator accuracy the
-same model at the default 1e-6. Each is, among the rows measured at accuracy 1e-6 in any
-integrator setting, the one farthest from `r` (the strictest check), or nullptr when none was
-measured. */
-std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows) {
-    const auto best = [&](int beams, int modes, int segments) {
-        const Row* found = nullptr;
-        for (const Row& c : rows)
-            if (c.accuracy == 1e-6 && c.beams == beams && c.modes == modes &&
-                c.segments == segments && c.secondOrderInextensible == r.secondOrderInextensible &&
-                (!found || c.diverged ||
-                 std::abs(c.maxDeflection - r.maxDeflection) >
-                     std::abs(found->maxDeflection - r.maxDeflection)))
-                found = &c;
-        return found;
-    };
-    std::vector<const Row*> refined;
-    if (r.segments > 0) refined = {best(0, 0, 2 * r.segments)};
-    else refined = {best(r.beams, r.modes + 1, 0), best(2 * r.beams, r.modes, 0)};
-    if (r.accuracy != 1e-6) refined.push_back(best(r.beams, r.modes, r.segments));
-    return refined;
-}
-
-/** Whether `r` and each of its refinements are within `tolerance` of the reference: a row
-that is accurate only by a cancellation of errors (one beam without normal modes is, see
-docs/simbody.md §8) does not pass, since a refinement leaves the band. */
-bool convergedWithin(const Row& r, const std::vector<Row>& rows, double reference,
-                     double tolerance) {
-    if (r.diverged || relativeError(r, reference) > tolerance) return false;
-    if (r.beams == 0 && r.segments == 0) return false;  // not a discretization of the beam
-    for (const Row* refined : refinementsOf(r, rows))
-        if (!refined || refined->diverged || relativeError(*refined, reference) > tolerance)
-            return false;
-    return true;
-}
-
-/** The cheapest row of `candidates` that is convergedWithin the band (refinements looked up in
-`all`), or nullptr. */
-const Row* cheapestConvergedWithin(const std::vector<Row>& candidates, const std::vector<Row>& all,
-                                   double reference, double tolerance) {
-    const Row* cheapest = nullptr;
-    for (const Row& r : candidates)
-        if (convergedWithin(r, all, reference, tolerance) &&
-            (!cheapest || r.seconds < cheapest->seconds))
-            cheapest = &r;
-    return cheapest;
-}
-
-/** The refinements of `r` and their errors, for the printout. */
-std::string describeRefinements(const Row& r, const std::vector<Row>& rows, double reference) {
-    std::string text;
-    for (const Row* refined : refinementsOf(r, rows)) {
-        if (!refined) continue;
-        char part[96];
-        const char* accuracy = refined->accuracy != r.accuracy ? " at acc 1e-6" : "";
-        if (refined->segments > 0)
-            std::snprintf(part, sizeof part, "%d segments%s %.3f %%", refined->segments, accuracy,
-                          100 * relativeError(*refined, reference));
-        else
-            std::snprintf(part, sizeof part, "%d x %d%s %.3f %%", refined->beams, refined->modes,
-                          accuracy, 100 * relativeError(*refined, reference));
-        text += (text.empty() ? "" : ", ") + std::string(part);
-    }
-    return text;
-}
-
-/** The cheapest row within `tolerance` of the reference, or nullptr. */
-const Row* cheapestWithin(const std::vector<Row>& rows, double reference, double tolerance) {
-    const Row* best = nullptr;
-    for (const Row& r : rows)
-        if (!r.diverged && relativeError(r, reference) <= tolerance &&
-            (!best || r.seconds < best->seconds))
-            best = &r;
-    return best;
 }
 
 /** Median wall time of one derivative evaluation (realize through Acceleration after a change of

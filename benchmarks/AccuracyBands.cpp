@@ -1,0 +1,79 @@
+#include "AccuracyBands.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace flexbeam {
+namespace benchmarks {
+
+double relativeError(const Row& row, double reference) {
+    return std::abs(row.maxDeflection - reference) / std::abs(reference);
+}
+
+std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows) {
+    const auto best = [&](int beams, int modes, int segments) {
+        const Row* found = nullptr;
+        for (const Row& c : rows)
+            if (c.accuracy == 1e-6 && c.beams == beams && c.modes == modes &&
+                c.segments == segments && c.secondOrderInextensible == r.secondOrderInextensible &&
+                (!found || c.diverged ||
+                 std::abs(c.maxDeflection - r.maxDeflection) >
+                     std::abs(found->maxDeflection - r.maxDeflection)))
+                found = &c;
+        return found;
+    };
+    std::vector<const Row*> refined;
+    if (r.segments > 0) refined = {best(0, 0, 2 * r.segments)};
+    else refined = {best(r.beams, r.modes + 1, 0), best(2 * r.beams, r.modes, 0)};
+    if (r.accuracy != 1e-6) refined.push_back(best(r.beams, r.modes, r.segments));
+    return refined;
+}
+
+bool convergedWithin(const Row& r, const std::vector<Row>& rows, double reference,
+                     double tolerance) {
+    if (r.diverged || relativeError(r, reference) > tolerance) return false;
+    if (r.beams == 0 && r.segments == 0) return false;  // not a discretization of the beam
+    for (const Row* refined : refinementsOf(r, rows))
+        if (!refined || refined->diverged || relativeError(*refined, reference) > tolerance)
+            return false;
+    return true;
+}
+
+const Row* cheapestConvergedWithin(const std::vector<Row>& candidates, const std::vector<Row>& all,
+                                   double reference, double tolerance) {
+    const Row* cheapest = nullptr;
+    for (const Row& r : candidates)
+        if (convergedWithin(r, all, reference, tolerance) &&
+            (!cheapest || r.seconds < cheapest->seconds))
+            cheapest = &r;
+    return cheapest;
+}
+
+std::string describeRefinements(const Row& r, const std::vector<Row>& rows, double reference) {
+    std::string text;
+    for (const Row* refined : refinementsOf(r, rows)) {
+        if (!refined) continue;
+        char part[96];
+        const char* accuracy = refined->accuracy != r.accuracy ? " at acc 1e-6" : "";
+        if (refined->segments > 0)
+            std::snprintf(part, sizeof part, "%d segments%s %.3f %%", refined->segments, accuracy,
+                          100 * relativeError(*refined, reference));
+        else
+            std::snprintf(part, sizeof part, "%d x %d%s %.3f %%", refined->beams, refined->modes,
+                          accuracy, 100 * relativeError(*refined, reference));
+        text += (text.empty() ? "" : ", ") + std::string(part);
+    }
+    return text;
+}
+
+const Row* cheapestWithin(const std::vector<Row>& rows, double reference, double tolerance) {
+    const Row* best = nullptr;
+    for (const Row& r : rows)
+        if (!r.diverged && relativeError(r, reference) <= tolerance &&
+            (!best || r.seconds < best->seconds))
+            best = &r;
+    return best;
+}
+
+}  // namespace benchmarks
+}  // namespace flexbeam

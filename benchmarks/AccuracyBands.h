@@ -1,0 +1,59 @@
+#ifndef FLEXBEAM_BENCHMARKS_ACCURACY_BANDS_H_
+#define FLEXBEAM_BENCHMARKS_ACCURACY_BANDS_H_
+
+/** @file
+The benchmark's rows and how a band's cheapest row is chosen (docs/simbody.md §8.1): by its own
+error against the reference, and, for the headline, only if its refinements are in the band too,
+so that a cancellation of errors cannot win a band. */
+
+#include <string>
+#include <vector>
+
+namespace flexbeam {
+namespace benchmarks {
+
+/** One measured spin-up. */
+struct Row {
+    std::string model, configuration;
+    int states = 0, steps = 0, runs = 0;
+    double seconds = 0, maxDeflection = 0, timeOfMax = 0;
+    bool diverged = false;
+    /** The discretization, for finding a row's refinements (refinementsOf): FlexBeam's
+    beams and modes per beam (segments 0), or the chain's segments (beams 0). */
+    int beams = 0, modes = 0, segments = 0;
+    double accuracy = 1e-6;
+    bool secondOrderInextensible = false;  ///< FlexBeam's default model (not linear, not dynamic axial)
+};
+
+/** |maxDeflection - reference| / |reference|. */
+double relativeError(const Row& row, double reference);
+
+/** The rows that refine `r`'s discretization once, each as a user without a reference would
+check convergence: for FlexBeam the same beams with one more mode and twice the beams with the
+same modes; for the chain twice the segments; and for a row at a looser integrator accuracy the
+same model at the default 1e-6. Each is, among the rows measured at accuracy 1e-6 in any
+integrator setting, the one farthest from `r` (the strictest check), or nullptr when none was
+measured. */
+std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows);
+
+/** Whether `r` and each of its refinements are within `tolerance` of the reference: a row
+that is accurate only by a cancellation of errors (one beam without normal modes is, see
+docs/simbody.md §8.1) does not pass, since a refinement leaves the band. */
+bool convergedWithin(const Row& r, const std::vector<Row>& rows, double reference,
+                     double tolerance);
+
+/** The cheapest row of `candidates` that is convergedWithin the band (refinements looked up in
+`all`), or nullptr. */
+const Row* cheapestConvergedWithin(const std::vector<Row>& candidates, const std::vector<Row>& all,
+                                   double reference, double tolerance);
+
+/** The refinements of `r` and their errors, for the printout. */
+std::string describeRefinements(const Row& r, const std::vector<Row>& rows, double reference);
+
+/** The cheapest row within `tolerance` of the reference, or nullptr. */
+const Row* cheapestWithin(const std::vector<Row>& rows, double reference, double tolerance);
+
+}  // namespace benchmarks
+}  // namespace flexbeam
+
+#endif  // FLEXBEAM_BENCHMARKS_ACCURACY_BANDS_H_

@@ -1,0 +1,74 @@
+// The benchmark's choice of a band's cheapest row (benchmarks/AccuracyBands.h): a row counts
+// only if its refinements are in the band too, so that the spin-up's one beam without normal
+// modes, accurate by a cancellation of errors, cannot win the finer bands.
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "AccuracyBands.h"
+
+namespace flexbeam {
+namespace {
+
+using benchmarks::Row;
+
+const double kReference = -1.0;
+
+Row beam(int beams, int modes, double error, double seconds, double accuracy = 1e-6) {
+    Row r;
+    r.model = "FlexBeam", r.beams = beams, r.modes = modes, r.accuracy = accuracy;
+    r.secondOrderInextensible = true;
+    r.maxDeflection = kReference * (1 + error), r.seconds = seconds;
+    return r;
+}
+
+Row chain(int segments, double error, double seconds) {
+    Row r;
+    r.model = "rigid chain", r.segments = segments;
+    r.maxDeflection = kReference * (1 + error), r.seconds = seconds;
+    return r;
+}
+
+TEST(AccuracyBands, ACancellationWinsOnlyTheBandItsRefinementsStayIn) {
+    // The spin-up's pattern: 1 x 0 is close by luck; its refinements are not.
+    const std::vector<Row> rows = {beam(1, 0, 0.0002, 0.05), beam(1, 1, 0.0049, 0.2),
+                                   beam(2, 0, 0.0012, 0.5),  beam(2, 1, 0.0015, 1.6),
+                                   beam(4, 0, 0.0002, 3.7)};
+    EXPECT_EQ(benchmarks::cheapestWithin(rows, kReference, 0.0005), &rows[0]);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), &rows[0]);
+    // At 0.2 % its refinement 1 x 1 is out: the cheapest converged row is 2 x 0 (refined by
+    // 2 x 1 and 4 x 0, both in).
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.002), &rows[2]);
+    // At 0.05 % none has its refinements measured inside the band.
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.0005), nullptr);
+}
+
+TEST(AccuracyBands, ALooseAccuracyNeedsItsModelAtTheDefaultAccuracy) {
+    std::vector<Row> rows = {beam(1, 0, 0.001, 0.01, 1e-4), beam(1, 1, 0.001, 0.2),
+                             beam(2, 0, 0.001, 0.5)};
+    // Without the same model at 1e-6 the loose row does not count.
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), nullptr);
+    rows.push_back(beam(1, 0, 0.001, 0.05));
+    const Row* best = benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005);
+    ASSERT_NE(best, nullptr);
+    EXPECT_EQ(best->accuracy, 1e-4);
+    EXPECT_EQ(benchmarks::refinementsOf(*best, rows).size(), 3u);
+}
+
+TEST(AccuracyBands, TheStrictestRefinementIsUsedAndAChainNeedsTwiceItsSegments) {
+    // Two measured 2 x 0 rows (two integrators): the one farther from the row decides.
+    const std::vector<Row> rows = {beam(1, 0, 0.0, 0.05), beam(1, 1, 0.0, 0.2),
+                                   beam(2, 0, 0.001, 0.5), beam(2, 0, 0.004, 0.4),
+                                   chain(16, 0.004, 0.5), chain(32, 0.0009, 0.7)};
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.002), nullptr);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), &rows[0]);
+    const std::vector<Row> chains = {rows[4], rows[5]};
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(chains, chains, kReference, 0.005), &chains[0]);
+    // The finest chain has no refinement measured, so it counts for no band.
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin({chains[1]}, chains, kReference, 0.005),
+              nullptr);
+}
+
+}  // namespace
+}  // namespace flexbeam

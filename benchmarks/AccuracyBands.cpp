@@ -10,31 +10,36 @@ double relativeError(const Row& row, double reference) {
     return std::abs(row.maxDeflection - reference) / std::abs(reference);
 }
 
-std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows) {
-    const auto best = [&](int beams, int modes, int segments) {
+std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows,
+                                      double reference) {
+    // The worst measured row of a refinement decides: a diverged one, else the largest error.
+    const auto worst = [&](int beams, int modes, int segments) {
         const Row* found = nullptr;
-        for (const Row& c : rows)
-            if (c.accuracy == 1e-6 && c.beams == beams && c.modes == modes &&
-                c.segments == segments && c.secondOrderInextensible == r.secondOrderInextensible &&
-                (!found || c.diverged ||
-                 std::abs(c.maxDeflection - r.maxDeflection) >
-                     std::abs(found->maxDeflection - r.maxDeflection)))
+        for (const Row& c : rows) {
+            if (c.accuracy != 1e-6 || c.beams != beams || c.modes != modes ||
+                c.segments != segments || c.family != r.family)
+                continue;
+            if (!found || (!found->diverged &&
+                           (c.diverged || !(relativeError(c, reference) <=
+                                            relativeError(*found, reference)))))
                 found = &c;
+        }
         return found;
     };
     std::vector<const Row*> refined;
-    if (r.segments > 0) refined = {best(0, 0, 2 * r.segments)};
-    else refined = {best(r.beams, r.modes + 1, 0), best(2 * r.beams, r.modes, 0)};
-    if (r.accuracy != 1e-6) refined.push_back(best(r.beams, r.modes, r.segments));
+    if (r.segments > 0) refined = {worst(0, 0, 2 * r.segments)};
+    else refined = {worst(r.beams, r.modes + 1, 0), worst(2 * r.beams, r.modes, 0)};
+    if (r.accuracy != 1e-6) refined.push_back(worst(r.beams, r.modes, r.segments));
     return refined;
 }
 
 bool convergedWithin(const Row& r, const std::vector<Row>& rows, double reference,
                      double tolerance) {
-    if (r.diverged || relativeError(r, reference) > tolerance) return false;
+    // !(error <= tolerance) also refuses a NaN error.
+    if (r.diverged || !(relativeError(r, reference) <= tolerance)) return false;
     if (r.beams == 0 && r.segments == 0) return false;  // not a discretization of the beam
-    for (const Row* refined : refinementsOf(r, rows))
-        if (!refined || refined->diverged || relativeError(*refined, reference) > tolerance)
+    for (const Row* refined : refinementsOf(r, rows, reference))
+        if (!refined || refined->diverged || !(relativeError(*refined, reference) <= tolerance))
             return false;
     return true;
 }
@@ -51,7 +56,7 @@ const Row* cheapestConvergedWithin(const std::vector<Row>& candidates, const std
 
 std::string describeRefinements(const Row& r, const std::vector<Row>& rows, double reference) {
     std::string text;
-    for (const Row* refined : refinementsOf(r, rows)) {
+    for (const Row* refined : refinementsOf(r, rows, reference)) {
         if (!refined) continue;
         char part[96];
         const char* accuracy = refined->accuracy != r.accuracy ? " at acc 1e-6" : "";

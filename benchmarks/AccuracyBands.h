@@ -22,7 +22,9 @@ struct Row {
     beams and modes per beam (segments 0), or the chain's segments (beams 0). */
     int beams = 0, modes = 0, segments = 0;
     double accuracy = 1e-6;
-    bool secondOrderInextensible = false;  ///< FlexBeam's default model (not linear, not dynamic axial)
+    /** What is refined: rows refine each other only within one family (e.g. FlexBeam's
+    second-order inextensible beam built from 12 elements, or the rigid chain). */
+    std::string family = "";
 };
 
 /** |maxDeflection - reference| / |reference|. */
@@ -31,10 +33,11 @@ double relativeError(const Row& row, double reference);
 /** The rows that refine `r`'s discretization once, each as a user without a reference would
 check convergence: for FlexBeam the same beams with one more mode and twice the beams with the
 same modes; for the chain twice the segments; and for a row at a looser integrator accuracy the
-same model at the default 1e-6. Each is, among the rows measured at accuracy 1e-6 in any
-integrator setting, the one farthest from `r` (the strictest check), or nullptr when none was
-measured. */
-std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows);
+same model at the default 1e-6. Each is, among the rows of `r`'s family measured at accuracy
+1e-6 in any integrator setting, the worst against the reference (a diverged row, else the
+largest error: the strictest check), or nullptr when none was measured. */
+std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows,
+                                      double reference);
 
 /** Whether `r` and each of its refinements are within `tolerance` of the reference: a row
 that is accurate only by a cancellation of errors (one beam without normal modes is, see

@@ -117,7 +117,7 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
         examples::SignalPoint flap0, lag0, flap1, lag1;
         observe(integrator->getState(), flap0, lag0);
         track(flap0.t, flap0.y, lag0.y);
-        while (integrator->getTime() < o.run.duration) {
+        while (!integrator->isSimulationOver() && integrator->getTime() < o.run.duration) {
             integrator->stepTo(o.run.duration);
             observe(integrator->getState(), flap1, lag1);
             const examples::SignalPeak flapPeak = examples::largestOnStep(flap0, flap1);

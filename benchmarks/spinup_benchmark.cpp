@@ -85,9 +85,9 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
             result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
             result.timeOfMax, result.diverged};
     row.beams = options.beams, row.modes = options.modes, row.accuracy = options.run.accuracy;
-    row.secondOrderInextensible = !options.linear &&
-                                  options.axial == flexbeam::AxialModel::Inextensible &&
-                                  options.elementsPerBeam == SpinUpOptions().elementsPerBeam;
+    row.family = std::string(options.linear ? "linear" : "second-order") +
+                 (options.axial == flexbeam::AxialModel::Dynamic ? ", dynamic axial" : "") +
+                 ", " + std::to_string(options.elementsPerBeam) + " elements";
     return row;
 }
 
@@ -110,7 +110,7 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
     Row row{"rigid chain", configuration,
             result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
             result.timeOfMax, false};
-    row.segments = segments, row.accuracy = accuracy;
+    row.segments = segments, row.accuracy = accuracy, row.family = "rigid chain";
     return row;
 }
 

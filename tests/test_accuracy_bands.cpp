@@ -18,14 +18,14 @@ const double kReference = -1.0;
 Row beam(int beams, int modes, double error, double seconds, double accuracy = 1e-6) {
     Row r;
     r.model = "FlexBeam", r.beams = beams, r.modes = modes, r.accuracy = accuracy;
-    r.secondOrderInextensible = true;
+    r.family = "FlexBeam";
     r.maxDeflection = kReference * (1 + error), r.seconds = seconds;
     return r;
 }
 
 Row chain(int segments, double error, double seconds) {
     Row r;
-    r.model = "rigid chain", r.segments = segments;
+    r.model = "rigid chain", r.segments = segments, r.family = "rigid chain";
     r.maxDeflection = kReference * (1 + error), r.seconds = seconds;
     return r;
 }
@@ -53,11 +53,27 @@ TEST(AccuracyBands, ALooseAccuracyNeedsItsModelAtTheDefaultAccuracy) {
     const Row* best = benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005);
     ASSERT_NE(best, nullptr);
     EXPECT_EQ(best->accuracy, 1e-4);
-    EXPECT_EQ(benchmarks::refinementsOf(*best, rows).size(), 3u);
+    EXPECT_EQ(benchmarks::refinementsOf(*best, rows, kReference).size(), 3u);
+}
+
+TEST(AccuracyBands, TheWorstMeasuredRefinementDecides) {
+    // Two 2 x 0 rows on either side of the reference: the one farther from the row (-0.1 %) is
+    // in the band, the other (+0.3 %) is not, and it decides. A diverged one decides too.
+    std::vector<Row> rows = {beam(1, 0, 0.001, 0.05), beam(1, 1, 0.001, 0.2),
+                             beam(2, 0, -0.001, 0.5), beam(2, 0, 0.003, 0.4)};
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.002), nullptr);
+    rows[3] = beam(2, 0, 0.0, 0.4);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.002), &rows[0]);
+    rows[3].diverged = true;
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.002), nullptr);
+    // Rows of another family (a linear model, say) refine nothing.
+    rows[3] = beam(2, 0, 0.0, 0.4);
+    rows[2].family = rows[3].family = "linear";
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.002), nullptr);
 }
 
 TEST(AccuracyBands, TheStrictestRefinementIsUsedAndAChainNeedsTwiceItsSegments) {
-    // Two measured 2 x 0 rows (two integrators): the one farther from the row decides.
+    // Two measured 2 x 0 rows (two integrators): the worse one decides.
     const std::vector<Row> rows = {beam(1, 0, 0.0, 0.05), beam(1, 1, 0.0, 0.2),
                                    beam(2, 0, 0.001, 0.5), beam(2, 0, 0.004, 0.4),
                                    chain(16, 0.004, 0.5), chain(32, 0.0009, 0.7)};

@@ -110,7 +110,8 @@ void observeSteps(const MultibodySystem& system, Integrator& integrator, const S
     };
     SignalPoint previous = observe(integrator.getState());
     trackPeak(result, run, previous.t, previous.y);
-    while (!result.diverged && integrator.getTime() < run.duration) {
+    while (!result.diverged && !integrator.isSimulationOver() &&
+           integrator.getTime() < run.duration) {
         integrator.stepTo(run.duration);
         const SignalPoint current = observe(integrator.getState());
         const SignalPeak peak = largestOnStep(previous, current);

@@ -105,25 +105,14 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
     if (o.run.observeSteps) {
         // As SpinUpRun::observeSteps: no reports; flap and lag at every step end, with their
         // rates in the hub frame, and their peaks between steps (StepPeak.h).
-        integrator->setReturnEveryInternalStep(true);
-        integrator->setFinalTime(o.run.duration);
-        integrator->initialize(state);
-        const auto observe = [&](const State& s, examples::SignalPoint& flap,
-                                 examples::SignalPoint& lag) {
-            system.realize(s, Stage::Velocity);
+        examples::StepPeakTracker flap, lag;
+        examples::integrateObservingSteps(system, *integrator, state, o.run.duration,
+                                          [&](const State& s) {
             const Vec3 p = tipInHub(s), v = tip.findStationVelocityInAnotherBody(s, tipStation, hub);
-            flap = {s.getTime(), p[2], v[2]}, lag = {s.getTime(), p[1], v[1]};
-        };
-        examples::SignalPoint flap0, lag0, flap1, lag1;
-        observe(integrator->getState(), flap0, lag0);
-        track(flap0.t, flap0.y, lag0.y);
-        while (!integrator->isSimulationOver() && integrator->getTime() < o.run.duration) {
-            integrator->stepTo(o.run.duration);
-            observe(integrator->getState(), flap1, lag1);
-            const examples::SignalPeak flapPeak = examples::largestOnStep(flap0, flap1);
-            track(flapPeak.t, flapPeak.y, examples::largestOnStep(lag0, lag1).y);
-            flap0 = flap1, lag0 = lag1;
-        }
+            flap.add({s.getTime(), p[2], v[2]}), lag.add({s.getTime(), p[1], v[1]});
+            return true;
+        });
+        track(flap.largest().t, flap.largest().y, lag.largest().y);
     } else {
         integrator->initialize(state);
         examples::integrateWithReports(system, *integrator, o.run.duration, o.run.reportInterval,

@@ -84,6 +84,18 @@ TEST(StepPeak, FindsASinePeakBetweenStepsToFourthOrder) {
     EXPECT_NEAR(worst[0] / worst[1], 16, 3);  // h^4
 }
 
+TEST(StepPeak, TrackerKeepsTheLargestPeakOfItsSteps) {
+    examples::StepPeakTracker tracker;
+    EXPECT_EQ(tracker.largest().y, 0);
+    // The first point is its own step; then y = t - t^3 on [0, 1] and its mirror on [1, 2].
+    EXPECT_EQ(tracker.add({0, 0, 1}).y, 0);
+    const examples::SignalPeak first = tracker.add({1, 0, -2});
+    const examples::SignalPeak second = tracker.add({2, 0, 1});
+    EXPECT_NEAR(first.y, 2 / (3 * std::sqrt(3.0)), 1e-15);
+    EXPECT_NEAR(second.y, -first.y, 1e-15);
+    EXPECT_EQ(tracker.largest().t, first.t);  // the first of two equal magnitudes stays
+}
+
 TEST(SpinUp, ObservingTheStepsGivesThePeakOfTheReports) {
     // The same integration observed two ways: 100 Hz interpolated reports, and the integrator's
     // own steps with the peak interpolated between them. Both see the same trajectory, so they

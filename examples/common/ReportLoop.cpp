@@ -45,5 +45,28 @@ long long integrateWithReports(const SimTK::System& system, SimTK::Integrator& i
     return reports + 1;
 }
 
+long long integrateObservingSteps(const SimTK::System& system, SimTK::Integrator& integrator,
+                                  const SimTK::State& initial, double duration,
+                                  const std::function<bool(const SimTK::State&)>& onStep) {
+    if (!(std::isfinite(duration) && duration > 0)) {
+        char text[120];
+        std::snprintf(text, sizeof text, "duration must be a positive finite time [s]; got %.17g",
+                      duration);
+        throw std::invalid_argument(text);
+    }
+    integrator.setReturnEveryInternalStep(true);
+    integrator.setFinalTime(duration);
+    integrator.initialize(initial);
+    long long observed = 0;
+    for (;;) {
+        const SimTK::State& s = integrator.getState();
+        system.realize(s, SimTK::Stage::Velocity);
+        ++observed;
+        if (!onStep(s) || integrator.isSimulationOver() || !(integrator.getTime() < duration))
+            return observed;
+        integrator.stepTo(duration);
+    }
+}
+
 }  // namespace examples
 }  // namespace flexbeam

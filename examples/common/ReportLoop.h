@@ -2,7 +2,7 @@
 #define FLEXBEAM_EXAMPLES_COMMON_REPORTLOOP_H_
 
 /** @file
-The examples' one integrate-and-report loop. */
+The examples' integrate-and-report loops: at report times, or at the integrator's own steps. */
 
 #include <Simbody.h>
 
@@ -26,6 +26,17 @@ stop early. Returns the number of reports made. The schedule is checked first
 long long integrateWithReports(const SimTK::System& system, SimTK::Integrator& integrator,
                                double duration, double interval,
                                const std::function<bool(const SimTK::State&)>& onReport);
+
+/** Watches a run at the integrator's own steps, the cheapest way: `integrator` (on `system`,
+not yet initialized) is initialized from `initial` and returns after every internal step up to
+`duration` exactly. Each step-end state, the initial one first, is realized through Velocity and
+passed to `onStep`, which returns false to stop early. No interpolated State is made (each
+interpolated report copies the State, which costs several derivative evaluations). Returns the
+number of states passed. Throws std::invalid_argument naming `duration` when it is not a
+positive finite time. */
+long long integrateObservingSteps(const SimTK::System& system, SimTK::Integrator& integrator,
+                                  const SimTK::State& initial, double duration,
+                                  const std::function<bool(const SimTK::State&)>& onStep);
 
 }  // namespace examples
 }  // namespace flexbeam

@@ -100,25 +100,19 @@ void trackPeak(SpinUpResult& result, const SpinUpRun& run, double time, double d
 }
 
 /** SpinUpRun::observeSteps: the tip at every step end, the peak between steps (StepPeak.h). */
-void observeSteps(const MultibodySystem& system, Integrator& integrator, const SpinUpRun& run,
+void observeSteps(const MultibodySystem& system, Integrator& integrator, const State& initial,
+                  const SpinUpRun& run,
                   const std::function<TipTransverseMotion(const State&)>& tip,
                   SpinUpResult& result) {
-    const auto observe = [&](const State& s) {
-        system.realize(s, Stage::Velocity);
+    StepPeakTracker peaks;
+    integrateObservingSteps(system, integrator, initial, run.duration, [&](const State& s) {
         const TipTransverseMotion m = tip(s);
-        return SignalPoint{s.getTime(), m.deflection, m.rate};
-    };
-    SignalPoint previous = observe(integrator.getState());
-    trackPeak(result, run, previous.t, previous.y);
-    while (!result.diverged && !integrator.isSimulationOver() &&
-           integrator.getTime() < run.duration) {
-        integrator.stepTo(run.duration);
-        const SignalPoint current = observe(integrator.getState());
-        const SignalPeak peak = largestOnStep(previous, current);
-        trackPeak(result, run, peak.t, peak.y);
-        if (!result.diverged) trackPeak(result, run, current.t, current.y);
-        previous = current;
-    }
+        const SignalPeak onStep = peaks.add({s.getTime(), m.deflection, m.rate});
+        trackPeak(result, run, onStep.t, onStep.y);
+        // The step end itself too: a non-finite deflection is never a peak, but it diverged.
+        if (!result.diverged) trackPeak(result, run, s.getTime(), m.deflection);
+        return !result.diverged;
+    });
 }
 
 }  // namespace
@@ -135,17 +129,13 @@ SpinUpResult integrateSpinUp(MultibodySystem& system, const SpinUpRun& run,
     system.realizeModel(state);
     const std::unique_ptr<Integrator> integrator = makeIntegrator(run.integrator, system);
     integrator->setAccuracy(run.accuracy);
-    if (run.observeSteps) {
-        integrator->setReturnEveryInternalStep(true);
-        integrator->setFinalTime(run.duration);
-    }
-    integrator->initialize(state);
 
     SpinUpResult result;
     result.states = state.getNY();
     if (run.observeSteps) {
-        observeSteps(system, *integrator, run, tip, result);
+        observeSteps(system, *integrator, state, run, tip, result);
     } else {
+        integrator->initialize(state);
         integrateWithReports(system, *integrator, run.duration, run.reportInterval,
                              [&](const State& s) {
             const SpinUpSample report = sample(s);

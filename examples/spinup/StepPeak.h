@@ -56,6 +56,26 @@ inline SignalPeak largestOnStep(const SignalPoint& a, const SignalPoint& b) {
     return best;
 }
 
+/** The running peak of a signal observed at step ends (integrateObservingSteps). */
+class StepPeakTracker {
+public:
+    /** Adds the next step end; returns the point of largest |y| on the step it closes (for the
+    first point, the point itself). */
+    SignalPeak add(const SignalPoint& p) {
+        const SignalPeak onStep = started_ ? largestOnStep(last_, p) : SignalPeak{p.t, p.y};
+        if (!started_ || std::abs(onStep.y) > std::abs(largest_.y)) largest_ = onStep;
+        last_ = p, started_ = true;
+        return onStep;
+    }
+    /** The largest |y| so far and where: {0, 0} before the first point. */
+    const SignalPeak& largest() const { return largest_; }
+
+private:
+    SignalPoint last_{0, 0, 0};
+    SignalPeak largest_{0, 0};
+    bool started_ = false;
+};
+
 }  // namespace examples
 }  // namespace flexbeam
 

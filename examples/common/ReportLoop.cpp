@@ -8,13 +8,22 @@
 namespace flexbeam {
 namespace examples {
 
+namespace {
+
+/** Throws std::invalid_argument naming `duration` unless it is a positive finite time. */
+void checkDuration(double duration) {
+    if (std::isfinite(duration) && duration > 0) return;
+    char text[120];
+    std::snprintf(text, sizeof text, "duration must be a positive finite time [s]; got %.17g",
+                  duration);
+    throw std::invalid_argument(text);
+}
+
+}  // namespace
+
 void checkReportSchedule(double duration, double interval) {
+    checkDuration(duration);
     char text[200];
-    if (!(std::isfinite(duration) && duration > 0)) {
-        std::snprintf(text, sizeof text, "duration must be a positive finite time [s]; got %.17g",
-                      duration);
-        throw std::invalid_argument(text);
-    }
     if (!(std::isfinite(interval) && interval > 0)) {
         std::snprintf(text, sizeof text,
                       "report interval must be a positive finite time [s]; got %.17g", interval);
@@ -48,12 +57,7 @@ long long integrateWithReports(const SimTK::System& system, SimTK::Integrator& i
 long long integrateObservingSteps(const SimTK::System& system, SimTK::Integrator& integrator,
                                   const SimTK::State& initial, double duration,
                                   const std::function<bool(const SimTK::State&)>& onStep) {
-    if (!(std::isfinite(duration) && duration > 0)) {
-        char text[120];
-        std::snprintf(text, sizeof text, "duration must be a positive finite time [s]; got %.17g",
-                      duration);
-        throw std::invalid_argument(text);
-    }
+    checkDuration(duration);
     integrator.setReturnEveryInternalStep(true);
     integrator.setFinalTime(duration);
     integrator.initialize(initial);

@@ -61,6 +61,7 @@ flexbeam_set_eigen_checks(flexbeam_model)
 # Layer 2: the Simbody element (docs/simbody.md).
 add_library(flexbeam
   plugin/simbody/FlexibleBeamSubsystem.cpp
+  plugin/simbody/TreeJointSolve.cpp
   plugin/simbody/BeamElement.cpp
   plugin/simbody/FlexibleBeam.cpp
   plugin/simbody/FlexibleBeamSeries.cpp

@@ -14,4 +14,4 @@ trap 'rm -rf "$data" "$csv"' EXIT
 perf record -q --call-graph dwarf -o "$data" "$build/examples/spinup/spinup" --duration 4 \
     --out "$csv/spinup.csv" "$@" > /dev/null 2>&1
 perf report -i "$data" --children --sort symbol -g none 2>/dev/null |
-    awk '$3 == "[.]" && $4 ~ /^(SimTK::System::Guts::realize|flexbeam::FlexibleBeamSubsystem::Guts::(realizeSubsystemDynamicsImpl|solveInMobilitySpace|solveByProbes|calcInterfaceResponse)|flexbeam::internal::BeamElement::linearize|SimTK::SimbodyMatterSubsystem::(calcAcceleration|calcAccelerationIgnoringConstraints|multiplyByMInv))$/ {print $1, $4}'
+    awk '$3 == "[.]" && $4 ~ /^(SimTK::System::Guts::realize|flexbeam::FlexibleBeamSubsystem::Guts::(realizeSubsystemDynamicsImpl|solveOnTree|solveInMobilitySpace|solveByProbes|calcInterfaceResponse)|flexbeam::internal::TreeJointSolve::solve|flexbeam::internal::BeamElement::linearize|SimTK::SimbodyMatterSubsystem::(calcAcceleration|calcAccelerationIgnoringConstraints|multiplyByMInv))$/ {print $1, $4}'

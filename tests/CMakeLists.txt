@@ -42,6 +42,7 @@ function(flexbeam_simbody_test name)
 endfunction()
 
 flexbeam_simbody_test(test_coupling_equivalence)
+flexbeam_simbody_test(test_tree_joint_solve)
 flexbeam_simbody_test(test_flexible_beam)
 flexbeam_simbody_test(test_inextensible)
 flexbeam_simbody_test(test_statics_gradient)

@@ -120,6 +120,14 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemModelImpl(State& s) const {
         constraintStart_[e] = numConstraints_;
         numConstraints_ += elements_[e]->getNumConstraints();
     }
+    std::vector<const internal::ElementInterface*> interfaces;
+    std::vector<int> elementConstraints;
+    for (const auto& element : elements_) {
+        interfaces.push_back(&element->getInterface());
+        elementConstraints.push_back(element->getNumConstraints());
+    }
+    treeSolve_.plan(getMultibodySystem().getMatterSubsystem(), s, interfaces, elementConstraints,
+                    interfaceStart_, constraintStart_);
     return 0;
 }
 
@@ -257,15 +265,9 @@ void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingC
     // of size nu + constraints instead of N + constraints (docs/simbody.md §2.2): for beams in
     // series nu = 3 or 6 per beam against 9 or 12 interface coordinates. Then
     // acc = acc0 + J M^-1 y and F_e = rhs_e - D_e acc_e + B_e mu_e.
-    const SimTK::MultibodySystem& mbs = getMultibodySystem();
-    const SimTK::SimbodyMatterSubsystem& matter = mbs.getMatterSubsystem();
+    const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
     const int N = interfaceSize_, m = numConstraints_, nu = matter.getNumMobilities();
-    SimTK::Vector udot;
-    SimTK::Vector_<SpatialVec> A_GB;
-    matter.calcAccelerationIgnoringConstraints(s, mbs.getMobilityForces(s, Stage::Dynamics),
-                                               mbs.getRigidBodyForces(s, Stage::Dynamics), udot,
-                                               A_GB);
-    work.acc0 = gatherAccelerations(udot, A_GB);
+    calcUnconstrainedAcc0(s, work);
     Eigen::MatrixXd& J = work.J;
     J.setZero(N, nu);
     for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
@@ -331,6 +333,30 @@ void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingC
     }
 }
 
+void FlexibleBeamSubsystem::Guts::calcUnconstrainedAcc0(const State& s, CouplingCache& work) const {
+    const SimTK::MultibodySystem& mbs = getMultibodySystem();
+    SimTK::Vector udot;
+    SimTK::Vector_<SpatialVec> A_GB;
+    mbs.getMatterSubsystem().calcAccelerationIgnoringConstraints(
+        s, mbs.getMobilityForces(s, Stage::Dynamics), mbs.getRigidBodyForces(s, Stage::Dynamics),
+        udot, A_GB);
+    work.acc0 = gatherAccelerations(udot, A_GB);
+}
+
+void FlexibleBeamSubsystem::Guts::solveOnTree(const State& s, CouplingCache& work) const {
+    // The same equations as solveInMobilitySpace, by the articulated-body recursion of
+    // TreeJointSolve (docs/simbody.md §2.4).
+    calcUnconstrainedAcc0(s, work);
+    work.forces.resize(interfaceSize_);
+    work.multipliers.resize(numConstraints_);
+    treeSolve_.solve(getMultibodySystem().getMatterSubsystem(), s, work.elements, work.acc0,
+                     work.tree, work.predicted, work.forces, work.multipliers);
+}
+
+bool FlexibleBeamSubsystem::Guts::solvedOnTree(const State& s) const {
+    return SimTK::Value<CouplingCache>::downcast(getCacheEntry(s, couplingIndex_)).get().onTree;
+}
+
 internal::InterfaceLinearization FlexibleBeamSubsystem::Guts::linearizeElement(
     const State& s, const internal::ElementContext& context, FlexibleElementIndex e) const {
     const internal::FlexibleElement& element = *elements_[e];
@@ -359,8 +385,13 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
     cache.elements.resize(elements_.size());
     for (FlexibleElementIndex e(0); e < getNumElements(); ++e)
         cache.elements[e] = linearizeElement(s, context, e);
+    const SimTK::SimbodyMatterSubsystem& matter = mbs.getMatterSubsystem();
+    cache.onTree = false;
     if (hasEnabledConstraints(s)) solveByProbes(s, cache);
-    else solveInMobilitySpace(s, cache);
+    else if (jointSolve_ == JointSolve::Automatic && treeSolve_.appliesAt(matter, s)) {
+        solveOnTree(s, cache);
+        cache.onTree = true;
+    } else solveInMobilitySpace(s, cache);
     scatterForces(cache.forces, mbs.updMobilityForces(s, Stage::Dynamics),
                   mbs.updRigidBodyForces(s, Stage::Dynamics));
     markCacheValueRealized(s, couplingIndex_);

@@ -11,6 +11,7 @@ Dynamics stage and the zdot refresh at Acceleration stage (docs/simbody.md §2).
 #include <vector>
 
 #include "FlexibleElement.h"
+#include "TreeJointSolve.h"
 #include "flexbeam/FlexibleBeamSubsystem.h"
 
 namespace flexbeam {
@@ -33,6 +34,16 @@ public:
     SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
     SimTK::Real calcElementKineticEnergy(const SimTK::State& s) const;
     SimTK::Real getCouplingResidual(const SimTK::State& s) const;
+    /** How the joint solve of a system without enabled constraints is done: on the tree in
+    O(bodies) when every element's interface is local to one joint (TreeJointSolve), else in
+    mobility space. The tests force the mobility-space solve to check one against the other. */
+    enum class JointSolve { Automatic, MobilitySpace };
+    void setJointSolve(JointSolve method) {
+        jointSolve_ = method;
+        invalidateSubsystemTopologyCache();
+    }
+    /** Whether the last evaluation of `s` used the tree solve (Dynamics stage). */
+    bool solvedOnTree(const SimTK::State& s) const;
     /** Every element's dependent coordinates and rates set so its constraints hold. */
     void projectConstraints(SimTK::State& s) const;
 
@@ -56,12 +67,17 @@ private:
                                         const SimTK::Vector_<SimTK::SpatialVec>& A_GB) const;
     /** The joint solve of every element's linearization with Simbody's accelerations: forces,
     multipliers and predicted interface accelerations into `work`. By probes of Simbody's
-    constrained solve when constraints are enabled; otherwise in mobility space from Simbody's
-    operators (docs/simbody.md §2.2). */
+    constrained solve when constraints are enabled; otherwise on the tree in O(bodies) when the
+    elements allow it (§2.4), else in mobility space from Simbody's operators (docs/simbody.md
+    §2.2). */
     struct CouplingCache;
     bool hasEnabledConstraints(const SimTK::State& s) const;
     void solveByProbes(const SimTK::State& s, CouplingCache& work) const;
     void solveInMobilitySpace(const SimTK::State& s, CouplingCache& work) const;
+    void solveOnTree(const SimTK::State& s, CouplingCache& work) const;
+    /** acc0 of the tree solves: Simbody's accelerations under every other force, constraints
+    ignored (there are none enabled). */
+    void calcUnconstrainedAcc0(const SimTK::State& s, CouplingCache& work) const;
     /** Writes the frame Jacobian of `body` at its origin (6 x nu, (angular, linear) in
     Ground) into rows [row, row + 6) of J. */
     void addFrameJacobianRows(const SimTK::State& s, const SimTK::MobilizedBody& body,
@@ -90,6 +106,8 @@ private:
     mutable int interfaceSize_ = 0;
     mutable std::vector<int> constraintStart_;
     mutable int numConstraints_ = 0;
+    JointSolve jointSolve_ = JointSolve::Automatic;
+    mutable internal::TreeJointSolve treeSolve_;  // planned at Model stage
     struct CouplingCache {  // Dynamics stage
         std::vector<internal::InterfaceLinearization> elements;
         Eigen::VectorXd predicted;  // interface accelerations the coupling predicts
@@ -98,6 +116,8 @@ private:
         Eigen::VectorXd acc0, b, solution, forces;
         Eigen::MatrixXd Psi, J, MInv, JMInv, A;
         Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+        internal::TreeJointSolve::Work tree;
+        bool onTree = false;  // which solve produced the results
     };
     mutable SimTK::CacheEntryIndex couplingIndex_, residualIndex_;
 };

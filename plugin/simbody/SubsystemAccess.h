@@ -20,6 +20,7 @@ public:
     static FlexibleBeamSubsystem::Guts& updGuts(FlexibleBeamSubsystem& beams) {
         return beams.updGuts();
     }
+    using JointSolve = FlexibleBeamSubsystem::Guts::JointSolve;
 };
 
 }  // namespace internal

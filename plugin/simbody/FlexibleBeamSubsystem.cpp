@@ -14,6 +14,30 @@ using SimTK::Stage;
 using SimTK::State;
 using internal::FlexibleElementIndex;
 
+namespace {
+
+/** The joint solves index the linearization by the element's interface without bounds checks
+(Eigen's are off in the library): an element that returns the wrong sizes is refused. */
+void checkSizes(const internal::InterfaceLinearization& lin,
+                const internal::FlexibleElement& element) {
+    const int n = element.getInterface().size(), m = element.getNumConstraints();
+    const int z = element.getNumZ();
+    const bool ok =
+        lin.inertia.rows() == n && lin.inertia.cols() == n && lin.rhs.size() == n &&
+        lin.zdotBias.size() == z && lin.zdotGain.rows() == z && lin.zdotGain.cols() == n &&
+        (m == 0 || (lin.constraintForce.rows() == n && lin.constraintForce.cols() == m &&
+                    lin.constraintRow.rows() == m && lin.constraintRow.cols() == n &&
+                    lin.constraintSelf.rows() == m && lin.constraintSelf.cols() == m &&
+                    lin.constraintBias.size() == m && lin.zdotConstraintGain.rows() == z &&
+                    lin.zdotConstraintGain.cols() == m));
+    if (!ok)
+        throw std::logic_error("the element's linearization does not match its interface (" +
+                               std::to_string(n) + " accelerations, " + std::to_string(m) +
+                               " constraints, " + std::to_string(z) + " z)");
+}
+
+}  // namespace
+
 // ---------------------------------------------------------------------------------------------
 // Guts
 // ---------------------------------------------------------------------------------------------
@@ -133,7 +157,15 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemModelImpl(State& s) const {
 
 Eigen::VectorXd FlexibleBeamSubsystem::Guts::gatherAccelerations(
     const SimTK::Vector& udot, const SimTK::Vector_<SpatialVec>& A_GB) const {
-    Eigen::VectorXd acc(interfaceSize_);
+    Eigen::VectorXd acc;
+    gatherAccelerations(udot, A_GB, acc);
+    return acc;
+}
+
+void FlexibleBeamSubsystem::Guts::gatherAccelerations(const SimTK::Vector& udot,
+                                                      const SimTK::Vector_<SpatialVec>& A_GB,
+                                                      Eigen::VectorXd& acc) const {
+    acc.resize(interfaceSize_);
     for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         const internal::ElementInterface& in = elements_[e]->getInterface();
         int k = interfaceStart_[e];
@@ -142,7 +174,6 @@ Eigen::VectorXd FlexibleBeamSubsystem::Guts::gatherAccelerations(
                 for (int i = 0; i < 3; ++i) acc(k++) = A_GB[b][part][i];
         for (SimTK::UIndex u : in.mobilities) acc(k++) = udot[u];
     }
-    return acc;
 }
 
 void FlexibleBeamSubsystem::Guts::scatterForces(const Eigen::VectorXd& forces,
@@ -335,22 +366,23 @@ void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingC
 
 void FlexibleBeamSubsystem::Guts::calcUnconstrainedAcc0(const State& s, CouplingCache& work) const {
     const SimTK::MultibodySystem& mbs = getMultibodySystem();
-    SimTK::Vector udot;
-    SimTK::Vector_<SpatialVec> A_GB;
     mbs.getMatterSubsystem().calcAccelerationIgnoringConstraints(
         s, mbs.getMobilityForces(s, Stage::Dynamics), mbs.getRigidBodyForces(s, Stage::Dynamics),
-        udot, A_GB);
-    work.acc0 = gatherAccelerations(udot, A_GB);
+        work.udot0, work.A_GB0);
+    gatherAccelerations(work.udot0, work.A_GB0, work.acc0);
 }
 
-void FlexibleBeamSubsystem::Guts::solveOnTree(const State& s, CouplingCache& work) const {
+bool FlexibleBeamSubsystem::Guts::solveOnTree(const State& s, CouplingCache& work) const {
     // The same equations as solveInMobilitySpace, by the articulated-body recursion of
     // TreeJointSolve (docs/simbody.md §2.4).
+    if (!treeSolve_.isPlanned()) return false;
     calcUnconstrainedAcc0(s, work);
     work.forces.resize(interfaceSize_);
     work.multipliers.resize(numConstraints_);
-    treeSolve_.solve(getMultibodySystem().getMatterSubsystem(), s, work.elements, work.acc0,
-                     work.tree, work.predicted, work.forces, work.multipliers);
+    work.onTree = treeSolve_.solve(getMultibodySystem().getMatterSubsystem(), s, work.elements,
+                                   work.acc0, work.tree, work.predicted, work.forces,
+                                   work.multipliers);
+    return work.onTree;
 }
 
 bool FlexibleBeamSubsystem::Guts::solvedOnTree(const State& s) const {
@@ -361,7 +393,9 @@ internal::InterfaceLinearization FlexibleBeamSubsystem::Guts::linearizeElement(
     const State& s, const internal::ElementContext& context, FlexibleElementIndex e) const {
     const internal::FlexibleElement& element = *elements_[e];
     try {
-        return element.linearize(s, context, getElementZ(s, e));
+        internal::InterfaceLinearization lin = element.linearize(s, context, getElementZ(s, e));
+        checkSizes(lin, element);
+        return lin;
     } catch (const std::exception& failure) {
         std::ostringstream message;
         message << "FlexBeam: element " << int(e) << " (" << element.describe()
@@ -385,13 +419,10 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
     cache.elements.resize(elements_.size());
     for (FlexibleElementIndex e(0); e < getNumElements(); ++e)
         cache.elements[e] = linearizeElement(s, context, e);
-    const SimTK::SimbodyMatterSubsystem& matter = mbs.getMatterSubsystem();
     cache.onTree = false;
     if (hasEnabledConstraints(s)) solveByProbes(s, cache);
-    else if (jointSolve_ == JointSolve::Automatic && treeSolve_.appliesAt(matter, s)) {
-        solveOnTree(s, cache);
-        cache.onTree = true;
-    } else solveInMobilitySpace(s, cache);
+    else if (!(jointSolve_ == JointSolve::Automatic && solveOnTree(s, cache)))
+        solveInMobilitySpace(s, cache);
     scatterForces(cache.forces, mbs.updMobilityForces(s, Stage::Dynamics),
                   mbs.updRigidBodyForces(s, Stage::Dynamics));
     markCacheValueRealized(s, couplingIndex_);

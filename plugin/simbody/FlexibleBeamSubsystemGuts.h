@@ -65,6 +65,9 @@ private:
     /** Interface accelerations of every element, stacked, from Simbody's results. */
     Eigen::VectorXd gatherAccelerations(const SimTK::Vector& udot,
                                         const SimTK::Vector_<SimTK::SpatialVec>& A_GB) const;
+    void gatherAccelerations(const SimTK::Vector& udot,
+                             const SimTK::Vector_<SimTK::SpatialVec>& A_GB,
+                             Eigen::VectorXd& acc) const;
     /** The joint solve of every element's linearization with Simbody's accelerations: forces,
     multipliers and predicted interface accelerations into `work`. By probes of Simbody's
     constrained solve when constraints are enabled; otherwise on the tree in O(bodies) when the
@@ -74,7 +77,8 @@ private:
     bool hasEnabledConstraints(const SimTK::State& s) const;
     void solveByProbes(const SimTK::State& s, CouplingCache& work) const;
     void solveInMobilitySpace(const SimTK::State& s, CouplingCache& work) const;
-    void solveOnTree(const SimTK::State& s, CouplingCache& work) const;
+    /** False if the tree solve is not planned or a joint's system is singular. */
+    bool solveOnTree(const SimTK::State& s, CouplingCache& work) const;
     /** acc0 of the tree solves: Simbody's accelerations under every other force, constraints
     ignored (there are none enabled). */
     void calcUnconstrainedAcc0(const SimTK::State& s, CouplingCache& work) const;
@@ -117,6 +121,8 @@ private:
         Eigen::MatrixXd Psi, J, MInv, JMInv, A;
         Eigen::PartialPivLU<Eigen::MatrixXd> lu;
         internal::TreeJointSolve::Work tree;
+        SimTK::Vector udot0;  // Simbody's accelerations under the other forces
+        SimTK::Vector_<SimTK::SpatialVec> A_GB0;
         bool onTree = false;  // which solve produced the results
     };
     mutable SimTK::CacheEntryIndex couplingIndex_, residualIndex_;

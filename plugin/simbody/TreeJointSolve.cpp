@@ -56,19 +56,6 @@ bool TreeJointSolve::plan(const SimTK::SimbodyMatterSubsystem& matter, const Sim
     return true;
 }
 
-bool TreeJointSolve::appliesAt(const SimTK::SimbodyMatterSubsystem& matter,
-                               const SimTK::State& state) const {
-    if (!planned_) return false;
-    // Motions are chosen at Instance stage; a joint whose udot is known leaves an element's
-    // multipliers nothing to act on.
-    for (const ElementPlan& p : elements_)
-        if (p.numConstraints > 0 &&
-            matter.getMobilizedBody(MobilizedBodyIndex(p.joint)).getUDotMotionMethod(state) !=
-                SimTK::Motion::Free)
-            return false;
-    return true;
-}
-
 namespace {
 
 /** The spatial inertia about the body origin, (angular, linear) in Ground:
@@ -88,7 +75,7 @@ TreeJointSolve::Mat6 toEigen6(const SimTK::SpatialInertia& inertia) {
 
 }  // namespace
 
-void TreeJointSolve::solve(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
+bool TreeJointSolve::solve(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
                            const std::vector<InterfaceLinearization>& lins,
                            const Eigen::VectorXd& acc0, Work& work, Eigen::VectorXd& predicted,
                            Eigen::VectorXd& forces, Eigen::VectorXd& multipliers) const {
@@ -148,14 +135,17 @@ void TreeJointSolve::solve(const SimTK::SimbodyMatterSubsystem& matter, const Si
 
     // Tip to base: eliminate each joint's unknowns w = (udot, mu) = bias - gain A_P and add what
     // the subtree then needs from the parent, P A_P + z, to the parent's articulated inertia.
+    // A held joint (prescribed or locked) has no udot unknowns, but its element's multipliers
+    // still are (they act on the parent); an anchored body's need only K and g.
     for (int b = numBodies - 1; b >= 1; --b) {
         Work::Body& w = work.bodies[b];
-        if (w.anchored) continue;
         const BodyPlan& p = bodies_[b];
-        Work::Body& parent = work.bodies[p.parent];
-        const bool reachesParent = !parent.anchored;
         const int je = p.jointElement;
         const ElementPlan* element = je >= 0 ? &elements_[je] : nullptr;
+        const int mc = element ? element->numConstraints : 0;
+        if (w.anchored && mc == 0) continue;
+        Work::Body& parent = work.bodies[p.parent];
+        const bool reachesParent = !parent.anchored;  // false for an anchored body
         if (reachesParent && element && element->body >= 0) {
             // The element's force on the parent: F_P = f_P - D_PP A_P - D_Pm udot + B_P mu.
             parent.P += lins[je].inertia.topLeftCorner<6, 6>();
@@ -167,20 +157,22 @@ void TreeJointSolve::solve(const SimTK::SimbodyMatterSubsystem& matter, const Si
             parent.P.noalias() += w.X.transpose() * PX;
             parent.z.noalias() += w.X.transpose() * w.z;
         }
-        if (!w.free) continue;  // udot known: the subtree moves rigidly with the parent
+        const int nu = w.free ? p.numU : 0, n = nu + mc;
+        if (n == 0) continue;  // a held joint: the subtree moves rigidly with the parent
 
-        const int nu = p.numU, mc = element ? element->numConstraints : 0, n = nu + mc;
         JointMatrix K = JointMatrix::Zero(n, n);
         JointByFrame G = JointByFrame::Zero(n, 6);
         FrameByJoint L = FrameByJoint::Zero(6, n);
         JointVector g = JointVector::Zero(n);
-        // The joint's own equation H^T (P A_B + z) = tau with A_B = X A_P + H udot.
-        const Hinge PH = w.P * w.H;
-        K.topLeftCorner(nu, nu).noalias() = w.H.transpose() * PH;
-        g.head(nu).noalias() = -w.H.transpose() * w.z;
-        if (reachesParent) {
-            G.topRows(nu).noalias() = w.H.transpose() * PX;
-            L.leftCols(nu).noalias() = w.X.transpose() * PH;
+        if (nu > 0) {
+            // The joint's own equation H^T (P A_B + z) = tau with A_B = X A_P + H udot.
+            const Hinge PH = w.P * w.H;
+            K.topLeftCorner(nu, nu).noalias() = w.H.transpose() * PH;
+            g.head(nu).noalias() = -w.H.transpose() * w.z;
+            if (reachesParent) {
+                G.topRows(nu).noalias() = w.H.transpose() * PX;
+                L.leftCols(nu).noalias() = w.X.transpose() * PH;
+            }
         }
         if (element) {
             // tau = Sel^T (f_m - D_mP A_P - D_mm Sel udot + B_m mu), and the constraints
@@ -188,7 +180,7 @@ void TreeJointSolve::solve(const SimTK::SimbodyMatterSubsystem& matter, const Si
             const InterfaceLinearization& lin = lins[je];
             const Eigen::VectorXd& f = work.force0[je];
             const std::vector<int>& sel = element->jointMobility;
-            const int o = element->bodySize(), nm = int(sel.size());
+            const int o = element->bodySize(), nm = nu > 0 ? int(sel.size()) : 0;
             const bool coupled = reachesParent && o > 0;
             for (int i = 0; i < nm; ++i) {
                 g(sel[i]) += f(o + i);
@@ -212,6 +204,10 @@ void TreeJointSolve::solve(const SimTK::SimbodyMatterSubsystem& matter, const Si
             }
         }
         w.lu.compute(K);
+        // A joint system can be singular where the whole system is not (an element constraint
+        // that does not involve the joint's motion): leave it to the mobility-space solve.
+        const auto pivots = w.lu.matrixLU().diagonal().cwiseAbs();
+        if (!(pivots.minCoeff() > kSingularPivot * pivots.maxCoeff())) return false;
         w.bias = w.lu.solve(g);
         if (!reachesParent) continue;  // A_P = 0: the unknowns are the bias
         w.gain = w.lu.solve(G);
@@ -223,20 +219,20 @@ void TreeJointSolve::solve(const SimTK::SimbodyMatterSubsystem& matter, const Si
     multipliers.setZero(multipliers.size());
     for (int b = 1; b < numBodies; ++b) {
         Work::Body& w = work.bodies[b];
-        if (w.anchored) continue;
         const BodyPlan& p = bodies_[b];
         const Work::Body& parent = work.bodies[p.parent];
-        if (!parent.anchored) w.A.noalias() = w.X * parent.A;
-        if (!w.free) continue;
+        const int mc = p.jointElement >= 0 ? elements_[p.jointElement].numConstraints : 0;
+        if (!parent.anchored) w.A.noalias() = w.X * parent.A;  // an anchored body's stays 0
+        const int nu = w.free ? p.numU : 0;
+        if (nu + mc == 0) continue;
         JointVector unknowns = w.bias;
         if (!parent.anchored) unknowns.noalias() -= w.gain * parent.A;
-        w.A.noalias() += w.H * unknowns.head(p.numU);
-        work.udot.segment(p.firstU, p.numU) = unknowns.head(p.numU);
-        if (p.jointElement >= 0) {
-            const ElementPlan& element = elements_[p.jointElement];
-            multipliers.segment(element.constraintStart, element.numConstraints) =
-                unknowns.tail(element.numConstraints);
+        if (nu > 0) {
+            w.A.noalias() += w.H * unknowns.head(nu);
+            work.udot.segment(p.firstU, nu) = unknowns.head(nu);
         }
+        if (mc > 0)
+            multipliers.segment(elements_[p.jointElement].constraintStart, mc) = unknowns.tail(mc);
     }
 
     // The interface accelerations and the elements' forces.
@@ -256,6 +252,7 @@ void TreeJointSolve::solve(const SimTK::SimbodyMatterSubsystem& matter, const Si
             F.noalias() +=
                 lin.constraintForce * multipliers.segment(p.constraintStart, p.numConstraints);
     }
+    return true;
 }
 
 }  // namespace internal

@@ -37,13 +37,11 @@ public:
               const std::vector<int>& numConstraints, const std::vector<int>& interfaceStart,
               const std::vector<int>& constraintStart);
     bool isPlanned() const { return planned_; }
-    /** Instance stage on: false if an element constrains the mobilities of a joint that is
-    prescribed or locked in this state (its multipliers have no free motion to act on). */
-    bool appliesAt(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const;
 
     using Vec6 = Eigen::Matrix<double, 6, 1>;
     using Mat6 = Eigen::Matrix<double, 6, 6>;
     static constexpr int kMaxJointUnknowns = 12;  // a joint's mobilities + its element's multipliers
+    static constexpr double kSingularPivot = 1e-14;  // smallest |pivot| / largest of a joint's LU
     using JointMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJointUnknowns,
                                       kMaxJointUnknowns>;
     using JointByFrame = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxJointUnknowns, 6>;
@@ -74,8 +72,11 @@ public:
 
     /** The forces, multipliers and predicted interface accelerations (stacked as the
     subsystem stacks them) for the linearizations `elements` and Simbody's accelerations
-    `acc0` under every other force. Position-stage quantities of `state` only. */
-    void solve(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
+    `acc0` under every other force. Position-stage quantities of `state` only. False, with the
+    outputs unspecified, if a joint's system is singular (pivot ratio below kSingularPivot)
+    although the whole may not be (an element constraint that does not involve the joint's
+    motion): the subsystem then solves in mobility space. */
+    bool solve(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
                const std::vector<InterfaceLinearization>& elements, const Eigen::VectorXd& acc0,
                Work& work, Eigen::VectorXd& predicted, Eigen::VectorXd& forces,
                Eigen::VectorXd& multipliers) const;

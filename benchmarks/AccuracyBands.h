@@ -6,6 +6,7 @@ The benchmark's rows and how a band's cheapest row is chosen (docs/simbody.md §
 error against the reference, and, for the headline, only if its refinements are in the band too,
 so that a cancellation of errors cannot win a band. */
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct Row {
     /** What is refined: rows refine each other only within one family (e.g. FlexBeam's
     second-order inextensible beam built from 12 elements, or the rigid chain). */
     std::string family = "";
+    /** Runs the case again (for timing only): the speed ratios re-time a band's two rows
+    alternately (Timing.h, timeAlternately). */
+    std::function<void()> rerun = nullptr;
 };
 
 /** |maxDeflection - reference| / |reference|. */

@@ -37,6 +37,33 @@ Timed timeMedian(Work&& work, int maxRuns, double budgetSeconds) {
     return Timed{median, int(n)};
 }
 
+/** The median times of `first` and `second`, run `rounds` times alternately (first, second,
+first, ...): a drift of the machine's speed during the measurement then affects both alike, which
+separate medians taken minutes apart do not guarantee (on this VM the speed drifts by up to 1.6x
+within minutes). The speed ratios of the benchmark are taken this way. */
+struct Alternated {
+    double firstSeconds = 0, secondSeconds = 0;
+};
+template <class First, class Second>
+Alternated timeAlternately(First&& first, Second&& second, int rounds) {
+    std::vector<double> a, b;
+    const auto seconds = [](auto&& work) {
+        const auto start = std::chrono::steady_clock::now();
+        work();
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    for (int r = 0; r < std::max(1, rounds); ++r) {
+        a.push_back(seconds(first));
+        b.push_back(seconds(second));
+    }
+    const auto median = [](std::vector<double>& v) {
+        std::sort(v.begin(), v.end());
+        const std::size_t n = v.size();
+        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    };
+    return Alternated{median(a), median(b)};
+}
+
 }  // namespace benchmarks
 }  // namespace flexbeam
 

@@ -19,10 +19,13 @@ rho Omega^2 L^2 / E = 4e-5 of the length's effect: far below the 0.5 % accuracy 
 #include <Simbody.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,7 +42,9 @@ namespace {
 
 using flexbeam::benchmarks::Row;
 using flexbeam::benchmarks::Timed;
+using flexbeam::benchmarks::Alternated;
 using flexbeam::benchmarks::cheapestConvergedWithin;
+using flexbeam::benchmarks::timeAlternately;
 using flexbeam::benchmarks::cheapestWithin;
 using flexbeam::benchmarks::describeRefinements;
 using flexbeam::benchmarks::relativeError;
@@ -68,6 +73,9 @@ std::string shortNumber(double x) {
     return text;
 }
 
+/** Rounds of the alternate re-timing of a band's two rows (Timing.h). */
+int alternations(const Settings& settings) { return settings.quick ? 1 : std::max(settings.runs, 3); }
+
 Row measureBeam(const Settings& settings, SpinUpOptions options, const std::string& model) {
     options.run.duration = settings.duration;
     options.run.observeSteps = !settings.reports;
@@ -88,6 +96,7 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
     row.family = std::string(options.linear ? "linear" : "second-order") +
                  (options.axial == flexbeam::AxialModel::Dynamic ? ", dynamic axial" : "") +
                  ", " + std::to_string(options.elementsPerBeam) + " elements";
+    row.rerun = [options] { flexbeam::examples::runSpinUp(options); };
     return row;
 }
 
@@ -111,6 +120,7 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
             result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
             result.timeOfMax, false};
     row.segments = segments, row.accuracy = accuracy, row.family = "rigid chain";
+    row.rerun = [options] { flexbeam::benchmarks::runRigidChainSpinUp(options); };
     return row;
 }
 
@@ -128,31 +138,50 @@ void printRows(const std::vector<Row>& rows, double reference) {
 }
 
 /** Median wall time of one derivative evaluation (realize through Acceleration after a change of
-q, as an integrator does per stage) at a deformed, spinning state. Independent of step-size
-control, so it isolates what one evaluation costs. */
-double secondsPerEvaluation(SimTK::MultibodySystem& system, const Settings& settings) {
-    SimTK::State s = system.realizeTopology();
-    system.realizeModel(s);
-    s.setTime(5.0);  // spinning up: every inertial term is non-zero
-    for (int i = 0; i < s.getNY(); ++i) s.updY()[i] += 1e-4 * std::sin(1.0 + i);
-    system.realize(s, SimTK::Stage::Time);
-    system.prescribe(s);  // the hub's prescribed angle and rate at t = 5 s
-    system.realize(s, SimTK::Stage::Acceleration);
-    const int evaluations = 200;
-    const Timed t = timeMedian(
-        [&] {
-            for (int i = 0; i < evaluations; ++i) {
-                s.updQ();  // invalidates Position and above, as a new trial state does
-                system.realize(s, SimTK::Stage::Acceleration);
-            }
-        },
-        std::max(settings.runs, 5), settings.budget);
-    return t.medianSeconds / evaluations;
-}
-
-double beamSecondsPerEvaluation(const SpinUpOptions& options, const Settings& settings) {
-    SpinUpModel model(options);
-    return secondsPerEvaluation(model.updSystem(), settings);
+q, as an integrator does per stage) of each system, at a deformed, spinning state. Independent
+of step-size control, so it isolates what one evaluation costs. The systems are timed in
+interleaved rounds, one batch of about 10 ms of each per round, so that a drift of the machine's
+speed (on this VM up to 1.6x within minutes) affects them alike and their ratios stay
+meaningful. */
+std::vector<double> secondsPerEvaluation(const std::vector<SimTK::MultibodySystem*>& systems,
+                                         const Settings& settings) {
+    struct Case {
+        SimTK::MultibodySystem* system;
+        SimTK::State state;
+        int evaluations = 0;
+        std::vector<double> seconds;
+    };
+    const auto batch = [](Case& c, int evaluations) {
+        const auto start = std::chrono::steady_clock::now();
+        for (int i = 0; i < evaluations; ++i) {
+            c.state.updQ();  // invalidates Position and above, as a new trial state does
+            c.system->realize(c.state, SimTK::Stage::Acceleration);
+        }
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    std::vector<Case> cases;
+    for (SimTK::MultibodySystem* system : systems) {
+        Case c{system, system->realizeTopology(), 0, {}};
+        system->realizeModel(c.state);
+        c.state.setTime(5.0);  // spinning up: every inertial term is non-zero
+        for (int i = 0; i < c.state.getNY(); ++i) c.state.updY()[i] += 1e-4 * std::sin(1.0 + i);
+        system->realize(c.state, SimTK::Stage::Time);
+        system->prescribe(c.state);  // the hub's prescribed angle and rate at t = 5 s
+        system->realize(c.state, SimTK::Stage::Acceleration);
+        const int calibration = 20;
+        const double each = batch(c, calibration) / calibration;
+        c.evaluations = std::clamp(int(std::ceil(0.01 / each)), calibration, 1000000);
+        cases.push_back(std::move(c));
+    }
+    const int rounds = std::max(settings.runs, 9);
+    for (int r = 0; r < rounds; ++r)
+        for (Case& c : cases) c.seconds.push_back(batch(c, c.evaluations) / c.evaluations);
+    std::vector<double> medians;
+    for (Case& c : cases) {
+        std::sort(c.seconds.begin(), c.seconds.end());
+        medians.push_back(c.seconds[c.seconds.size() / 2]);
+    }
+    return medians;
 }
 
 /** The same hub carrying the beam as one rigid body: what flexibility costs. */
@@ -328,8 +357,10 @@ void compareWithLinearModel(const Settings& settings) {
     linear.linear = true;
     const Row slow2 = measureBeam(settings, secondOrder, "FlexBeam");
     const Row slow1 = measureBeam(settings, linear, "linear FFR");
-    const double evaluation2 = beamSecondsPerEvaluation(secondOrder, settings);
-    const double evaluation1 = beamSecondsPerEvaluation(linear, settings);
+    SpinUpModel secondOrderModel(secondOrder), linearModel(linear);
+    const std::vector<double> evaluation = secondsPerEvaluation(
+        {&secondOrderModel.updSystem(), &linearModel.updSystem()}, settings);
+    const double evaluation2 = evaluation[0], evaluation1 = evaluation[1];
     std::printf("\nCost of the second-order terms (1 beam x 2 modes, Omega = 2 rad/s < 2.91, both "
                 "stable):\n  second-order %.3f s (%d steps), linear %.3f s (%d steps): ratio %.2f; "
                 "per evaluation %.1f us vs %.1f us: ratio %.2f\n",
@@ -343,14 +374,19 @@ void measureSeriesScaling(const Settings& settings) {
     std::printf("\nBeams in series (2 modes each): cost of one derivative evaluation\n");
     std::printf("%6s %7s %14s %12s %14s\n", "beams", "states", "us_per_eval", "vs_1_beam",
                 "vs_1_beam/N");
-    double single = 0;
-    for (int n : settings.quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 5, 10, 20, 50}) {
-        SpinUpModel model(beamOptions(n, 2));
-        const int states = model.updSystem().realizeTopology().getNY();
-        const double e = secondsPerEvaluation(model.updSystem(), settings);
-        if (n == 1) single = e;
-        std::printf("%6d %7d %14.1f %12.2f %14.2f\n", n, states, 1e6 * e, e / single,
-                    e / single / n);
+    const std::vector<int> counts =
+        settings.quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 5, 10, 20, 50};
+    std::vector<std::unique_ptr<SpinUpModel>> models;
+    std::vector<SimTK::MultibodySystem*> systems;
+    for (int n : counts) {
+        models.push_back(std::make_unique<SpinUpModel>(beamOptions(n, 2)));
+        systems.push_back(&models.back()->updSystem());
+    }
+    const std::vector<double> e = secondsPerEvaluation(systems, settings);
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+        const int states = systems[i]->realizeTopology().getNY();
+        std::printf("%6d %7d %14.1f %12.2f %14.2f\n", counts[i], states, 1e6 * e[i], e[i] / e[0],
+                    e[i] / e[0] / counts[i]);
     }
 }
 
@@ -360,8 +396,10 @@ void measurePriceOfFlexibility(const Settings& settings) {
     const Row recommended = measureBeam(settings, recommendedOptions(1, 2), "FlexBeam");
     const RigidBodyRun rigid = timeRigidBodySpinUp(settings, settings.reports);
     RigidBodyOnPin rigidModel;
-    const double rigidEvaluation = secondsPerEvaluation(rigidModel.system, settings);
-    const double beamEvaluation = beamSecondsPerEvaluation(beamOptions(1, 2), settings);
+    SpinUpModel beamModel(beamOptions(1, 2));
+    const std::vector<double> evaluation =
+        secondsPerEvaluation({&rigidModel.system, &beamModel.updSystem()}, settings);
+    const double rigidEvaluation = evaluation[0], beamEvaluation = evaluation[1];
     // The rigid body on a prescribed pin has no free motion, so its run takes a handful of
     // steps: the whole-run ratio is mostly a ratio of step counts; the evaluation is the measure.
     std::printf("\nPrice of flexibility (1 beam x 2 modes vs one rigid body on the same pin):\n"
@@ -484,19 +522,19 @@ void printHeadline(const Settings& given) {
     printRows(join(beams, chains), reference);
 
     RigidBodyOnPin rigidModel;
-    const double rigid = secondsPerEvaluation(rigidModel.system, settings);
+    SpinUpOptions coarse = beamOptions(1, 2), fine = beamOptions(1, 2);
+    coarse.elementsPerBeam = 8, fine.elementsPerBeam = 64, dynamic.elementsPerBeam = 8;
+    SpinUpModel coarseModel(coarse), fineModel(fine), dynamicModel(dynamic);
+    const std::vector<double> e = secondsPerEvaluation(
+        {&rigidModel.system, &coarseModel.updSystem(), &fineModel.updSystem(),
+         &dynamicModel.updSystem()},
+        settings);
     std::printf("\nOne derivative evaluation against one rigid body on the same prescribed pin:\n");
-    for (int elements : {8, 64}) {
-        SpinUpOptions o = beamOptions(1, 2);
-        o.elementsPerBeam = elements;
-        const double e = beamSecondsPerEvaluation(o, settings);
+    for (int i : {1, 2})
         std::printf("  1 beam x 2 modes, built from %2d elements: %.1f us vs %.1f us: ratio %.1f\n",
-                    elements, 1e6 * e, 1e6 * rigid, e / rigid);
-    }
-    dynamic.elementsPerBeam = 8;
-    const double e = beamSecondsPerEvaluation(dynamic, settings);
-    std::printf("  1 beam x 2 modes, dynamic axial, 8 elements: %.1f us: ratio %.1f\n", 1e6 * e,
-                e / rigid);
+                    i == 1 ? 8 : 64, 1e6 * e[i], 1e6 * e[0], e[i] / e[0]);
+    std::printf("  1 beam x 2 modes, dynamic axial, 8 elements: %.1f us: ratio %.1f\n",
+                1e6 * e[3], e[3] / e[0]);
 
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
                 "model's cheapest row above whose refinements (FlexBeam: one more mode, twice "
@@ -507,14 +545,18 @@ void printHeadline(const Settings& given) {
         const Row* beam = cheapestConvergedWithin(beams, all, reference, tolerance);
         const Row* chain = cheapestConvergedWithin(chains, all, reference, tolerance);
         std::printf("error <= %.2f %%: ", 100 * tolerance);
-        if (beam && chain)
+        if (beam && chain) {
+            const Alternated t = timeAlternately(beam->rerun, chain->rerun, alternations(settings));
             std::printf("FlexBeam %s %.3f s (refined: %s), rigid chain %s %.3f s (refined: %s): "
-                        "speed ratio %.1f\n",
+                        "speed ratio %.1f (re-timed alternately: %.3f s against %.3f s; from "
+                        "the table: %.1f)\n",
                         beam->configuration.c_str(), beam->seconds,
                         describeRefinements(*beam, all, reference).c_str(),
                         chain->configuration.c_str(), chain->seconds,
                         describeRefinements(*chain, all, reference).c_str(),
+                        t.secondSeconds / t.firstSeconds, t.firstSeconds, t.secondSeconds,
                         chain->seconds / beam->seconds);
+        }
         else
             std::printf("no row of %s passes\n", beam ? "the chain" : "FlexBeam");
     }
@@ -538,6 +580,7 @@ struct BladeRow {
     flexbeam::benchmarks::SpatialBladeResult result;
     int runs = 0;
     double seconds = 0;
+    std::function<void()> rerun = nullptr;  ///< the case again, for the alternate re-timing
     /** The larger relative error of the flap and lag peaks against the reference. */
     double error(double flap, double lag) const {
         return std::max(std::abs(result.maxFlap - flap) / std::abs(flap),
@@ -551,6 +594,7 @@ BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBla
     const Timed t = timeMedian([&] { row.result = flexbeam::benchmarks::runSpatialBladeSpinUp(o); },
                                settings.runs, settings.budget);
     row.runs = t.runs, row.seconds = t.medianSeconds;
+    row.rerun = [o] { flexbeam::benchmarks::runSpatialBladeSpinUp(o); };
     row.model = o.segments > 0 ? "rigid chain" : "FlexBeam";
     row.configuration = o.segments > 0 ? std::to_string(o.segments) + " segments"
                                        : std::to_string(o.beams) + " beam(s) x " +
@@ -625,7 +669,9 @@ void compareSpatialBlade(const Settings& settings) {
                         r.configuration.c_str(), r.result.states, r.result.steps, r.seconds,
                         r.runs, r.result.maxFlap, r.result.maxLag, 100 * r.error(flap, lag));
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
-                "model's cheapest row above:\n");
+                "model's cheapest row above, the two re-timed alternately:\n");
+    const BladeRow *retimedBeam = nullptr, *retimedChain = nullptr;
+    Alternated retimed;
     for (double tolerance : {0.01, 0.005, 0.002}) {
         const auto cheapest = [&](const std::vector<BladeRow>& rows) {
             const BladeRow* best = nullptr;
@@ -635,11 +681,16 @@ void compareSpatialBlade(const Settings& settings) {
         };
         const BladeRow *b = cheapest(beams), *ch = cheapest(chains);
         std::printf("error <= %.1f %%: ", 100 * tolerance);
-        if (b && ch)
-            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.1f\n",
+        if (b && ch) {
+            if (b != retimedBeam || ch != retimedChain)  // the same pair is re-timed once
+                retimed = timeAlternately(b->rerun, ch->rerun, alternations(settings));
+            retimedBeam = b, retimedChain = ch;
+            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.1f (re-timed "
+                        "alternately: %.3f s against %.3f s; from the table: %.1f)\n",
                         b->configuration.c_str(), b->seconds, ch->configuration.c_str(),
-                        ch->seconds, ch->seconds / b->seconds);
-        else
+                        ch->seconds, retimed.secondSeconds / retimed.firstSeconds,
+                        retimed.firstSeconds, retimed.secondSeconds, ch->seconds / b->seconds);
+        } else
             std::printf("no row of %s within the band\n", b ? "the chain" : "FlexBeam");
     }
 }

@@ -7,6 +7,7 @@ namespace flexbeam {
 namespace benchmarks {
 
 double relativeError(const Row& row, double reference) {
+    if (row.errorGiven) return row.givenError;
     return std::abs(row.maxDeflection - reference) / std::abs(reference);
 }
 

@@ -26,12 +26,17 @@ struct Row {
     /** What is refined: rows refine each other only within one family (e.g. FlexBeam's
     second-order inextensible beam built from 12 elements, or the rigid chain). */
     std::string family = "";
+    /** Set when the row has no single deflection to compare: its error, already measured
+    against its own references (the spatial blade's larger of the flap and lag errors). It then
+    stands for |maxDeflection - reference| / |reference| everywhere below. */
+    bool errorGiven = false;
+    double givenError = 0;
     /** Runs the case again (for timing only): the speed ratios re-time a band's two rows
     alternately (Timing.h, timeAlternately). */
     std::function<void()> rerun = nullptr;
 };
 
-/** |maxDeflection - reference| / |reference|. */
+/** |maxDeflection - reference| / |reference|, or the row's givenError. */
 double relativeError(const Row& row, double reference);
 
 /** The rows that refine `r`'s discretization once, each as a user without a reference would

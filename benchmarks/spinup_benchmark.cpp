@@ -581,6 +581,8 @@ struct BladeRow {
     int runs = 0;
     double seconds = 0;
     std::function<void()> rerun = nullptr;  ///< the case again, for the alternate re-timing
+    int beams = 0, modes = 0, segments = 0;  ///< the discretization (AccuracyBands.h, Row)
+    double accuracy = 1e-6;
     /** The larger relative error of the flap and lag peaks against the reference. */
     double error(double flap, double lag) const {
         return std::max(std::abs(result.maxFlap - flap) / std::abs(flap),
@@ -595,6 +597,9 @@ BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBla
                                settings.runs, settings.budget);
     row.runs = t.runs, row.seconds = t.medianSeconds;
     row.rerun = [o] { flexbeam::benchmarks::runSpatialBladeSpinUp(o); };
+    row.accuracy = o.run.accuracy;
+    if (o.segments > 0) row.segments = o.segments;
+    else row.beams = o.beams, row.modes = o.modes;
     row.model = o.segments > 0 ? "rigid chain" : "FlexBeam";
     row.configuration = o.segments > 0 ? std::to_string(o.segments) + " segments"
                                        : std::to_string(o.beams) + " beam(s) x " +
@@ -635,6 +640,7 @@ void compareSpatialBlade(const Settings& settings) {
     for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2})
         beams.push_back(beam(b, 2, "rkmerson", 0, 1e-6));
     beams.push_back(beam(1, 1, "rkmerson", 0, 1e-6));
+    if (!settings.quick) beams.push_back(beam(1, 3, "rkmerson", 0, 1e-6));  // refines 1 x 2
     for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2})
         beams.push_back(beam(b, 2, "cpodes", beta, 1e-6));
     beams.push_back(beam(1, 2, "rkmerson", 0, 1e-4));
@@ -668,29 +674,60 @@ void compareSpatialBlade(const Settings& settings) {
             std::printf("%-12s %-40s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f\n", r.model.c_str(),
                         r.configuration.c_str(), r.result.states, r.result.steps, r.seconds,
                         r.runs, r.result.maxFlap, r.result.maxLag, 100 * r.error(flap, lag));
+    // The bands' rows as the planar headline chooses them (AccuracyBands.h): converged, i.e.
+    // with their refinements in the band too, each row's error the larger of flap and lag.
+    const auto asRows = [&](const std::vector<BladeRow>& blades, const std::string& family) {
+        std::vector<Row> rows;
+        for (const BladeRow& b : blades) {
+            Row r;
+            r.model = b.model, r.configuration = b.configuration;
+            r.states = b.result.states, r.steps = b.result.steps, r.runs = b.runs;
+            r.seconds = b.seconds, r.rerun = b.rerun, r.family = family;
+            r.beams = b.beams, r.modes = b.modes, r.segments = b.segments, r.accuracy = b.accuracy;
+            r.errorGiven = true, r.givenError = b.error(flap, lag);
+            rows.push_back(r);
+        }
+        return rows;
+    };
+    const std::vector<Row> beamRows = asRows(beams, "FlexBeam"),
+                           chainRows = asRows(chains, "rigid chain");
+    const std::vector<Row> all = join(beamRows, chainRows);
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
-                "model's cheapest row above, the two re-timed alternately:\n");
-    const BladeRow *retimedBeam = nullptr, *retimedChain = nullptr;
+                "model's cheapest row above whose refinements (FlexBeam: one more mode, twice "
+                "the beams; chain: twice the segments; either: accuracy 1e-6; in any integrator "
+                "setting, the worst) stay in the band too, the two re-timed alternately:\n");
+    const Row *retimedBeam = nullptr, *retimedChain = nullptr;
     Alternated retimed;
     for (double tolerance : {0.01, 0.005, 0.002}) {
-        const auto cheapest = [&](const std::vector<BladeRow>& rows) {
-            const BladeRow* best = nullptr;
-            for (const BladeRow& r : rows)
-                if (r.error(flap, lag) <= tolerance && (!best || r.seconds < best->seconds)) best = &r;
-            return best;
-        };
-        const BladeRow *b = cheapest(beams), *ch = cheapest(chains);
+        const Row* b = cheapestConvergedWithin(beamRows, all, 0, tolerance);
+        const Row* ch = cheapestConvergedWithin(chainRows, all, 0, tolerance);
         std::printf("error <= %.1f %%: ", 100 * tolerance);
         if (b && ch) {
             if (b != retimedBeam || ch != retimedChain)  // the same pair is re-timed once
                 retimed = timeAlternately(b->rerun, ch->rerun, alternations(settings));
             retimedBeam = b, retimedChain = ch;
-            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.1f (re-timed "
-                        "alternately: %.3f s against %.3f s; from the table: %.1f)\n",
+            std::printf("FlexBeam %s %.3f s (refined: %s), rigid chain %s %.3f s (refined: %s): "
+                        "speed ratio %.1f (re-timed alternately: %.3f s against %.3f s; from "
+                        "the table: %.1f)\n",
+                        b->configuration.c_str(), b->seconds,
+                        describeRefinements(*b, all, 0).c_str(), ch->configuration.c_str(),
+                        ch->seconds, describeRefinements(*ch, all, 0).c_str(),
+                        retimed.secondSeconds / retimed.firstSeconds, retimed.firstSeconds,
+                        retimed.secondSeconds, ch->seconds / b->seconds);
+        } else {
+            std::printf("no row of %s passes\n", b ? "the chain" : "FlexBeam");
+        }
+    }
+    std::printf("Without the refinement check (the cheapest row whose own error is in the band):\n");
+    for (double tolerance : {0.01, 0.005, 0.002}) {
+        const Row* b = cheapestWithin(beamRows, 0, tolerance);
+        const Row* ch = cheapestWithin(chainRows, 0, tolerance);
+        std::printf("error <= %.1f %%: ", 100 * tolerance);
+        if (b && ch)
+            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.1f\n",
                         b->configuration.c_str(), b->seconds, ch->configuration.c_str(),
-                        ch->seconds, retimed.secondSeconds / retimed.firstSeconds,
-                        retimed.firstSeconds, retimed.secondSeconds, ch->seconds / b->seconds);
-        } else
+                        ch->seconds, ch->seconds / b->seconds);
+        else
             std::printf("no row of %s within the band\n", b ? "the chain" : "FlexBeam");
     }
 }

@@ -86,5 +86,16 @@ TEST(AccuracyBands, TheStrictestRefinementIsUsedAndAChainNeedsTwiceItsSegments) 
               nullptr);
 }
 
+TEST(AccuracyBands, AGivenErrorStandsForTheDeflectionError) {
+    // The spatial blade's rows carry their own error (flap and lag against their references).
+    std::vector<Row> rows = {chain(16, 0.0, 3.0), chain(32, 0.0, 4.0)};
+    rows[0].errorGiven = true, rows[0].givenError = 0.0011;
+    rows[1].errorGiven = true, rows[1].givenError = 0.0034;
+    EXPECT_DOUBLE_EQ(benchmarks::relativeError(rows[0], kReference), 0.0011);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), &rows[0]);
+    // Its refinement's given error (0.34 %), not its deflection (exact), keeps it out at 0.2 %.
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.002), nullptr);
+}
+
 }  // namespace
 }  // namespace flexbeam

@@ -18,6 +18,13 @@ struct Timed {
     int runs = 0;
 };
 
+/** The median of `values` (reordered; at least one). */
+inline double median(std::vector<double>& values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
 /** Runs `work` `maxRuns` times, or fewer once `budgetSeconds` of wall time are spent (always at
 least once), and returns the median run time. `work` may keep its result in captured state. */
 template <class Work>
@@ -31,10 +38,8 @@ Timed timeMedian(Work&& work, int maxRuns, double budgetSeconds) {
         seconds.push_back(elapsed.count());
         spent += elapsed.count();
     }
-    std::sort(seconds.begin(), seconds.end());
-    const std::size_t n = seconds.size();
-    const double median = n % 2 ? seconds[n / 2] : 0.5 * (seconds[n / 2 - 1] + seconds[n / 2]);
-    return Timed{median, int(n)};
+    const int runs = int(seconds.size());
+    return Timed{median(seconds), runs};
 }
 
 /** The median times of `first` and `second`, run `rounds` times alternately (first, second,
@@ -56,11 +61,6 @@ Alternated timeAlternately(First&& first, Second&& second, int rounds) {
         a.push_back(seconds(first));
         b.push_back(seconds(second));
     }
-    const auto median = [](std::vector<double>& v) {
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    };
     return Alternated{median(a), median(b)};
 }
 

@@ -177,10 +177,7 @@ std::vector<double> secondsPerEvaluation(const std::vector<SimTK::MultibodySyste
     for (int r = 0; r < rounds; ++r)
         for (Case& c : cases) c.seconds.push_back(batch(c, c.evaluations) / c.evaluations);
     std::vector<double> medians;
-    for (Case& c : cases) {
-        std::sort(c.seconds.begin(), c.seconds.end());
-        medians.push_back(c.seconds[c.seconds.size() / 2]);
-    }
+    for (Case& c : cases) medians.push_back(flexbeam::benchmarks::median(c.seconds));
     return medians;
 }
 
@@ -558,7 +555,7 @@ void printHeadline(const Settings& given) {
                         chain->seconds / beam->seconds);
         }
         else
-            std::printf("no row of %s passes\n", beam ? "the chain" : "FlexBeam");
+            std::printf("no row of %s passes\n", beam ? "the chain" : chain ? "FlexBeam" : "either model");
     }
     std::printf("Without the refinement check (the cheapest row whose own error is in the band):\n");
     for (double tolerance : {0.005, 0.002, 0.0005}) {
@@ -715,7 +712,7 @@ void compareSpatialBlade(const Settings& settings) {
                         retimed.secondSeconds / retimed.firstSeconds, retimed.firstSeconds,
                         retimed.secondSeconds, ch->seconds / b->seconds);
         } else {
-            std::printf("no row of %s passes\n", b ? "the chain" : "FlexBeam");
+            std::printf("no row of %s passes\n", b ? "the chain" : ch ? "FlexBeam" : "either model");
         }
     }
     std::printf("Without the refinement check (the cheapest row whose own error is in the band):\n");

@@ -249,6 +249,7 @@ TEST(TreeJointSolve, PlansOnlyInterfacesLocalToOneJoint) {
     EXPECT_FALSE(canPlan({{{ia}, {ub}}, {{}, {ub}}}, {0, 0}));  // two elements on b's u
     EXPECT_FALSE(canPlan({{{ia}, {ub, uc}}}, {0}));  // u of two joints
     EXPECT_FALSE(canPlan({{{ia}, {ub}}}, {12}));     // 1 u + 12 multipliers: beyond 12 x 12
+    EXPECT_FALSE(canPlan({{{ia}, {UIndex(99)}}}, {0}));  // a mobility the tree does not have
 }
 
 const Body::Rigid& link() {

@@ -41,6 +41,8 @@ bool TreeJointSolve::plan(const SimTK::SimbodyMatterSubsystem& matter, const Sim
             if (p.body > 0) bodies_[p.body].bodyElements.push_back(int(e));
             continue;
         }
+        for (SimTK::UIndex u : in.mobilities)
+            if (int(u) < 0 || int(u) >= numMobilities_) return false;  // not of this tree
         p.joint = ownerOfU[in.mobilities[0]];
         BodyPlan& joint = bodies_[p.joint];
         for (SimTK::UIndex u : in.mobilities) {

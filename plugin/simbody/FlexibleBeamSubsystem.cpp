@@ -298,7 +298,6 @@ void FlexibleBeamSubsystem::Guts::solveInMobilitySpace(const State& s, CouplingC
     // acc = acc0 + J M^-1 y and F_e = rhs_e - D_e acc_e + B_e mu_e.
     const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
     const int N = interfaceSize_, m = numConstraints_, nu = matter.getNumMobilities();
-    calcUnconstrainedAcc0(s, work);
     Eigen::MatrixXd& J = work.J;
     J.setZero(N, nu);
     for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
@@ -376,13 +375,10 @@ bool FlexibleBeamSubsystem::Guts::solveOnTree(const State& s, CouplingCache& wor
     // The same equations as solveInMobilitySpace, by the articulated-body recursion of
     // TreeJointSolve (docs/simbody.md §2.4).
     if (!treeSolve_.isPlanned()) return false;
-    calcUnconstrainedAcc0(s, work);
     work.forces.resize(interfaceSize_);
     work.multipliers.resize(numConstraints_);
-    work.onTree = treeSolve_.solve(getMultibodySystem().getMatterSubsystem(), s, work.elements,
-                                   work.acc0, work.tree, work.predicted, work.forces,
-                                   work.multipliers);
-    return work.onTree;
+    return treeSolve_.solve(getMultibodySystem().getMatterSubsystem(), s, work.elements,
+                            work.acc0, work.tree, work.predicted, work.forces, work.multipliers);
 }
 
 bool FlexibleBeamSubsystem::Guts::solvedOnTree(const State& s) const {
@@ -420,9 +416,13 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
     for (FlexibleElementIndex e(0); e < getNumElements(); ++e)
         cache.elements[e] = linearizeElement(s, context, e);
     cache.onTree = false;
-    if (hasEnabledConstraints(s)) solveByProbes(s, cache);
-    else if (!(jointSolve_ == JointSolve::Automatic && solveOnTree(s, cache)))
-        solveInMobilitySpace(s, cache);
+    if (hasEnabledConstraints(s)) {
+        solveByProbes(s, cache);
+    } else {
+        calcUnconstrainedAcc0(s, cache);  // shared by both tree solves
+        cache.onTree = jointSolve_ == JointSolve::Automatic && solveOnTree(s, cache);
+        if (!cache.onTree) solveInMobilitySpace(s, cache);
+    }
     scatterForces(cache.forces, mbs.updMobilityForces(s, Stage::Dynamics),
                   mbs.updRigidBodyForces(s, Stage::Dynamics));
     markCacheValueRealized(s, couplingIndex_);

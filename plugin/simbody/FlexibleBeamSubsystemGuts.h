@@ -77,7 +77,8 @@ private:
     bool hasEnabledConstraints(const SimTK::State& s) const;
     void solveByProbes(const SimTK::State& s, CouplingCache& work) const;
     void solveInMobilitySpace(const SimTK::State& s, CouplingCache& work) const;
-    /** False if the tree solve is not planned or a joint's system is singular. */
+    /** Both take work.acc0 from calcUnconstrainedAcc0. solveOnTree is false if the tree solve
+    is not planned or a joint's system is singular. */
     bool solveOnTree(const SimTK::State& s, CouplingCache& work) const;
     /** acc0 of the tree solves: Simbody's accelerations under every other force, constraints
     ignored (there are none enabled). */

@@ -76,6 +76,59 @@ std::string shortNumber(double x) {
 /** Rounds of the alternate re-timing of a band's two rows (Timing.h). */
 int alternations(const Settings& settings) { return settings.quick ? 1 : std::max(settings.runs, 3); }
 
+std::vector<Row> join(std::vector<Row> a, const std::vector<Row>& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+/** Each band's speed ratio (chain time / FlexBeam time) between the cheapest rows that have
+converged (AccuracyBands.h), the two re-timed alternately (Timing.h; a pair that wins several
+bands is re-timed once); then, for comparison, the cheapest rows by their own error alone.
+Bands are printed with `decimals` decimals of a percent. */
+void printSpeedRatios(const std::vector<Row>& beams, const std::vector<Row>& chains,
+                      double reference, const std::vector<double>& tolerances, int decimals,
+                      const Settings& settings) {
+    const std::vector<Row> all = join(beams, chains);
+    const Row *retimedBeam = nullptr, *retimedChain = nullptr;
+    Alternated retimed;
+    const auto which = [](const Row* beam, const Row* chain) {
+        return beam ? "the chain" : chain ? "FlexBeam" : "either model";
+    };
+    for (double tolerance : tolerances) {
+        const Row* beam = cheapestConvergedWithin(beams, all, reference, tolerance);
+        const Row* chain = cheapestConvergedWithin(chains, all, reference, tolerance);
+        std::printf("error <= %.*f %%: ", decimals, 100 * tolerance);
+        if (!beam || !chain) {
+            std::printf("no row of %s passes\n", which(beam, chain));
+            continue;
+        }
+        if (beam != retimedBeam || chain != retimedChain)
+            retimed = timeAlternately(beam->rerun, chain->rerun, alternations(settings));
+        retimedBeam = beam, retimedChain = chain;
+        std::printf("FlexBeam %s %.3f s (refined: %s), rigid chain %s %.3f s (refined: %s): "
+                    "speed ratio %.1f (re-timed alternately: %.3f s against %.3f s; from the "
+                    "table: %.1f)\n",
+                    beam->configuration.c_str(), beam->seconds,
+                    describeRefinements(*beam, all, reference).c_str(),
+                    chain->configuration.c_str(), chain->seconds,
+                    describeRefinements(*chain, all, reference).c_str(),
+                    retimed.secondSeconds / retimed.firstSeconds, retimed.firstSeconds,
+                    retimed.secondSeconds, chain->seconds / beam->seconds);
+    }
+    std::printf("Without the refinement check (the cheapest row whose own error is in the band):\n");
+    for (double tolerance : tolerances) {
+        const Row* beam = cheapestWithin(beams, reference, tolerance);
+        const Row* chain = cheapestWithin(chains, reference, tolerance);
+        std::printf("error <= %.*f %%: ", decimals, 100 * tolerance);
+        if (beam && chain)
+            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.1f\n",
+                        beam->configuration.c_str(), beam->seconds, chain->configuration.c_str(),
+                        chain->seconds, chain->seconds / beam->seconds);
+        else
+            std::printf("no row of %s within the band\n", which(beam, chain));
+    }
+}
+
 Row measureBeam(const Settings& settings, SpinUpOptions options, const std::string& model) {
     options.run.duration = settings.duration;
     options.run.observeSteps = !settings.reports;
@@ -244,11 +297,6 @@ SpinUpOptions recommendedOptions(int beams, int modes) {
     o.run.integrator = "cpodes";
     o.stiffnessDamping = 1e-3;
     return o;
-}
-
-std::vector<Row> join(std::vector<Row> a, const std::vector<Row>& b) {
-    a.insert(a.end(), b.begin(), b.end());
-    return a;
 }
 
 /** Models, errors and costs, the reference, and the speed ratio at equal accuracy. Returns the
@@ -537,38 +585,7 @@ void printHeadline(const Settings& given) {
                 "model's cheapest row above whose refinements (FlexBeam: one more mode, twice "
                 "the beams; chain: twice the segments; either: accuracy 1e-6) stay in the band "
                 "too:\n");
-    const std::vector<Row> all = join(beams, chains);
-    for (double tolerance : {0.005, 0.002, 0.0005}) {
-        const Row* beam = cheapestConvergedWithin(beams, all, reference, tolerance);
-        const Row* chain = cheapestConvergedWithin(chains, all, reference, tolerance);
-        std::printf("error <= %.2f %%: ", 100 * tolerance);
-        if (beam && chain) {
-            const Alternated t = timeAlternately(beam->rerun, chain->rerun, alternations(settings));
-            std::printf("FlexBeam %s %.3f s (refined: %s), rigid chain %s %.3f s (refined: %s): "
-                        "speed ratio %.1f (re-timed alternately: %.3f s against %.3f s; from "
-                        "the table: %.1f)\n",
-                        beam->configuration.c_str(), beam->seconds,
-                        describeRefinements(*beam, all, reference).c_str(),
-                        chain->configuration.c_str(), chain->seconds,
-                        describeRefinements(*chain, all, reference).c_str(),
-                        t.secondSeconds / t.firstSeconds, t.firstSeconds, t.secondSeconds,
-                        chain->seconds / beam->seconds);
-        }
-        else
-            std::printf("no row of %s passes\n", beam ? "the chain" : chain ? "FlexBeam" : "either model");
-    }
-    std::printf("Without the refinement check (the cheapest row whose own error is in the band):\n");
-    for (double tolerance : {0.005, 0.002, 0.0005}) {
-        const Row* beam = cheapestWithin(beams, reference, tolerance);
-        const Row* chain = cheapestWithin(chains, reference, tolerance);
-        std::printf("error <= %.2f %%: ", 100 * tolerance);
-        if (beam && chain)
-            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.1f\n",
-                        beam->configuration.c_str(), beam->seconds, chain->configuration.c_str(),
-                        chain->seconds, chain->seconds / beam->seconds);
-        else
-            std::printf("no row of %s within the band\n", beam ? "the chain" : "FlexBeam");
-    }
+    printSpeedRatios(beams, chains, reference, {0.005, 0.002, 0.0005}, 2, settings);
 }
 
 /** One run of the spatial blade (SpatialBladeSpinUp.h). */
@@ -688,45 +705,11 @@ void compareSpatialBlade(const Settings& settings) {
     };
     const std::vector<Row> beamRows = asRows(beams, "FlexBeam"),
                            chainRows = asRows(chains, "rigid chain");
-    const std::vector<Row> all = join(beamRows, chainRows);
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
                 "model's cheapest row above whose refinements (FlexBeam: one more mode, twice "
                 "the beams; chain: twice the segments; either: accuracy 1e-6; in any integrator "
                 "setting, the worst) stay in the band too, the two re-timed alternately:\n");
-    const Row *retimedBeam = nullptr, *retimedChain = nullptr;
-    Alternated retimed;
-    for (double tolerance : {0.01, 0.005, 0.002}) {
-        const Row* b = cheapestConvergedWithin(beamRows, all, 0, tolerance);
-        const Row* ch = cheapestConvergedWithin(chainRows, all, 0, tolerance);
-        std::printf("error <= %.1f %%: ", 100 * tolerance);
-        if (b && ch) {
-            if (b != retimedBeam || ch != retimedChain)  // the same pair is re-timed once
-                retimed = timeAlternately(b->rerun, ch->rerun, alternations(settings));
-            retimedBeam = b, retimedChain = ch;
-            std::printf("FlexBeam %s %.3f s (refined: %s), rigid chain %s %.3f s (refined: %s): "
-                        "speed ratio %.1f (re-timed alternately: %.3f s against %.3f s; from "
-                        "the table: %.1f)\n",
-                        b->configuration.c_str(), b->seconds,
-                        describeRefinements(*b, all, 0).c_str(), ch->configuration.c_str(),
-                        ch->seconds, describeRefinements(*ch, all, 0).c_str(),
-                        retimed.secondSeconds / retimed.firstSeconds, retimed.firstSeconds,
-                        retimed.secondSeconds, ch->seconds / b->seconds);
-        } else {
-            std::printf("no row of %s passes\n", b ? "the chain" : ch ? "FlexBeam" : "either model");
-        }
-    }
-    std::printf("Without the refinement check (the cheapest row whose own error is in the band):\n");
-    for (double tolerance : {0.01, 0.005, 0.002}) {
-        const Row* b = cheapestWithin(beamRows, 0, tolerance);
-        const Row* ch = cheapestWithin(chainRows, 0, tolerance);
-        std::printf("error <= %.1f %%: ", 100 * tolerance);
-        if (b && ch)
-            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.1f\n",
-                        b->configuration.c_str(), b->seconds, ch->configuration.c_str(),
-                        ch->seconds, ch->seconds / b->seconds);
-        else
-            std::printf("no row of %s within the band\n", b ? "the chain" : "FlexBeam");
-    }
+    printSpeedRatios(beamRows, chainRows, 0, {0.01, 0.005, 0.002}, 1, settings);
 }
 
 /** How fast the root bending moment converges with modes and beams (RootMomentConvergence.h);

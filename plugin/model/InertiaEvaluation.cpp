@@ -46,7 +46,7 @@ Eigen::MatrixXd InertiaEvaluation::massMatrix() const {
     M.block(6, 3, n, 3) = translationCoupling.transpose();
     // ∫rho Shat^T Shat = S^T (sum_i P_ii) S, both products from S's structure.
     const Eigen::MatrixXd traceTimesS = basis_.timesJacobian(inv_.secondMomentTrace, q_);
-    const Eigen::MatrixXd modal = basis_.timesJacobian(traceTimesS.transpose(), q_);
+    const Eigen::MatrixXd modal = basis_.jacobianTransposeTimes(q_, traceTimesS);
     M.bottomRightCorner(n, n) = 0.5 * (modal + modal.transpose());
     return M;
 }

@@ -11,11 +11,6 @@ namespace model {
 MonomialBasis::MonomialBasis(int n, bool quadratic)
     : n_(n), size_(1 + n + (quadratic ? n * (n + 1) / 2 : 0)), quadratic_(quadratic) {}
 
-int MonomialBasis::quadraticIndex(int k, int l) const {
-    if (k > l) std::swap(k, l);
-    return 1 + n_ + k * n_ - k * (k - 1) / 2 + (l - k);
-}
-
 Eigen::VectorXd MonomialBasis::value(const Eigen::VectorXd& q) const {
     Eigen::VectorXd s(size_);
     s(0) = 1;
@@ -59,6 +54,19 @@ Eigen::VectorXd MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
                 const double yk = y(quadraticIndex(k, l));
                 out(k) += q(l) * yk;
                 out(l) += q(k) * yk;
+            }
+    return out;
+}
+
+Eigen::MatrixXd MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
+                                                      const Eigen::MatrixXd& Y) const {
+    Eigen::MatrixXd out = Y.middleRows(1, n_);
+    if (quadratic_)
+        for (int k = 0; k < n_; ++k)
+            for (int l = k; l < n_; ++l) {
+                const auto row = Y.row(quadraticIndex(k, l));
+                out.row(k) += q(l) * row;
+                out.row(l) += q(k) * row;
             }
     return out;
 }

@@ -24,6 +24,7 @@ all but the mass and the squares vanish for an untwisted section centred on the 
 
 #include <Eigen/Dense>
 #include <array>
+#include <utility>
 
 #include "FiniteElementMesh.h"
 #include "SecondOrderField.h"
@@ -38,8 +39,12 @@ public:
     int size() const { return size_; }
     int numCoordinates() const { return n_; }
     bool isQuadratic() const { return quadratic_; }
-    /** Index in s of q_k q_l (k, l in any order). */
-    int quadraticIndex(int k, int l) const;
+    /** Index in s of q_k q_l (k, l in any order). Inline: the products below call it in
+    their innermost loops. */
+    int quadraticIndex(int k, int l) const {
+        if (k > l) std::swap(k, l);
+        return 1 + n_ + k * n_ - k * (k - 1) / 2 + (l - k);
+    }
 
     Eigen::VectorXd value(const Eigen::VectorXd& q) const;
     /** S = ds/dq (N_s x n): ds/dt = S qdot. Dense; the products below use its structure. */
@@ -49,6 +54,8 @@ public:
     /** S^T y for y of N_s entries. */
     Eigen::VectorXd jacobianTransposeTimes(const Eigen::VectorXd& q,
                                            const Eigen::VectorXd& y) const;
+    /** S^T Y for Y with N_s rows, from S's structure like timesJacobian. */
+    Eigen::MatrixXd jacobianTransposeTimes(const Eigen::VectorXd& q, const Eigen::MatrixXd& Y) const;
     /** X S for X with N_s columns (theory §5.2: S = (0 | I | dqq/dq) has two entries per
     quadratic row, so this costs rows(X) n^2 instead of rows(X) N_s n). */
     Eigen::MatrixXd timesJacobian(const Eigen::MatrixXd& X, const Eigen::VectorXd& q) const;

@@ -1,5 +1,6 @@
 #include "TipPoseMap.h"
 
+#include <array>
 #include <stdexcept>
 
 namespace flexbeam {
@@ -64,19 +65,6 @@ Eigen::MatrixXd TipPoseMap::jacobian(const Eigen::VectorXd& q) const {
     return J;
 }
 
-void TipPoseMap::evaluateWithBoundaryJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& pose,
-                                              Eigen::MatrixXd& boundaryJacobian) const {
-    const int nb = getNumBoundary();
-    const Eigen::VectorXd Qq = quadratic_ * q;
-    pose.noalias() = linear_ * q;
-    boundaryJacobian = linear_.leftCols(nb);
-    for (int j = 0; j < nb; ++j) {
-        const auto Qjq = Qq.segment(j * size(), size());
-        pose(j) += q.dot(Qjq);
-        boundaryJacobian.row(j) += 2 * Qjq.head(nb).transpose();
-    }
-}
-
 Eigen::MatrixXd TipPoseMap::hessian(int j) const { return 2 * quadratic(j); }
 
 Eigen::VectorXd TipPoseMap::curvature(const Eigen::VectorXd& qdot) const {
@@ -87,23 +75,53 @@ Eigen::VectorXd TipPoseMap::curvature(const Eigen::VectorXd& qdot) const {
     return c;
 }
 
+template <int NB>
+bool TipPoseMap::solveBoundaryFixed(const Eigen::VectorXd& pose, const Eigen::VectorXd& modes,
+                                    Eigen::VectorXd& boundary) const {
+    // With the modes q_n fixed, P_j is a quadratic in the boundary coordinates b alone:
+    //   P_j(b) = c_j + l_j b + b^T Q_j,bb b,  c_j = L_j,n q_n + q_n^T Q_j,nn q_n,
+    //   l_j = L_j,b + 2 (Q_j,bn q_n)^T,
+    // so after one pass over the quadratic forms Newton's iteration runs on NB (3 or 6)
+    // unknowns in fixed-size storage.
+    using Vector = Eigen::Matrix<double, NB, 1>;
+    using Matrix = Eigen::Matrix<double, NB, NB>;
+    const int k = int(modes.size());
+    Vector c, b, residual;
+    Matrix l, jacobian;
+    std::array<Matrix, NB> Qbb;
+    for (int j = 0; j < NB; ++j) {
+        const auto Qj = quadratic(j);
+        c(j) = linear_.row(j).tail(k).dot(modes) + modes.dot(Qj.bottomRightCorner(k, k) * modes);
+        l.row(j) = linear_.row(j).template head<NB>() +
+                   2 * (Qj.template topRows<NB>().rightCols(k) * modes).transpose();
+        Qbb[j] = Qj.template topLeftCorner<NB, NB>();
+    }
+    const Vector target = Eigen::Map<const Vector>(pose.data());
+    b = l.partialPivLu().solve(target - c);  // first guess: the part affine in b
+    for (int iteration = 0; iteration < 50; ++iteration) {
+        for (int j = 0; j < NB; ++j) {
+            const Vector Qb = Qbb[j] * b;
+            residual(j) = c(j) + l.row(j).dot(b) + b.dot(Qb) - target(j);
+            jacobian.row(j) = l.row(j) + 2 * Qb.transpose();
+        }
+        if (residual.norm() <= 1e-15 * (1 + target.norm())) {
+            boundary = b;
+            return true;
+        }
+        b -= jacobian.partialPivLu().solve(residual);
+    }
+    boundary = b;  // round-off may stall the iteration just above its tolerance
+    Eigen::VectorXd q(NB + k);
+    q << b, modes;
+    return (evaluate(q) - pose).norm() <= 1e-12 * (1 + pose.norm());
+}
+
 Eigen::VectorXd TipPoseMap::solveBoundary(const Eigen::VectorXd& pose,
                                           const Eigen::VectorXd& modes) const {
-    const int nb = getNumBoundary();
-    Eigen::VectorXd q(nb + modes.size());
-    q << Eigen::VectorXd::Zero(nb), modes;
-    // First-order guess from the linear part (the identity, or a permutation of it).
-    q.head(nb) = linear_.leftCols(nb).partialPivLu().solve(pose - linear_ * q);
-    Eigen::VectorXd residual(nb);
-    Eigen::MatrixXd Jb(nb, nb);
-    for (int iteration = 0; iteration < 50; ++iteration) {
-        evaluateWithBoundaryJacobian(q, residual, Jb);
-        residual -= pose;
-        if (residual.norm() <= 1e-15 * (1 + pose.norm())) return q.head(nb);
-        q.head(nb) -= Jb.partialPivLu().solve(residual);
-    }
-    residual = evaluate(q) - pose;
-    if (residual.norm() <= 1e-12 * (1 + pose.norm())) return q.head(nb);
+    Eigen::VectorXd boundary;
+    const bool converged = getNumBoundary() == 3 ? solveBoundaryFixed<3>(pose, modes, boundary)
+                                                 : solveBoundaryFixed<6>(pose, modes, boundary);
+    if (converged) return boundary;
     throw std::runtime_error(
         "TipPoseMap: the tip pose cannot be mapped back to boundary coordinates (deformation far "
         "outside the second-order model's range); put more beams in series");

@@ -30,15 +30,15 @@ public:
     Eigen::MatrixXd hessian(int j) const;
     /** (qdot^T H_j qdot)_j: the second derivative of P along a motion with qddot = 0. */
     Eigen::VectorXd curvature(const Eigen::VectorXd& qdot) const;
-    /** qbar_b with P(qbar_b, qbar_n) = pose (Newton). */
+    /** qbar_b with P(qbar_b, qbar_n) = pose (Newton on qbar_b alone). */
     Eigen::VectorXd solveBoundary(const Eigen::VectorXd& pose, const Eigen::VectorXd& modes) const;
-
-    /** P(q) and the boundary columns of dP/dq in one pass (what a Newton step needs). */
-    void evaluateWithBoundaryJacobian(const Eigen::VectorXd& q, Eigen::VectorXd& pose,
-                                      Eigen::MatrixXd& boundaryJacobian) const;
 
 private:
     TipPoseMap() = default;
+    /** solveBoundary for NB boundary coordinates; false if it did not converge. */
+    template <int NB>
+    bool solveBoundaryFixed(const Eigen::VectorXd& pose, const Eigen::VectorXd& modes,
+                            Eigen::VectorXd& boundary) const;
     /** Q_j, block j of the stacked quadratic forms. */
     Eigen::Block<const Eigen::MatrixXd> quadratic(int j) const {
         return quadratic_.middleRows(j * size(), size());

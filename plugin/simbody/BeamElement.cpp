@@ -11,17 +11,43 @@ namespace internal {
 
 using SimTK::Vec3;
 
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
 struct BeamElement::CondensedEquations {
     const Elastic* elastic = nullptr;  // the cached one (calcElastic)
     BeamDynamics dynamics;
-    Eigen::MatrixXd E;           // x_I = E acc + e0, x_I = (alpha_B, a_B, pddot)
+    // x_I = E acc + e0, x_I = (alpha_B, a_B, pddot), acc = (A_F, pddot), E = diag(T, I_nb): the
+    // beam frame's motion follows from F's through T, the tip mobilities' pass unchanged.
+    Mat6 T;
     Eigen::VectorXd e0;
     Eigen::MatrixXd interfaceInertia;  // dI: Schur complement of the modes
     Eigen::VectorXd interfaceForce;    // b
     Eigen::MatrixXd modalCoupling;     // Mtilde_nI
     Eigen::VectorXd modalForce;        // ftilde_n
     Eigen::LDLT<Eigen::MatrixXd> modalMass;
+    Eigen::MatrixXd modalCouplingSolved;  // Mnn^-1 Mtilde_nI
+    Eigen::VectorXd modalForceSolved;     // Mnn^-1 ftilde_n
 };
+
+namespace {
+
+// Products with E = diag(T, I_nb) (CondensedEquations) change only the frame block. Coefficient
+// loops (lazyProduct): the operands are at most 12 wide, where Eigen's blocked products cost
+// more in packing than in arithmetic.
+Eigen::MatrixXd timesE(const Eigen::MatrixXd& X, const Mat6& T) {
+    Eigen::MatrixXd out = X;
+    out.leftCols<6>() = X.leftCols<6>().lazyProduct(T);
+    return out;
+}
+
+template <class Derived>
+typename Derived::PlainObject transposeETimes(const Mat6& T, const Eigen::MatrixBase<Derived>& X) {
+    typename Derived::PlainObject out = X;
+    out.template topRows<6>() = T.transpose().lazyProduct(X.template topRows<6>());
+    return out;
+}
+
+}  // namespace
 
 BeamElement::BeamElement(const ReducedBeam& model, const SimTK::MobilizedBody& frameBody,
                          const SimTK::Transform& X_FB, bool frameBodyIsShare, double shareMass,
@@ -53,6 +79,7 @@ void BeamElement::resolveInterface(const SimTK::State& state) {
     const SimTK::UIndex first = tip_.getFirstUIndex(state);
     for (int i = 0; i < tip_.getNumU(state); ++i)
         interface_.mobilities.push_back(SimTK::UIndex(first + i));
+    tipFirstQ_ = tip_.getFirstQIndex(state);
 }
 
 SimTK::Transform BeamElement::calcBeamFrame(const SimTK::State& state) const {
@@ -107,50 +134,51 @@ const BeamElement::Elastic& BeamElement::calcElastic(const SimTK::State& state,
     }
     ElasticCache& entry =
         SimTK::Value<ElasticCache>::updDowncast(state.updCacheEntry(cacheSubsystem_, index)).upd();
-    entry.elastic = computeElastic(state, z, stage);
+    computeElastic(state, z, stage, entry.elastic);  // in place: the entry keeps its storage
     entry.z = z.head(used);
     state.markCacheValueRealized(cacheSubsystem_, index);
     return entry.elastic;
 }
 
-BeamElement::Elastic BeamElement::computeElastic(const SimTK::State& state,
-                                                 const Eigen::VectorXd& z, SimTK::Stage stage) const {
+void BeamElement::computeElastic(const SimTK::State& state, const Eigen::VectorXd& z,
+                                 SimTK::Stage stage, Elastic& e) const {
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes(),
               n = nb + k;
-    Elastic e;
-    if (stage >= SimTK::Stage::Velocity) {
-        e.q = calcElastic(state, z, SimTK::Stage::Position).q;  // the Newton solve, done once
-    } else {
+    // The tip mobilizer's q and u (Planar, Bushing: nb of each), read in place.
+    const auto tipQ = [&](int i) { return state.getQ()[tipFirstQ_ + i]; };
+    const auto tipU = [&](int i) { return state.getU()[interface_.mobilities[i]]; };
+    if (stage < SimTK::Stage::Velocity) {
+        Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> p(nb);
+        for (int i = 0; i < nb; ++i) p(i) = tipQ(i);
         e.q.resize(n);
         e.q.tail(k) = z.head(k);
-        e.q.head(nb) = model_.solveBoundaryFromMobilizerTipPose(toEigen(tip_.getQAsVector(state)),
-                                                                z.head(k));
-        return e;
+        e.q.head(nb) = model_.solveBoundaryFromMobilizerTipPose(p, z.head(k));
+        return;
     }
-    Eigen::MatrixXd JbInverse;
-    e.Gamma = calcCoordinateJacobian(e.q, &JbInverse);
-    Eigen::VectorXd ydot(n);
-    ydot << toEigen(tip_.getUAsVector(state)), z.tail(k);
-    e.qdot = e.Gamma * ydot;
+    e.q = calcElastic(state, z, SimTK::Stage::Position).q;  // the Newton solve, done once
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> JbInverse;
+    calcCoordinateJacobian(e.q, e.Gamma, JbInverse);
+    e.qdot.resize(n);
+    for (int i = 0; i < nb; ++i) e.qdot(i) = tipU(i);
+    e.qdot.tail(k) = z.tail(k);
+    e.qdot = (e.Gamma * e.qdot).eval();  // qdot = Gamma ydot, ydot = (pdot, qbar_n dot)
     // d^2 p/dt^2 at yddot = 0: (qdot^T H_j qdot)_j.
-    const Eigen::VectorXd curvature = model_.calcMobilizerTipPoseCurvature(e.qdot);
-    e.gamma = Eigen::VectorXd::Zero(n);
-    e.gamma.head(nb) = -JbInverse * curvature;
-    return e;
+    e.gamma.setZero(n);
+    e.gamma.head(nb).noalias() = -JbInverse * model_.calcMobilizerTipPoseCurvature(e.qdot);
 }
 
-Eigen::MatrixXd BeamElement::calcCoordinateJacobian(const Eigen::VectorXd& q,
-                                                    Eigen::MatrixXd* JbInverseOut) const {
+void BeamElement::calcCoordinateJacobian(const Eigen::VectorXd& q, Eigen::MatrixXd& Gamma,
+                                         SmallMatrix& JbInverse) const {
     // P(qbar_b, qbar_n) = p (the mobilizer's q): d qbar_b = Jb^-1 (dp - Jn d qbar_n).
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes(), n = nb + k;
     const Eigen::MatrixXd J = model_.calcMobilizerTipPoseJacobian(q);
-    const Eigen::MatrixXd JbInverse = J.leftCols(nb).inverse();
-    Eigen::MatrixXd Gamma = Eigen::MatrixXd::Zero(n, n);
+    // Fixed-size inverses: nb is 3 (Planar) or 6 (Spatial).
+    if (nb == 3) JbInverse = Eigen::Matrix3d(J.leftCols<3>()).inverse();
+    else JbInverse = Mat6(J.leftCols<6>()).inverse();
+    Gamma.setZero(n, n);
     Gamma.topLeftCorner(nb, nb) = JbInverse;
-    Gamma.topRightCorner(nb, k) = -JbInverse * J.rightCols(k);
+    Gamma.topRightCorner(nb, k).noalias() = -JbInverse * J.rightCols(k);
     Gamma.bottomRightCorner(k, k).setIdentity();
-    if (JbInverseOut) *JbInverseOut = JbInverse;
-    return Gamma;
 }
 
 void BeamElement::calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
@@ -211,19 +239,18 @@ BeamElement::CondensedEquations BeamElement::condenseModes(const SimTK::State& s
     r.modalForce = ft.tail(k);
     if (k > 0) {
         r.modalMass.compute(Mt.bottomRightCorner(k, k));
-        r.interfaceInertia -= r.modalCoupling.transpose() * r.modalMass.solve(r.modalCoupling);
-        r.interfaceForce -= r.modalCoupling.transpose() * r.modalMass.solve(r.modalForce);
+        r.modalCouplingSolved = r.modalMass.solve(r.modalCoupling);
+        r.modalForceSolved = r.modalMass.solve(r.modalForce);
+        r.interfaceInertia.noalias() -= r.modalCoupling.transpose().lazyProduct(r.modalCouplingSolved);
+        r.interfaceForce.noalias() -= r.modalCoupling.transpose() * r.modalForceSolved;
     }
 
-    // x_I = E acc + e0 on the interface acc = (A_F, pddot): the tip body's acceleration A_T
-    // does not enter the beam frame's motion, only the tip body's share (addMassShares).
-    r.E = Eigen::MatrixXd::Zero(nI, nI);
-    r.E.block<3, 3>(0, 0) = R_GB.transpose();
-    r.E.block<3, 3>(3, 0) = -R_GB.transpose() * skew(p_FB_G);
-    r.E.block<3, 3>(3, 3) = R_GB.transpose();
-    r.E.bottomRightCorner(nb, nb).setIdentity();
+    // The tip body's acceleration A_T does not enter the beam frame's motion, only the tip
+    // body's share (addMassShares).
+    const Eigen::Matrix3d R_BG = R_GB.transpose();
+    r.T << R_BG, Eigen::Matrix3d::Zero(), -R_BG * skew(p_FB_G), R_BG;
     r.e0 = Eigen::VectorXd::Zero(nI);
-    r.e0.segment<3>(3) = R_GB.transpose() * w.cross(w.cross(p_FB_G));
+    r.e0.segment<3>(3) = R_BG * w.cross(w.cross(p_FB_G));
     return r;
 }
 
@@ -274,18 +301,18 @@ InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
                                              const Eigen::VectorXd& z) const {
     const CondensedEquations r = condenseModes(state, context, z);
     InterfaceLinearization lin;
-    const Eigen::MatrixXd ETdI = r.E.transpose() * r.interfaceInertia;
-    lin.inertia.noalias() = ETdI * r.E;
-    lin.rhs = r.E.transpose() * r.interfaceForce;
-    lin.rhs.noalias() -= ETdI * r.e0;
+    // Forces on acc: E^T (b - dI (E acc + e0)).
+    const Eigen::MatrixXd dIE = timesE(r.interfaceInertia, r.T);
+    lin.inertia = transposeETimes(r.T, dIE);
+    lin.rhs = transposeETimes(r.T, r.interfaceForce - r.interfaceInertia * r.e0);
     addMassShares(state, context, lin);
     // Modes: yddot_n = Mnn^-1 (f_n - M_nI (E acc + e0)).
     const int k = model_.getNumNormalModes();
     lin.zdotBias.resize(2 * k);
-    lin.zdotGain = Eigen::MatrixXd::Zero(2 * k, r.E.cols());
+    lin.zdotGain = Eigen::MatrixXd::Zero(2 * k, r.interfaceInertia.cols());
     if (k > 0) {
-        lin.zdotBias << z.tail(k), r.modalMass.solve(r.modalForce - r.modalCoupling * r.e0);
-        lin.zdotGain.bottomRows(k) = -r.modalMass.solve(r.modalCoupling * r.E);
+        lin.zdotBias << z.tail(k), r.modalForceSolved - r.modalCouplingSolved * r.e0;
+        lin.zdotGain.bottomRows(k) = -timesE(r.modalCouplingSolved, r.T);
     }
     if (inextensible_) addAxialConstraint(r, lin);
     return lin;
@@ -308,16 +335,16 @@ void BeamElement::addAxialConstraint(const CondensedEquations& r,
     Eigen::VectorXd modalGain = Eigen::VectorXd::Zero(k);  // Mnn^-1 g_n^T
     if (k > 0) {
         modalGain = r.modalMass.solve(g.tail(k).transpose());
-        beta += r.modalCoupling.transpose() * modalGain;
+        beta.noalias() += r.modalCoupling.transpose() * modalGain;
         self = g.tail(k).dot(modalGain);
-        bias += modalGain.dot(r.modalForce);
+        bias += g.tail(k).dot(r.modalForceSolved);  // g_n Mnn^-1 ft_n
     }
     const double alpha = stabilizationRate_;
     // Drift stabilization Cddot + 3 alpha Cdot + 2 alpha^2 C = 0: C decays at the distinct real
     // rates alpha and 2 alpha (no oscillation, and no defective double root in a linearization).
     bias += 3 * alpha * r.elastic->qdot(0) + 2 * alpha * alpha * r.elastic->q(0);
-    lin.constraintForce = r.E.transpose() * beta;
-    lin.constraintRow = -(beta.transpose() * r.E);
+    lin.constraintForce = transposeETimes(r.T, beta);  // E^T beta
+    lin.constraintRow = -lin.constraintForce.transpose();  // -beta^T E
     lin.constraintSelf = Eigen::MatrixXd::Constant(1, 1, -self);
     lin.constraintBias = Eigen::VectorXd::Constant(1, bias - beta.dot(r.e0));
     lin.zdotConstraintGain = Eigen::MatrixXd::Zero(2 * k, 1);
@@ -392,7 +419,7 @@ void BeamElement::addMassShares(const SimTK::State& state, const ElementContext&
     const SimTK::MobilizedBodyIndex tip = tip_.getMobilizedBodyIndex();
     const Eigen::Vector3d p_FT_G =
         toEigen(tip_.getBodyOriginLocation(state) - frame_.getBodyOriginLocation(state));
-    Eigen::MatrixXd G_T = Eigen::MatrixXd::Zero(6, N);
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 12> G_T = Eigen::MatrixXd::Zero(6, N);
     G_T.topLeftCorner<3, 3>().setIdentity();
     G_T.block<3, 3>(3, 0) = -skew(p_FT_G);
     G_T.block<3, 3>(3, 3).setIdentity();
@@ -411,7 +438,8 @@ void BeamElement::addMassShares(const SimTK::State& state, const ElementContext&
     S_T << Eigen::Vector3d::Constant(shareInertia_), Eigen::Vector3d::Constant(shareMass_);
     shareForce = S_T.cwiseProduct(b_T);
     shareForce.tail<3>() -= shareMass_ * g;
-    lin.inertia.noalias() -= G_T.transpose() * S_T.asDiagonal() * G_T;
+    const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 12> SG = S_T.asDiagonal() * G_T;
+    lin.inertia.noalias() -= G_T.transpose().lazyProduct(SG);
     lin.rhs.noalias() += G_T.transpose() * shareForce;
 }
 
@@ -465,7 +493,9 @@ bool BeamElement::calcStaticForces(const SimTK::State& state, const ElementConte
     // body's share gets back the weight Force::Gravity gave it (its -m_S g . p_S term in V).
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes(), n = nb + k;
     const Eigen::VectorXd& q = calcElastic(state, z, SimTK::Stage::Position).q;
-    const Eigen::MatrixXd Gamma = calcCoordinateJacobian(q);
+    Eigen::MatrixXd Gamma;
+    SmallMatrix JbInverse;
+    calcCoordinateJacobian(q, Gamma, JbInverse);
     const SimTK::Transform X_GB = calcBeamFrame(state);
     const Eigen::Matrix3d R_BG = toEigen(X_GB.R()).transpose();
     FrameMotion rest;

@@ -150,11 +150,14 @@ private:
         Elastic elastic;
         Eigen::VectorXd z;  // the element's z the entry was computed from
     };
-    Elastic computeElastic(const SimTK::State& state, const Eigen::VectorXd& z,
-                           SimTK::Stage stage) const;
-    /** Gamma = d qbar / d(p, qbar_n), p the tip mobilizer's q (and Jb^-1 if asked). */
-    Eigen::MatrixXd calcCoordinateJacobian(const Eigen::VectorXd& q,
-                                           Eigen::MatrixXd* JbInverse = nullptr) const;
+    /** Into `e`, whose storage is reused: the cache entries keep theirs between states. */
+    void computeElastic(const SimTK::State& state, const Eigen::VectorXd& z, SimTK::Stage stage,
+                        Elastic& e) const;
+    using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+    /** Gamma = d qbar / d(p, qbar_n), p the tip mobilizer's q, and Jb^-1 (nb x nb). */
+    void calcCoordinateJacobian(const Eigen::VectorXd& q, Eigen::MatrixXd& Gamma,
+                                SmallMatrix& JbInverse) const;
+    SimTK::QIndex tipFirstQ_;  // Model stage (resolveInterface)
     mutable SimTK::SubsystemIndex cacheSubsystem_;
     mutable SimTK::CacheEntryIndex positionCache_, velocityCache_;  // Topology stage
     /** alpha of the constraint's drift stabilization Cddot + 3 alpha Cdot + 2 alpha^2 C = 0. */

@@ -80,7 +80,9 @@ void requireSize(const Eigen::VectorXd& x, int n, const char* name) {
 near BeamSection's limits). */
 template <class Derived>
 void requireFiniteResult(const Eigen::MatrixBase<Derived>& x, const char* name) {
-    if (!x.allFinite())
+    // The sum is not finite if an entry is not (or if finite entries overflow it, which is as
+    // much an overflow); one pass of additions instead of allFinite's comparisons.
+    if (!std::isfinite(x.sum()))
         throw std::runtime_error(std::string(name) +
                                  ": the result overflowed double precision (the beam's "
                                  "properties and this state are too far apart in scale)");
@@ -350,7 +352,7 @@ BeamDynamics ReducedBeam::calcDynamics(const Eigen::VectorXd& q, const Eigen::Ve
 
     Eigen::VectorXd w(6 + n);
     w << frame.angularVelocity, frame.linearVelocity, qdot;
-    out.kineticEnergy = 0.5 * w.dot(M * w);
+    out.kineticEnergy = 0.5 * w.dot(M.lazyProduct(w));
     out.strainEnergy = 0.5 * q.dot(getStiffnessMatrix() * q);
     out.gravityEnergy = -frame.gravity.dot(inertia.firstMoment());
     requireFiniteResult(out.massMatrix, "calcDynamics");

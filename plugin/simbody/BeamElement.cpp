@@ -12,6 +12,9 @@ namespace internal {
 using SimTK::Vec3;
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
+// Interface-sized storage (6 + nb <= 12): on the stack, and small products by coefficients.
+using InterfaceMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12>;
+using InterfaceVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
 
 struct BeamElement::CondensedEquations {
     const Elastic* elastic = nullptr;  // the cached one (calcElastic)
@@ -19,9 +22,9 @@ struct BeamElement::CondensedEquations {
     // x_I = E acc + e0, x_I = (alpha_B, a_B, pddot), acc = (A_F, pddot), E = diag(T, I_nb): the
     // beam frame's motion follows from F's through T, the tip mobilities' pass unchanged.
     Mat6 T;
-    Eigen::VectorXd e0;
-    Eigen::MatrixXd interfaceInertia;  // dI: Schur complement of the modes
-    Eigen::VectorXd interfaceForce;    // b
+    InterfaceVector e0;
+    InterfaceMatrix interfaceInertia;  // dI: Schur complement of the modes
+    InterfaceVector interfaceForce;    // b
     Eigen::MatrixXd modalCoupling;     // Mtilde_nI
     Eigen::VectorXd modalForce;        // ftilde_n
     Eigen::LDLT<Eigen::MatrixXd> modalMass;
@@ -34,9 +37,10 @@ namespace {
 // Products with E = diag(T, I_nb) (CondensedEquations) change only the frame block. Coefficient
 // loops (lazyProduct): the operands are at most 12 wide, where Eigen's blocked products cost
 // more in packing than in arithmetic.
-Eigen::MatrixXd timesE(const Eigen::MatrixXd& X, const Mat6& T) {
-    Eigen::MatrixXd out = X;
-    out.leftCols<6>() = X.leftCols<6>().lazyProduct(T);
+template <class Derived>
+typename Derived::PlainObject timesE(const Eigen::MatrixBase<Derived>& X, const Mat6& T) {
+    typename Derived::PlainObject out = X;
+    out.template leftCols<6>() = X.template leftCols<6>().lazyProduct(T);
     return out;
 }
 
@@ -249,7 +253,7 @@ BeamElement::CondensedEquations BeamElement::condenseModes(const SimTK::State& s
     // body's share (addMassShares).
     const Eigen::Matrix3d R_BG = R_GB.transpose();
     r.T << R_BG, Eigen::Matrix3d::Zero(), -R_BG * skew(p_FB_G), R_BG;
-    r.e0 = Eigen::VectorXd::Zero(nI);
+    r.e0.setZero(nI);
     r.e0.segment<3>(3) = R_BG * w.cross(w.cross(p_FB_G));
     return r;
 }
@@ -269,7 +273,12 @@ std::string BeamElement::describe() const {
 void BeamElement::checkValidity(const SimTK::State& state, const Eigen::VectorXd& z,
                                 bool accepted) const {
     if (warnedOutOfRange_.load(std::memory_order_relaxed)) return;
-    const double rotation = calcTipRotation(calcElastic(state, z, SimTK::Stage::Position).q);
+    // Planar: the tip mobilizer's angle is vartheta3 itself (TipPoseMap::inMobilizerCoordinates),
+    // so the check costs nothing per evaluation; Spatial: from the tip pose.
+    const double rotation =
+        model_.getOptions().variant == BeamVariant::Planar
+            ? std::abs(state.getQ()[tipFirstQ_])
+            : calcTipRotation(calcElastic(state, z, SimTK::Stage::Position).q);
     const double t = state.getTime();
     std::lock_guard<std::mutex> lock(rangeWatchMutex_);
     RangeWatch& w = rangeWatch_;
@@ -302,7 +311,7 @@ InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
     const CondensedEquations r = condenseModes(state, context, z);
     InterfaceLinearization lin;
     // Forces on acc: E^T (b - dI (E acc + e0)).
-    const Eigen::MatrixXd dIE = timesE(r.interfaceInertia, r.T);
+    const InterfaceMatrix dIE = timesE(r.interfaceInertia, r.T);
     lin.inertia = transposeETimes(r.T, dIE);
     lin.rhs = transposeETimes(r.T, r.interfaceForce - r.interfaceInertia * r.e0);
     addMassShares(state, context, lin);
@@ -329,7 +338,7 @@ void BeamElement::addAxialConstraint(const CondensedEquations& r,
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
     const int nI = 6 + nb;
     const Eigen::RowVectorXd g = r.elastic->Gamma.row(0);
-    Eigen::VectorXd beta = Eigen::VectorXd::Zero(nI);
+    InterfaceVector beta = InterfaceVector::Zero(nI);
     beta.tail(nb) = -g.head(nb).transpose();
     double self = 0, bias = r.elastic->gamma(0);
     Eigen::VectorXd modalGain = Eigen::VectorXd::Zero(k);  // Mnn^-1 g_n^T

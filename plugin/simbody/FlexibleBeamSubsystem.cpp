@@ -199,12 +199,13 @@ void FlexibleBeamSubsystem::Guts::writeZDot(const State& s, const CouplingCache&
     SimTK::Vector& zdot = updZDot(s);
     for (FlexibleElementIndex e(0); e < getNumElements(); ++e) {
         const internal::InterfaceLinearization& lin = cache.elements[e];
-        Eigen::VectorXd ze =
-            lin.zdotBias + lin.zdotGain * acc.segment(interfaceStart_[e], lin.zdotGain.cols());
+        const auto accE = acc.segment(interfaceStart_[e], lin.zdotGain.cols());
         const int mc = elements_[e]->getNumConstraints();
-        if (mc > 0)
-            ze += lin.zdotConstraintGain * cache.multipliers.segment(constraintStart_[e], mc);
-        for (int i = 0; i < ze.size(); ++i) zdot[elements_[e]->getZStart() + i] = ze(i);
+        const auto muE = cache.multipliers.segment(constraintStart_[e], mc);
+        for (int i = 0; i < lin.zdotBias.size(); ++i)  // row by row: no temporaries
+            zdot[elements_[e]->getZStart() + i] =
+                lin.zdotBias(i) + lin.zdotGain.row(i).dot(accE) +
+                (mc > 0 ? lin.zdotConstraintGain.row(i).dot(muE) : 0.0);
     }
 }
 
@@ -433,13 +434,15 @@ int FlexibleBeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) co
 int FlexibleBeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s) const {
     if (elements_.empty()) return 0;
     const SimTK::SimbodyMatterSubsystem& matter = getMultibodySystem().getMatterSubsystem();
-    SimTK::Vector_<SpatialVec> A_GB(matter.getNumBodies(), SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+    CouplingCache& cache =  // writable for its Acceleration-stage work arrays only
+        SimTK::Value<CouplingCache>::updDowncast(updCacheEntry(s, couplingIndex_)).upd();
+    SimTK::Vector_<SpatialVec>& A_GB = cache.A_GBActual;
+    A_GB.resize(matter.getNumBodies());  // only the interface bodies' entries are read
     for (const auto& element : elements_)
         for (SimTK::MobilizedBodyIndex b : element->getInterface().bodies)
             A_GB[b] = matter.getMobilizedBody(b).getBodyAcceleration(s);
-    const Eigen::VectorXd actual = gatherAccelerations(matter.getUDot(s), A_GB);
-    const CouplingCache& cache =
-        SimTK::Value<CouplingCache>::downcast(getCacheEntry(s, couplingIndex_)).get();
+    Eigen::VectorXd& actual = cache.actual;
+    gatherAccelerations(matter.getUDot(s), A_GB, actual);
     SimTK::Value<SimTK::Real>::updDowncast(updCacheEntry(s, residualIndex_)) =
         (actual - cache.predicted).lpNorm<Eigen::Infinity>();
     markCacheValueRealized(s, residualIndex_);

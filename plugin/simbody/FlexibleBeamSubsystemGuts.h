@@ -125,6 +125,9 @@ private:
         SimTK::Vector udot0;  // Simbody's accelerations under the other forces
         SimTK::Vector_<SimTK::SpatialVec> A_GB0;
         bool onTree = false;  // which solve produced the results
+        // Acceleration stage: Simbody's accelerations, read back for zdot and the residual.
+        SimTK::Vector_<SimTK::SpatialVec> A_GBActual;
+        Eigen::VectorXd actual;
     };
     mutable SimTK::CacheEntryIndex couplingIndex_, residualIndex_;
 };

@@ -117,6 +117,7 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
     for (int i = 0; i < int(basis.normalModeFrequencies.size()); ++i)
         damping(basis.numBoundary + i, basis.numBoundary + i) +=
             2 * beam.damping.modalDampingRatio * basis.normalModeFrequencies(i);
+    undamped = damping.isZero(0);
 }
 
 ReducedBeam::ReducedBeam(const BeamDefinition& beam, const ReductionOptions& options)
@@ -346,7 +347,8 @@ BeamDynamics ReducedBeam::calcDynamics(const Eigen::VectorXd& q, const Eigen::Ve
     const Eigen::MatrixXd& M = out.massMatrix;
     // M [alpha; a; qddot] + velocity forces = gravity + elastic + damping (+ applied).
     out.force = -inertia.velocityForces(frame.angularVelocity);
-    out.force.tail(n) -= getStiffnessMatrix() * q + getDampingMatrix() * qdot;
+    out.force.tail(n).noalias() -= getStiffnessMatrix() * q;
+    if (!impl_->undamped) out.force.tail(n).noalias() -= getDampingMatrix() * qdot;
     // Uniform gravity is an inertial field: ∫rho L^T g = M(:, v) g.
     out.force += M.middleCols<3>(3) * frame.gravity;
 

@@ -42,6 +42,7 @@ public:
     Eigen::Matrix<double, 3, Eigen::Dynamic> axisIntegral;
     Eigen::MatrixXd modalMass;  // ∫rho S^T S: the elastic block of M at qbar = 0
     Eigen::MatrixXd damping;
+    bool undamped = true;  // damping is exactly zero: its product is skipped
 };
 
 }  // namespace flexbeam

@@ -190,14 +190,19 @@ void printRows(const std::vector<Row>& rows, double reference) {
     }
 }
 
-/** Median wall time of one derivative evaluation (realize through Acceleration after a change of
-q, as an integrator does per stage) of each system, at a deformed, spinning state. Independent
-of step-size control, so it isolates what one evaluation costs. The systems are timed in
-interleaved rounds, one batch of about 10 ms of each per round, so that a drift of the machine's
-speed (on this VM up to 1.6x within minutes) affects them alike and their ratios stay
-meaningful. */
-std::vector<double> secondsPerEvaluation(const std::vector<SimTK::MultibodySystem*>& systems,
-                                         const Settings& settings) {
+/** What one derivative evaluation (realize through Acceleration after a change of q, as an
+integrator does per stage) of each system costs, at a deformed, spinning state. Independent of
+step-size control, so it isolates what one evaluation costs. The systems are timed in interleaved
+rounds, one batch of about 10 ms of each per round, and each ratio is the median over rounds of
+the two systems' times in the same round: a drift of the machine's speed (on this VM up to 1.6x
+within minutes) then affects both sides of every ratio alike. */
+struct EvaluationCosts {
+    std::vector<double> seconds;  ///< per system: the median over rounds [s]
+    std::vector<double> ratio;    ///< per system: the median over rounds of its time / system 0's
+};
+
+EvaluationCosts secondsPerEvaluation(const std::vector<SimTK::MultibodySystem*>& systems,
+                                     const Settings& settings) {
     struct Case {
         SimTK::MultibodySystem* system;
         SimTK::State state;
@@ -226,12 +231,17 @@ std::vector<double> secondsPerEvaluation(const std::vector<SimTK::MultibodySyste
         c.evaluations = std::clamp(int(std::ceil(0.01 / each)), calibration, 1000000);
         cases.push_back(std::move(c));
     }
-    const int rounds = std::max(settings.runs, 9);
+    const int rounds = std::max(settings.runs, 31);
     for (int r = 0; r < rounds; ++r)
         for (Case& c : cases) c.seconds.push_back(batch(c, c.evaluations) / c.evaluations);
-    std::vector<double> medians;
-    for (Case& c : cases) medians.push_back(flexbeam::benchmarks::median(c.seconds));
-    return medians;
+    EvaluationCosts costs;
+    for (Case& c : cases) {
+        std::vector<double> ratios;
+        for (int r = 0; r < rounds; ++r) ratios.push_back(c.seconds[r] / cases[0].seconds[r]);
+        costs.ratio.push_back(flexbeam::benchmarks::median(ratios));
+        costs.seconds.push_back(flexbeam::benchmarks::median(c.seconds));
+    }
+    return costs;
 }
 
 /** The same hub carrying the beam as one rigid body: what flexibility costs. */
@@ -403,15 +413,14 @@ void compareWithLinearModel(const Settings& settings) {
     const Row slow2 = measureBeam(settings, secondOrder, "FlexBeam");
     const Row slow1 = measureBeam(settings, linear, "linear FFR");
     SpinUpModel secondOrderModel(secondOrder), linearModel(linear);
-    const std::vector<double> evaluation = secondsPerEvaluation(
-        {&secondOrderModel.updSystem(), &linearModel.updSystem()}, settings);
-    const double evaluation2 = evaluation[0], evaluation1 = evaluation[1];
+    const EvaluationCosts evaluation = secondsPerEvaluation(
+        {&linearModel.updSystem(), &secondOrderModel.updSystem()}, settings);
     std::printf("\nCost of the second-order terms (1 beam x 2 modes, Omega = 2 rad/s < 2.91, both "
                 "stable):\n  second-order %.3f s (%d steps), linear %.3f s (%d steps): ratio %.2f; "
                 "per evaluation %.1f us vs %.1f us: ratio %.2f\n",
                 slow2.seconds, slow2.steps, slow1.seconds, slow1.steps,
-                slow2.seconds / slow1.seconds, 1e6 * evaluation2, 1e6 * evaluation1,
-                evaluation2 / evaluation1);
+                slow2.seconds / slow1.seconds, 1e6 * evaluation.seconds[1],
+                1e6 * evaluation.seconds[0], evaluation.ratio[1]);
 }
 
 /** Beams in series: the cost of one evaluation (the coupling pre-solve) against N. */
@@ -427,11 +436,11 @@ void measureSeriesScaling(const Settings& settings) {
         models.push_back(std::make_unique<SpinUpModel>(beamOptions(n, 2)));
         systems.push_back(&models.back()->updSystem());
     }
-    const std::vector<double> e = secondsPerEvaluation(systems, settings);
+    const EvaluationCosts e = secondsPerEvaluation(systems, settings);
     for (std::size_t i = 0; i < counts.size(); ++i) {
         const int states = systems[i]->realizeTopology().getNY();
-        std::printf("%6d %7d %14.1f %12.2f %14.2f\n", counts[i], states, 1e6 * e[i], e[i] / e[0],
-                    e[i] / e[0] / counts[i]);
+        std::printf("%6d %7d %14.1f %12.2f %14.2f\n", counts[i], states, 1e6 * e.seconds[i],
+                    e.ratio[i], e.ratio[i] / counts[i]);
     }
 }
 
@@ -442,15 +451,15 @@ void measurePriceOfFlexibility(const Settings& settings) {
     const RigidBodyRun rigid = timeRigidBodySpinUp(settings, settings.reports);
     RigidBodyOnPin rigidModel;
     SpinUpModel beamModel(beamOptions(1, 2));
-    const std::vector<double> evaluation =
+    const EvaluationCosts evaluation =
         secondsPerEvaluation({&rigidModel.system, &beamModel.updSystem()}, settings);
-    const double rigidEvaluation = evaluation[0], beamEvaluation = evaluation[1];
+    const double rigidEvaluation = evaluation.seconds[0], beamEvaluation = evaluation.seconds[1];
     // The rigid body on a prescribed pin has no free motion, so its run takes a handful of
     // steps: the whole-run ratio is mostly a ratio of step counts; the evaluation is the measure.
     std::printf("\nPrice of flexibility (1 beam x 2 modes vs one rigid body on the same pin):\n"
                 "  per evaluation %.1f us vs %.1f us: ratio %.1f; whole run %.3f s (%d steps) vs "
                 "%.4f s (%d steps, no free motion): ratio %.1f\n",
-                1e6 * beamEvaluation, 1e6 * rigidEvaluation, beamEvaluation / rigidEvaluation,
+                1e6 * beamEvaluation, 1e6 * rigidEvaluation, evaluation.ratio[1],
                 beam.seconds, beam.steps, rigid.timing.medianSeconds, rigid.steps,
                 beam.seconds / rigid.timing.medianSeconds);
     std::printf("  recommended setting (cpodes, beta = 1e-3): whole run %.3f s (%d steps)\n",
@@ -570,16 +579,16 @@ void printHeadline(const Settings& given) {
     SpinUpOptions coarse = beamOptions(1, 2), fine = beamOptions(1, 2);
     coarse.elementsPerBeam = 8, fine.elementsPerBeam = 64, dynamic.elementsPerBeam = 8;
     SpinUpModel coarseModel(coarse), fineModel(fine), dynamicModel(dynamic);
-    const std::vector<double> e = secondsPerEvaluation(
+    const EvaluationCosts e = secondsPerEvaluation(
         {&rigidModel.system, &coarseModel.updSystem(), &fineModel.updSystem(),
          &dynamicModel.updSystem()},
         settings);
     std::printf("\nOne derivative evaluation against one rigid body on the same prescribed pin:\n");
     for (int i : {1, 2})
         std::printf("  1 beam x 2 modes, built from %2d elements: %.1f us vs %.1f us: ratio %.1f\n",
-                    i == 1 ? 8 : 64, 1e6 * e[i], 1e6 * e[0], e[i] / e[0]);
+                    i == 1 ? 8 : 64, 1e6 * e.seconds[i], 1e6 * e.seconds[0], e.ratio[i]);
     std::printf("  1 beam x 2 modes, dynamic axial, 8 elements: %.1f us: ratio %.1f\n",
-                1e6 * e[3], e[3] / e[0]);
+                1e6 * e.seconds[3], e.ratio[3]);
 
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
                 "model's cheapest row above whose refinements (FlexBeam: one more mode, twice "

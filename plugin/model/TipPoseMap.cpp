@@ -91,9 +91,11 @@ bool TipPoseMap::solveBoundaryFixed(const Eigen::VectorXd& pose, const Eigen::Ve
     std::array<Matrix, NB> Qbb;
     for (int j = 0; j < NB; ++j) {
         const auto Qj = quadratic(j);
-        c(j) = linear_.row(j).tail(k).dot(modes) + modes.dot(Qj.bottomRightCorner(k, k) * modes);
+        // Coefficient loops (lazyProduct): no temporaries for these short products.
+        c(j) = linear_.row(j).tail(k).dot(modes) +
+               modes.dot(Qj.bottomRightCorner(k, k).lazyProduct(modes));
         l.row(j) = linear_.row(j).template head<NB>() +
-                   2 * (Qj.template topRows<NB>().rightCols(k) * modes).transpose();
+                   2 * Qj.template topRows<NB>().rightCols(k).lazyProduct(modes).transpose();
         Qbb[j] = Qj.template topLeftCorner<NB, NB>();
     }
     const Vector target = Eigen::Map<const Vector>(pose.data());

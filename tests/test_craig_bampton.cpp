@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
+#include <vector>
 
 #include "CraigBampton.h"
 #include "ModalAnalysis.h"
@@ -121,6 +122,43 @@ double lowestOfFamily(const ReducedBeam& beam, ModeFamily family) {
             return std::sqrt(modes.eigenvalues()(i));
     }
     return NAN;
+}
+
+// An inextensible beam's clamped frequencies hold its axial boundary coordinate. A straight planar
+// beam's axial and bending motions decouple at rest, so they are the extensible beam's without
+// its axial vibration, which (no axial normal mode kept) is the linear axial shape's: Rayleigh's
+// quotient of u = t1 x / L, omega^2 = (EA / L) / (m L / 3). Fails if the axial coordinate is not
+// removed, or another is.
+TEST(ReducedBeam, InextensibleClampedFrequenciesHoldTheAxialCoordinate) {
+    const BeamSection section = test::distinctSection(false);
+    const double length = 1.3;
+    ReductionOptions options;
+    options.variant = BeamVariant::Planar;
+    options.elements = 8;
+    options.normalModes = 2;
+    const ReducedBeam dynamic(length, section, options);
+    options.axial = AxialModel::Inextensible;
+    const ReducedBeam inextensible(length, section, options);
+    const int n = dynamic.getNumCoordinates();
+    ASSERT_EQ(dynamic.getNumClampedFrequencies(), n);
+    ASSERT_EQ(inextensible.getNumClampedFrequencies(), n - 1);
+    const Eigen::VectorXd all = dynamic.calcClampedFrequencies(n);
+    const Eigen::VectorXd held = inextensible.calcClampedFrequencies(n - 1);
+    std::vector<bool> matched(n, false);
+    for (int i = 0; i < n - 1; ++i) {
+        int best = 0;
+        for (int j = 1; j < n; ++j)
+            if (std::abs(all(j) - held(i)) < std::abs(all(best) - held(i))) best = j;
+        EXPECT_NEAR(all(best) / held(i), 1, 1e-9) << "frequency " << i;
+        matched[best] = true;
+    }
+    const double axial =
+        std::sqrt(3 * section.axialStiffness / (section.massPerLength * length * length));
+    for (int j = 0; j < n; ++j)
+        if (!matched[j]) {
+            EXPECT_NEAR(all(j) / axial, 1, 1e-9) << "the one left out";
+        }
+    EXPECT_THROW(inextensible.calcClampedFrequencies(n), std::invalid_argument);
 }
 
 TEST(ModeSelection, FlatBladeTorsionWithinOnePercentWithATorsionMode) {

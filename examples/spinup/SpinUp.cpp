@@ -161,7 +161,7 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
         visualizer->setBackgroundColor(Vec3(0.8, 0.9, 1.0));
         visualizer->setCameraTransform(Vec3(0, 0, 20));
     }
-    const SpinUpResult result = integrateSpinUp(
+    SpinUpResult result = integrateSpinUp(
         system, o.run,
         [&](const State& s) {
             if (visualizer) visualizer->report(s);
@@ -170,6 +170,9 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
         onSample, [&](const State& s) { return model.calcTipTransverseMotion(s); });
     if (visualizer && o.visualizeHold > 0)
         std::this_thread::sleep_for(std::chrono::duration<double>(o.visualizeHold));
+    const ReducedBeam& beam = model.getBeamModel();
+    result.fastestBeamFrequency =
+        beam.calcClampedFrequencies(beam.getNumClampedFrequencies()).maxCoeff();
     return result;
 }
 

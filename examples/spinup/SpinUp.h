@@ -93,6 +93,9 @@ struct SpinUpResult {
     bool diverged = false;
     int steps = 0;  ///< integrator steps taken
     int states = 0; ///< continuous states (q, u and the beams' modal velocities z)
+    /** runSpinUp: the fastest vibration of one beam clamped at its root
+    (ReducedBeam::calcClampedFrequencies), which holds an explicit integrator's step [rad/s]. */
+    double fastestBeamFrequency = 0;
 };
 
 /** The spin-up system, built but not simulated: the example runs it, the benchmarks time its
@@ -107,6 +110,8 @@ public:
     const SimTK::MultibodySystem& getSystem() const { return system_; }
     const SimTK::MobilizedBody& getHub() const { return series_->getBeam(0).getFrameBody(); }
     const SimTK::MobilizedBody& getTip() const { return series_->getTipBody(); }
+    /** The first beam's reduced model (every beam of the series is alike). */
+    const ReducedBeam& getBeamModel() const { return series_->getBeam(0).getModel(); }
     /** The report of state `s` (realized through Position): tip centroid in the hub frame. */
     SpinUpSample sample(const SimTK::State& s) const;
     /** The tip centroid's transverse deflection and rate in the hub frame (`s` realized through

@@ -61,6 +61,8 @@ int main(int argc, char** argv) {
         csv.commit();
         std::cout << "wrote " << out << " (" << result.samples.size() << " samples, "
                   << result.steps << " integrator steps)\n";
+        // What holds an explicit integrator's step (docs/simbody.md §8).
+        std::printf("fastest_beam_vibration_rad_s=%.1f\n", result.fastestBeamFrequency);
         std::printf("max_tip_deflection_m=%.6f at_t_s=%.3f\n", result.maxDeflection,
                     result.timeOfMax);
         if (result.diverged) {

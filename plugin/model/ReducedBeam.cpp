@@ -148,13 +148,22 @@ const Eigen::VectorXd& ReducedBeam::getNormalModeFrequencies() const {
     return impl_->basis.normalModeFrequencies;
 }
 
+int ReducedBeam::getNumClampedFrequencies() const {
+    return getNumCoordinates() - (getOptions().axial == AxialModel::Inextensible ? 1 : 0);
+}
+
 Eigen::VectorXd ReducedBeam::calcClampedFrequencies(int count) const {
-    if (count < 0 || count > getNumCoordinates())
+    const int available = getNumClampedFrequencies();
+    if (count < 0 || count > available)
         throw std::invalid_argument("calcClampedFrequencies: count must be in [0, " +
-                                    std::to_string(getNumCoordinates()) +
-                                    "] (the reduced coordinates); got " + std::to_string(count));
-    return model::lowestModes(getModalMassMatrix(), getStiffnessMatrix(), count,
-                              "calcClampedFrequencies count")
+                                    std::to_string(available) +
+                                    "] (the reduced coordinates free to vibrate); got " +
+                                    std::to_string(count));
+    // An inextensible beam holds its axial boundary coordinate (qbar_b's first, theory §9) at
+    // zero: to first order, the constraint removes that coordinate.
+    return model::lowestModes(getModalMassMatrix().bottomRightCorner(available, available),
+                              getStiffnessMatrix().bottomRightCorner(available, available),
+                              count, "calcClampedFrequencies count")
         .frequencies;
 }
 

@@ -495,6 +495,16 @@ TEST(MonomialBasis, StructuredProductsEqualDenseJacobian) {
         EXPECT_LT((basis.jacobianTimes(q, qdot) - S * qdot).norm(), 1e-14);
         EXPECT_LT((basis.jacobianTransposeTimes(q, y) - S.transpose() * y).norm(), 1e-14);
         EXPECT_LT((basis.timesJacobian(X, q) - X * S).norm(), 1e-14);
+        const Eigen::MatrixXd Y = X.transpose();
+        EXPECT_LT((basis.jacobianTransposeTimes(q, Y) - S.transpose() * Y).norm(), 1e-14);
+        // The forms that write into a block of a larger matrix.
+        Eigen::MatrixXd big = Eigen::MatrixXd::Constant(n + 7, n + 9, 3.0);
+        basis.timesJacobian(X, q, big.block(2, 3, 4, n));
+        EXPECT_LT((big.block(2, 3, 4, n) - X * S).norm(), 1e-14);
+        basis.jacobianTransposeTimes(q, Y, big.block(1, 2, n, 4));
+        EXPECT_LT((big.block(1, 2, n, 4) - S.transpose() * Y).norm(), 1e-14);
+        EXPECT_EQ(big(0, 0), 3.0);  // nothing outside the block
+        EXPECT_EQ(big(n + 6, n + 8), 3.0);
     }
 }
 

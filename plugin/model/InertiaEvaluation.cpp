@@ -37,17 +37,19 @@ Eigen::MatrixXd InertiaEvaluation::massMatrix() const {
     M.block<3, 3>(3, 3) = inv_.mass * Eigen::Matrix3d::Identity();
     // ∫rho r x Shat: row i = s^T (P_jl - P_lj) S = ((P_lj - P_jl) s)^T S.
     for (int i = 0; i < 3; ++i) {
-        const Eigen::VectorXd row = basis_.jacobianTransposeTimes(q_, crossS_[i]);
-        M.block(i, 6, 1, n) = row.transpose();
-        M.block(6, i, n, 1) = row;
+        M.block(6, i, n, 1) = basis_.jacobianTransposeTimes(q_, crossS_[i]);
+        M.block(i, 6, 1, n) = M.block(6, i, n, 1).transpose();
     }
-    const Eigen::MatrixXd translationCoupling = basis_.timesJacobian(inv_.firstMoment, q_);  // f S
-    M.block(3, 6, 3, n) = translationCoupling;
-    M.block(6, 3, n, 3) = translationCoupling.transpose();
-    // ∫rho Shat^T Shat = S^T (sum_i P_ii) S, both products from S's structure.
-    const Eigen::MatrixXd traceTimesS = basis_.timesJacobian(inv_.secondMomentTrace, q_);
-    const Eigen::MatrixXd modal = basis_.jacobianTransposeTimes(q_, traceTimesS);
-    M.bottomRightCorner(n, n) = 0.5 * (modal + modal.transpose());
+    basis_.timesJacobian(inv_.firstMoment, q_, M.block(3, 6, 3, n));  // f S
+    M.block(6, 3, n, 3) = M.block(3, 6, 3, n).transpose();
+    // ∫rho Shat^T Shat = S^T (sum_i P_ii) S, both products from S's structure, symmetrized
+    // against round-off.
+    Eigen::MatrixXd traceTimesS(inv_.secondMomentTrace.rows(), n);
+    basis_.timesJacobian(inv_.secondMomentTrace, q_, traceTimesS);
+    auto modal = M.bottomRightCorner(n, n);
+    basis_.jacobianTransposeTimes(q_, traceTimesS, modal);
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) modal(i, j) = modal(j, i) = 0.5 * (modal(i, j) + modal(j, i));
     return M;
 }
 

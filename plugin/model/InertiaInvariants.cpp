@@ -45,6 +45,19 @@ Eigen::VectorXd MonomialBasis::jacobianTimes(const Eigen::VectorXd& q,
     return sdot;
 }
 
+void MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
+                                           const Eigen::Ref<const Eigen::MatrixXd>& Y,
+                                           Eigen::Ref<Eigen::MatrixXd> out) const {
+    out = Y.middleRows(1, n_);
+    if (quadratic_)
+        for (int k = 0; k < n_; ++k)
+            for (int l = k; l < n_; ++l) {
+                const auto row = Y.row(quadraticIndex(k, l));
+                out.row(k) += q(l) * row;
+                out.row(l) += q(k) * row;
+            }
+}
+
 Eigen::VectorXd MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
                                                       const Eigen::VectorXd& y) const {
     Eigen::VectorXd out = y.segment(1, n_);
@@ -60,21 +73,15 @@ Eigen::VectorXd MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
 
 Eigen::MatrixXd MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
                                                       const Eigen::MatrixXd& Y) const {
-    Eigen::MatrixXd out = Y.middleRows(1, n_);
-    if (quadratic_)
-        for (int k = 0; k < n_; ++k)
-            for (int l = k; l < n_; ++l) {
-                const auto row = Y.row(quadraticIndex(k, l));
-                out.row(k) += q(l) * row;
-                out.row(l) += q(k) * row;
-            }
+    Eigen::MatrixXd out(n_, Y.cols());
+    jacobianTransposeTimes(q, Y, out);
     return out;
 }
 
-Eigen::MatrixXd MonomialBasis::timesJacobian(const Eigen::MatrixXd& X,
-                                             const Eigen::VectorXd& q) const {
-    Eigen::MatrixXd out = X.middleCols(1, n_);
-    if (!quadratic_) return out;
+void MonomialBasis::timesJacobian(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                  const Eigen::VectorXd& q, Eigen::Ref<Eigen::MatrixXd> out) const {
+    out = X.middleCols(1, n_);
+    if (!quadratic_) return;
     // Plain column loops: the columns are short and there are n(n+1) of them, so per-call
     // overhead, not arithmetic, would dominate an expression per column.
     const Eigen::Index rows = X.rows();
@@ -87,6 +94,12 @@ Eigen::MatrixXd MonomialBasis::timesJacobian(const Eigen::MatrixXd& X,
             for (Eigen::Index r = 0; r < rows; ++r) outK[r] += ql * column[r];
             for (Eigen::Index r = 0; r < rows; ++r) outL[r] += qk * column[r];
         }
+}
+
+Eigen::MatrixXd MonomialBasis::timesJacobian(const Eigen::MatrixXd& X,
+                                             const Eigen::VectorXd& q) const {
+    Eigen::MatrixXd out(X.rows(), n_);
+    timesJacobian(X, q, out);
     return out;
 }
 

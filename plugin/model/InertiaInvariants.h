@@ -59,6 +59,12 @@ public:
     /** X S for X with N_s columns (theory §5.2: S = (0 | I | dqq/dq) has two entries per
     quadratic row, so this costs rows(X) n^2 instead of rows(X) N_s n). */
     Eigen::MatrixXd timesJacobian(const Eigen::MatrixXd& X, const Eigen::VectorXd& q) const;
+    /** The same two products into `out` (n x cols(Y), rows(X) x n; a block of a larger
+    matrix, say), with no temporaries: the run-time evaluation's form. */
+    void jacobianTransposeTimes(const Eigen::VectorXd& q, const Eigen::Ref<const Eigen::MatrixXd>& Y,
+                                Eigen::Ref<Eigen::MatrixXd> out) const;
+    void timesJacobian(const Eigen::Ref<const Eigen::MatrixXd>& X, const Eigen::VectorXd& q,
+                       Eigen::Ref<Eigen::MatrixXd> out) const;
     /** The velocity part of d^2 s/dt^2 = (ds/dq) qddot + this: entries 2 qdot_k qdot_l. */
     Eigen::VectorXd velocityProduct(const Eigen::VectorXd& qdot) const;
     /** Column of Phi that a polynomial's coefficients map to: Phi s = p(q). */

@@ -98,8 +98,14 @@ bool TipPoseMap::solveBoundaryFixed(const Eigen::VectorXd& pose, const Eigen::Ve
                    2 * Qj.template topRows<NB>().rightCols(k).lazyProduct(modes).transpose();
         Qbb[j] = Qj.template topLeftCorner<NB, NB>();
     }
+    // Planar (NB = 3): the closed-form inverse (one division) instead of a pivoting LU, whose
+    // dependent divisions would hold the solve; the Jacobians are near a permutation.
+    const auto solve = [](const Matrix& A, const Vector& r) -> Vector {
+        if constexpr (NB == 3) return A.inverse() * r;
+        else return A.partialPivLu().solve(r);
+    };
     const Vector target = Eigen::Map<const Vector>(pose.data());
-    b = l.partialPivLu().solve(target - c);  // first guess: the part affine in b
+    b = solve(l, target - c);  // first guess: the part affine in b
     for (int iteration = 0; iteration < 50; ++iteration) {
         for (int j = 0; j < NB; ++j) {
             const Vector Qb = Qbb[j] * b;
@@ -110,7 +116,7 @@ bool TipPoseMap::solveBoundaryFixed(const Eigen::VectorXd& pose, const Eigen::Ve
             boundary = b;
             return true;
         }
-        b -= jacobian.partialPivLu().solve(residual);
+        b -= solve(jacobian, residual);
     }
     boundary = b;  // round-off may stall the iteration just above its tolerance
     Eigen::VectorXd q(NB + k);

@@ -457,7 +457,7 @@ void measurePriceOfFlexibility(const Settings& settings) {
     // The rigid body on a prescribed pin has no free motion, so its run takes a handful of
     // steps: the whole-run ratio is mostly a ratio of step counts; the evaluation is the measure.
     std::printf("\nPrice of flexibility (1 beam x 2 modes vs one rigid body on the same pin):\n"
-                "  per evaluation %.1f us vs %.1f us: ratio %.1f; whole run %.3f s (%d steps) vs "
+                "  per evaluation %.1f us vs %.1f us: ratio %.2f; whole run %.3f s (%d steps) vs "
                 "%.4f s (%d steps, no free motion): ratio %.1f\n",
                 1e6 * beamEvaluation, 1e6 * rigidEvaluation, evaluation.ratio[1],
                 beam.seconds, beam.steps, rigid.timing.medianSeconds, rigid.steps,
@@ -585,9 +585,9 @@ void printHeadline(const Settings& given) {
         settings);
     std::printf("\nOne derivative evaluation against one rigid body on the same prescribed pin:\n");
     for (int i : {1, 2})
-        std::printf("  1 beam x 2 modes, built from %2d elements: %.1f us vs %.1f us: ratio %.1f\n",
+        std::printf("  1 beam x 2 modes, built from %2d elements: %.1f us vs %.1f us: ratio %.2f\n",
                     i == 1 ? 8 : 64, 1e6 * e.seconds[i], 1e6 * e.seconds[0], e.ratio[i]);
-    std::printf("  1 beam x 2 modes, dynamic axial, 8 elements: %.1f us: ratio %.1f\n",
+    std::printf("  1 beam x 2 modes, dynamic axial, 8 elements: %.1f us: ratio %.2f\n",
                 1e6 * e.seconds[3], e.ratio[3]);
 
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "

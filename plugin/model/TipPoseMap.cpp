@@ -1,6 +1,5 @@
 #include "TipPoseMap.h"
 
-#include <array>
 #include <stdexcept>
 
 namespace flexbeam {
@@ -88,7 +87,6 @@ bool TipPoseMap::solveBoundaryFixed(const Eigen::VectorXd& pose, const Eigen::Ve
     const int k = int(modes.size());
     Vector c, b, residual;
     Matrix l, jacobian;
-    std::array<Matrix, NB> Qbb;
     for (int j = 0; j < NB; ++j) {
         const auto Qj = quadratic(j);
         // Coefficient loops (lazyProduct): no temporaries for these short products.
@@ -96,7 +94,6 @@ bool TipPoseMap::solveBoundaryFixed(const Eigen::VectorXd& pose, const Eigen::Ve
                modes.dot(Qj.bottomRightCorner(k, k).lazyProduct(modes));
         l.row(j) = linear_.row(j).template head<NB>() +
                    2 * Qj.template topRows<NB>().rightCols(k).lazyProduct(modes).transpose();
-        Qbb[j] = Qj.template topLeftCorner<NB, NB>();
     }
     // Planar (NB = 3): the closed-form inverse (one division) instead of a pivoting LU, whose
     // dependent divisions would hold the solve; the Jacobians are near a permutation.
@@ -108,7 +105,7 @@ bool TipPoseMap::solveBoundaryFixed(const Eigen::VectorXd& pose, const Eigen::Ve
     b = solve(l, target - c);  // first guess: the part affine in b
     for (int iteration = 0; iteration < 50; ++iteration) {
         for (int j = 0; j < NB; ++j) {
-            const Vector Qb = Qbb[j] * b;
+            const Vector Qb = quadratic(j).template topLeftCorner<NB, NB>() * b;
             residual(j) = c(j) + l.row(j).dot(b) + b.dot(Qb) - target(j);
             jacobian.row(j) = l.row(j) + 2 * Qb.transpose();
         }

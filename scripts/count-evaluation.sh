@@ -15,7 +15,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 valgrind --tool=callgrind --callgrind-out-file="$work/out" "$build/examples/spinup/spinup" \
     --duration 3 --out "$work/spinup.csv" "$@" > /dev/null 2>&1
-callgrind_annotate --inclusive=yes "$work/out" > "$work/inclusive" 2>/dev/null
+callgrind_annotate --inclusive=yes --threshold=100 "$work/out" > "$work/inclusive" 2>/dev/null
 callgrind_annotate --inclusive=yes --tree=calling "$work/out" > "$work/tree" 2>/dev/null
 python3 - "$work/inclusive" "$work/tree" <<'EOF'
 import re, sys

@@ -25,6 +25,19 @@ inline double median(std::vector<double>& values) {
     return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+/** For per-round times `seconds[i][r]` of systems i timed in interleaved rounds r: for each
+system, the median over rounds of its time over system 0's in the same round. A drift of the
+machine's speed between rounds then cancels in every ratio. */
+inline std::vector<double> medianRatiosToFirst(const std::vector<std::vector<double>>& seconds) {
+    std::vector<double> ratios;
+    for (const std::vector<double>& times : seconds) {
+        std::vector<double> perRound;
+        for (std::size_t r = 0; r < times.size(); ++r) perRound.push_back(times[r] / seconds[0][r]);
+        ratios.push_back(median(perRound));
+    }
+    return ratios;
+}
+
 /** Runs `work` `maxRuns` times, or fewer once `budgetSeconds` of wall time are spent (always at
 least once), and returns the median run time. `work` may keep its result in captured state. */
 template <class Work>

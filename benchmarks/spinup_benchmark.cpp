@@ -234,13 +234,11 @@ EvaluationCosts secondsPerEvaluation(const std::vector<SimTK::MultibodySystem*>&
     const int rounds = std::max(settings.runs, 31);
     for (int r = 0; r < rounds; ++r)
         for (Case& c : cases) c.seconds.push_back(batch(c, c.evaluations) / c.evaluations);
+    std::vector<std::vector<double>> perRound;
+    for (const Case& c : cases) perRound.push_back(c.seconds);
     EvaluationCosts costs;
-    for (Case& c : cases) {
-        std::vector<double> ratios;
-        for (int r = 0; r < rounds; ++r) ratios.push_back(c.seconds[r] / cases[0].seconds[r]);
-        costs.ratio.push_back(flexbeam::benchmarks::median(ratios));
-        costs.seconds.push_back(flexbeam::benchmarks::median(c.seconds));
-    }
+    costs.ratio = flexbeam::benchmarks::medianRatiosToFirst(perRound);
+    for (Case& c : cases) costs.seconds.push_back(flexbeam::benchmarks::median(c.seconds));
     return costs;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "AccuracyBands.h"
+#include "Timing.h"
 
 namespace flexbeam {
 namespace {
@@ -95,6 +96,18 @@ TEST(AccuracyBands, AGivenErrorStandsForTheDeflectionError) {
     EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), &rows[0]);
     // Its refinement's given error (0.34 %), not its deflection (exact), keeps it out at 0.2 %.
     EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.002), nullptr);
+}
+
+// The per-evaluation ratios pair the times of one round, so a drift between rounds cancels:
+// system 1 is twice system 0 in every round below although its median is not twice the other's
+// median taken over different rounds. Fails if the times are reordered before they are paired.
+TEST(Timing, RatiosPairTheTimesOfOneRound) {
+    const std::vector<std::vector<double>> seconds = {{3, 1, 2}, {6, 2, 4}, {3, 3, 1}};
+    const std::vector<double> ratios = benchmarks::medianRatiosToFirst(seconds);
+    ASSERT_EQ(ratios.size(), 3u);
+    EXPECT_DOUBLE_EQ(ratios[0], 1);
+    EXPECT_DOUBLE_EQ(ratios[1], 2);
+    EXPECT_DOUBLE_EQ(ratios[2], 1);  // per round 1, 3, 0.5
 }
 
 }  // namespace

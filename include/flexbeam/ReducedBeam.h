@@ -98,10 +98,10 @@ public:
     /** The family of each normal mode kept, in the order of getNormalModeFrequencies(). */
     const std::vector<ModeFamily>& getNormalModeFamilies() const;
     /** Lowest `count` clamped-free circular frequencies of the reduced model [rad/s], `count`
-    in [0, getNumClampedFrequencies()]. An inextensible beam's hold its axial boundary
-    coordinate, as its constraint does to first order. The last is the fastest vibration of the
-    model, which bounds an explicit integrator's step (docs/simbody.md §8): with
-    Craig-Bampton's boundary coordinates it lies well above the next frequency of the full beam. */
+    in [0, getNumClampedFrequencies()]. An inextensible beam's are those with its axial
+    boundary coordinate held, as its constraint holds it. The last is the fastest vibration of
+    the model, which bounds an explicit integrator's step (docs/simbody.md §8); it is the top
+    Ritz value of Craig-Bampton's subspace and rises with every mode kept. */
     Eigen::VectorXd calcClampedFrequencies(int count) const;
     /** The coordinates free to vibrate: getNumCoordinates(), less the axial one if inextensible. */
     int getNumClampedFrequencies() const;

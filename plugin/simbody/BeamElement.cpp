@@ -138,7 +138,10 @@ const BeamElement::Elastic& BeamElement::calcElastic(const SimTK::State& state,
     }
     ElasticCache& entry =
         SimTK::Value<ElasticCache>::updDowncast(state.updCacheEntry(cacheSubsystem_, index)).upd();
-    computeElastic(state, z, stage, entry.elastic);  // in place: the entry keeps its storage
+    // In place, so that the entry keeps its storage; not realized until it is complete (the
+    // Newton solve may throw half-way).
+    state.markCacheValueNotRealized(cacheSubsystem_, index);
+    computeElastic(state, z, stage, entry.elastic);
     entry.z = z.head(used);
     state.markCacheValueRealized(cacheSubsystem_, index);
     return entry.elastic;

@@ -160,7 +160,7 @@ Eigen::VectorXd ReducedBeam::calcClampedFrequencies(int count) const {
                                     "] (the reduced coordinates free to vibrate); got " +
                                     std::to_string(count));
     // An inextensible beam holds its axial boundary coordinate (qbar_b's first, theory §9) at
-    // zero: to first order, the constraint removes that coordinate.
+    // zero, which removes that coordinate from the clamped vibrations.
     return model::lowestModes(getModalMassMatrix().bottomRightCorner(available, available),
                               getStiffnessMatrix().bottomRightCorner(available, available),
                               count, "calcClampedFrequencies count")

@@ -496,7 +496,6 @@ TEST(MonomialBasis, StructuredProductsEqualDenseJacobian) {
         EXPECT_LT((basis.jacobianTransposeTimes(q, y) - S.transpose() * y).norm(), 1e-14);
         EXPECT_LT((basis.timesJacobian(X, q) - X * S).norm(), 1e-14);
         const Eigen::MatrixXd Y = X.transpose();
-        EXPECT_LT((basis.jacobianTransposeTimes(q, Y) - S.transpose() * Y).norm(), 1e-14);
         // The forms that write into a block of a larger matrix.
         Eigen::MatrixXd big = Eigen::MatrixXd::Constant(n + 7, n + 9, 3.0);
         basis.timesJacobian(X, q, big.block(2, 3, 4, n));

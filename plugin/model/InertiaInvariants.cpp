@@ -71,13 +71,6 @@ Eigen::VectorXd MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
     return out;
 }
 
-Eigen::MatrixXd MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
-                                                      const Eigen::MatrixXd& Y) const {
-    Eigen::MatrixXd out(n_, Y.cols());
-    jacobianTransposeTimes(q, Y, out);
-    return out;
-}
-
 void MonomialBasis::timesJacobian(const Eigen::Ref<const Eigen::MatrixXd>& X,
                                   const Eigen::VectorXd& q, Eigen::Ref<Eigen::MatrixXd> out) const {
     out = X.middleCols(1, n_);

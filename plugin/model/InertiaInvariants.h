@@ -54,13 +54,12 @@ public:
     /** S^T y for y of N_s entries. */
     Eigen::VectorXd jacobianTransposeTimes(const Eigen::VectorXd& q,
                                            const Eigen::VectorXd& y) const;
-    /** S^T Y for Y with N_s rows, from S's structure like timesJacobian. */
-    Eigen::MatrixXd jacobianTransposeTimes(const Eigen::VectorXd& q, const Eigen::MatrixXd& Y) const;
     /** X S for X with N_s columns (theory §5.2: S = (0 | I | dqq/dq) has two entries per
     quadratic row, so this costs rows(X) n^2 instead of rows(X) N_s n). */
     Eigen::MatrixXd timesJacobian(const Eigen::MatrixXd& X, const Eigen::VectorXd& q) const;
-    /** The same two products into `out` (n x cols(Y), rows(X) x n; a block of a larger
-    matrix, say), with no temporaries: the run-time evaluation's form. */
+    /** S^T Y for Y with N_s rows, and X S again, into `out` (n x cols(Y), rows(X) x n; a block
+    of a larger matrix, say), from S's structure and with no temporaries: the run-time
+    evaluation's form. */
     void jacobianTransposeTimes(const Eigen::VectorXd& q, const Eigen::Ref<const Eigen::MatrixXd>& Y,
                                 Eigen::Ref<Eigen::MatrixXd> out) const;
     void timesJacobian(const Eigen::Ref<const Eigen::MatrixXd>& X, const Eigen::VectorXd& q,

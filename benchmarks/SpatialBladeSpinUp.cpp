@@ -82,6 +82,7 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
         reduction.normalModes = o.modes;
         reduction.variant = BeamVariant::Spatial;
         reduction.axial = AxialModel::Inextensible;
+        reduction.basis = o.basis;
         BeamDamping damping;
         damping.stiffnessProportional = o.stiffnessDamping;
         series.reset(new FlexibleBeamSeries(beams, hub, X_HB,

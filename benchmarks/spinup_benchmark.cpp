@@ -140,6 +140,8 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
     if (options.stiffnessDamping > 0) configuration += ", beta=" + shortNumber(options.stiffnessDamping);
     if (options.run.accuracy != 1e-6) configuration += ", acc=" + shortNumber(options.run.accuracy);
     if (options.axial == flexbeam::AxialModel::Dynamic) configuration += ", dynamic axial";
+    const bool craigBampton = options.basis == flexbeam::ReductionBasis::CraigBampton;
+    if (craigBampton) configuration += ", Craig-Bampton";
     if (options.elementsPerBeam != SpinUpOptions().elementsPerBeam)
         configuration += ", " + std::to_string(options.elementsPerBeam) + " elements";
     Row row{model, configuration,
@@ -148,6 +150,7 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
     row.beams = options.beams, row.modes = options.modes, row.accuracy = options.run.accuracy;
     row.family = std::string(options.linear ? "linear" : "second-order") +
                  (options.axial == flexbeam::AxialModel::Dynamic ? ", dynamic axial" : "") +
+                 (craigBampton ? ", Craig-Bampton" : "") +
                  ", " + std::to_string(options.elementsPerBeam) + " elements";
     row.rerun = [options] { flexbeam::examples::runSpinUp(options); };
     return row;
@@ -535,15 +538,23 @@ void printHeadline(const Settings& given) {
     const double d16 = chains[1].maxDeflection, d32 = chains[2].maxDeflection;
     const double reference = (32.0 * 32 * d32 - 16.0 * 16 * d16) / (32.0 * 32 - 16.0 * 16);
 
-    // FlexBeam: undamped Runge-Kutta-Merson (the dynamic axial model for comparison), and the
-    // chain's best setting, CPodes with the same stiffness-proportional damping beta = 1e-3; 0
-    // normal modes is the static (Guyan) reduction of the same element. The rows include the
-    // refinements (one more mode, twice the beams) that a band's cheapest row must pass.
+    // FlexBeam: undamped Runge-Kutta-Merson, and the chain's best setting, CPodes with the same
+    // stiffness-proportional damping beta = 1e-3, in the spinup example's basis (free-tip modes,
+    // Craig-Bampton for all but the last beam of a series). The paper's model (Craig-Bampton,
+    // dynamic axis) and Craig-Bampton rows for comparison; Craig-Bampton with 0 normal modes is
+    // the static (Guyan) reduction. The rows include the refinements (one more mode, twice the
+    // beams) that a band's cheapest row must pass.
     std::vector<Row> beams;
     SpinUpOptions dynamic = beamOptions(1, 2);
     dynamic.axial = flexbeam::AxialModel::Dynamic;
+    dynamic.basis = flexbeam::ReductionBasis::CraigBampton;
     beams.push_back(measureBeam(settings, dynamic, "FlexBeam"));
-    for (const auto& bm : std::vector<std::pair<int, int>>{{1, 0}, {1, 1}, {1, 2}, {2, 0}, {2, 1}, {4, 0}, {6, 0}})
+    for (const auto& bm : std::vector<std::pair<int, int>>{{1, 0}, {1, 1}, {1, 2}, {1, 3}, {2, 0}}) {
+        SpinUpOptions o = beamOptions(bm.first, bm.second);
+        o.basis = flexbeam::ReductionBasis::CraigBampton;
+        beams.push_back(measureBeam(settings, o, "FlexBeam"));
+    }
+    for (const auto& bm : std::vector<std::pair<int, int>>{{1, 0}, {1, 1}, {1, 2}, {1, 3}, {2, 0}, {2, 1}, {4, 0}, {6, 0}})
         beams.push_back(measureBeam(settings, beamOptions(bm.first, bm.second), "FlexBeam"));
     for (const auto& bm : std::vector<std::pair<int, int>>{
              {1, 0}, {1, 1}, {1, 2}, {2, 0}, {2, 1}, {2, 2}, {3, 0}, {3, 1}, {4, 0}, {4, 1}, {4, 2}})
@@ -564,8 +575,8 @@ void printHeadline(const Settings& given) {
         beams.push_back(measureBeam(settings, o, "FlexBeam"));
     }
     std::printf("Headline: spin-up, %.0f s simulated; accuracy 1e-6 unless acc; inextensible axis "
-                "unless 'dynamic axial'; undamped unless beta (D = beta K, joints c = beta k); "
-                "%s.\n",
+                "unless 'dynamic axial'; free-tip modes (on the last beam of a series) unless "
+                "'Craig-Bampton'; undamped unless beta (D = beta K, joints c = beta k); %s.\n",
                 settings.duration,
                 settings.reports ? "100 Hz interpolated reports, as the spinup example"
                                  : "the tip observed at the integrator's steps (no reports)");
@@ -604,6 +615,7 @@ struct BladeRow {
     std::function<void()> rerun = nullptr;  ///< the case again, for the alternate re-timing
     int beams = 0, modes = 0, segments = 0;  ///< the discretization (AccuracyBands.h, Row)
     double accuracy = 1e-6;
+    bool freeTip = false;  ///< FlexBeam in ReductionBasis::FreeTipModes (a family of its own)
     /** The larger relative error of the flap and lag peaks against the reference. */
     double error(double flap, double lag) const {
         return std::max(std::abs(result.maxFlap - flap) / std::abs(flap),
@@ -626,6 +638,8 @@ BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBla
                                        : std::to_string(o.beams) + " beam(s) x " +
                                              std::to_string(o.modes) + " modes";
     row.configuration += ", " + o.run.integrator;
+    row.freeTip = o.segments == 0 && o.basis == flexbeam::ReductionBasis::FreeTipModes;
+    if (row.freeTip) row.configuration += ", free-tip";
     if (o.stiffnessDamping > 0) row.configuration += ", beta=" + shortNumber(o.stiffnessDamping);
     if (o.run.accuracy != 1e-6) row.configuration += ", acc=" + shortNumber(o.run.accuracy);
     return row;
@@ -642,10 +656,11 @@ void compareSpatialBlade(const Settings& settings) {
         return measureBlade(settings, o);
     };
     const auto beam = [&](int beams, int modes, const std::string& integrator, double beta,
-                          double accuracy) {
+                          double accuracy,
+                          flexbeam::ReductionBasis basis = flexbeam::ReductionBasis::CraigBampton) {
         SpatialBladeOptions o;
         o.beams = beams, o.modes = modes, o.run.integrator = integrator, o.stiffnessDamping = beta;
-        o.run.accuracy = accuracy, o.run.duration = duration;
+        o.run.accuracy = accuracy, o.run.duration = duration, o.basis = basis;
         return measureBlade(settings, o);
     };
     // beta = 1e-4 s damps the stiffest (torsion, ~3400 rad/s) modes at zeta ~ 0.17 and the first
@@ -665,6 +680,13 @@ void compareSpatialBlade(const Settings& settings) {
     for (int b : settings.quick ? std::vector<int>{1} : std::vector<int>{1, 2})
         beams.push_back(beam(b, 2, "cpodes", beta, 1e-6));
     beams.push_back(beam(1, 2, "rkmerson", 0, 1e-4));
+    // The blade's tip is free: the free-tip basis, whose bending frequencies are the blade's own
+    // (its torsion, the fastest motion, keeps its static tip shape in both bases).
+    const flexbeam::ReductionBasis freeTip = flexbeam::ReductionBasis::FreeTipModes;
+    if (!settings.quick)
+        for (int m : {1, 2, 3}) beams.push_back(beam(1, m, "rkmerson", 0, 1e-6, freeTip));
+    beams.push_back(beam(1, 2, "rkmerson", 0, 1e-4, freeTip));
+    if (!settings.quick) beams.push_back(beam(2, 2, "rkmerson", 0, 1e-6, freeTip));
 
     // Reference: Richardson extrapolation of the two finest undamped chains (O(1/N^2)).
     const std::size_t c = undamped.size();
@@ -688,11 +710,11 @@ void compareSpatialBlade(const Settings& settings) {
                     ratio(chains[c - 3].result.maxLag, chains[c - 2].result.maxLag,
                           chains[c - 1].result.maxLag));
     }
-    std::printf("\n%-12s %-40s %6s %8s %10s %4s %11s %11s %9s\n", "model", "configuration",
+    std::printf("\n%-12s %-48s %6s %8s %10s %4s %11s %11s %9s\n", "model", "configuration",
                 "states", "steps", "wall_s", "runs", "max_flap_m", "max_lag_m", "error_%");
     for (const std::vector<BladeRow>* rows : {&beams, &chains})
         for (const BladeRow& r : *rows)
-            std::printf("%-12s %-40s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f\n", r.model.c_str(),
+            std::printf("%-12s %-48s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f\n", r.model.c_str(),
                         r.configuration.c_str(), r.result.states, r.result.steps, r.seconds,
                         r.runs, r.result.maxFlap, r.result.maxLag, 100 * r.error(flap, lag));
     // The bands' rows as the planar headline chooses them (AccuracyBands.h): converged, i.e.
@@ -703,7 +725,8 @@ void compareSpatialBlade(const Settings& settings) {
             Row r;
             r.model = b.model, r.configuration = b.configuration;
             r.states = b.result.states, r.steps = b.result.steps, r.runs = b.runs;
-            r.seconds = b.seconds, r.rerun = b.rerun, r.family = family;
+            r.seconds = b.seconds, r.rerun = b.rerun;
+            r.family = b.freeTip ? family + ", free-tip" : family;
             r.beams = b.beams, r.modes = b.modes, r.segments = b.segments, r.accuracy = b.accuracy;
             r.errorGiven = true, r.givenError = b.error(flap, lag);
             rows.push_back(r);

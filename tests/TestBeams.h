@@ -24,6 +24,15 @@ inline BeamSection distinctSection(bool rotaryInertia = true) {
     return s;
 }
 
+/** Two segments of distinct sections, the tip one softer and lighter: 1.3 m. */
+inline BeamDefinition steppedBeam() {
+    BeamDefinition beam;
+    BeamSection tip = distinctSection();
+    tip.bendingStiffness2 *= 0.4, tip.bendingStiffness3 *= 0.5, tip.massPerLength *= 0.6;
+    beam.segments = {{0.7, distinctSection()}, {0.6, tip}};
+    return beam;
+}
+
 inline Eigen::VectorXd randomVector(int n, double scale, unsigned seed) {
     std::mt19937 gen(seed);
     std::uniform_real_distribution<double> dist(-1, 1);

@@ -21,13 +21,7 @@
 namespace flexbeam {
 namespace {
 
-BeamDefinition steppedBeam() {
-    BeamDefinition beam;
-    BeamSection tip = test::distinctSection();
-    tip.bendingStiffness2 *= 0.4, tip.bendingStiffness3 *= 0.5, tip.massPerLength *= 0.6;
-    beam.segments = {{0.7, test::distinctSection()}, {0.6, tip}};
-    return beam;
-}
+using test::steppedBeam;
 
 TEST(CraigBampton, FrequenciesConvergeFromAboveToTheFullModel) {
     const model::FiniteElementMesh mesh(steppedBeam(), 12, BeamVariant::Spatial);
@@ -36,7 +30,7 @@ TEST(CraigBampton, FrequenciesConvergeFromAboveToTheFullModel) {
         model::lowestModes(mesh.getMassMatrix(), mesh.getStiffnessMatrix(), count, "full").frequencies;
     double previousError = 1e300;
     for (int modes : {2, 4, 8, 16}) {
-        const model::CraigBamptonBasis cb = model::reduceCraigBampton(mesh, modes);
+        const model::BoundaryFirstBasis cb = model::reduceCraigBampton(mesh, modes);
         const Eigen::VectorXd reduced =
             model::lowestModes(cb.mass, cb.stiffness, count, "cb").frequencies;
         for (int i = 0; i < count; ++i) EXPECT_GE(reduced(i), full(i) * (1 - 1e-12));
@@ -46,7 +40,7 @@ TEST(CraigBampton, FrequenciesConvergeFromAboveToTheFullModel) {
     }
     // Few modes already give the lowest frequencies closely: 4 modes (10 coordinates) for the
     // lowest 4 clamped-free frequencies of this stepped beam, within 0.5 %.
-    const model::CraigBamptonBasis cb = model::reduceCraigBampton(mesh, 4);
+    const model::BoundaryFirstBasis cb = model::reduceCraigBampton(mesh, 4);
     const Eigen::VectorXd reduced = model::lowestModes(cb.mass, cb.stiffness, 4, "cb").frequencies;
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(reduced(i) / full(i), 1, 5e-3) << "mode " << i;
 }
@@ -54,7 +48,7 @@ TEST(CraigBampton, FrequenciesConvergeFromAboveToTheFullModel) {
 TEST(CraigBampton, AllInteriorModesReproduceTheFullModelExactly) {
     const model::FiniteElementMesh mesh(steppedBeam(), 4, BeamVariant::Planar);
     const int interior = mesh.getNumFreeDofs() - 3;
-    const model::CraigBamptonBasis cb = model::reduceCraigBampton(mesh, interior);
+    const model::BoundaryFirstBasis cb = model::reduceCraigBampton(mesh, interior);
     const Eigen::VectorXd full =
         model::lowestModes(mesh.getMassMatrix(), mesh.getStiffnessMatrix(), 8, "full").frequencies;
     const Eigen::VectorXd reduced = model::lowestModes(cb.mass, cb.stiffness, 8, "cb").frequencies;
@@ -64,7 +58,7 @@ TEST(CraigBampton, AllInteriorModesReproduceTheFullModelExactly) {
 TEST(CraigBampton, StaticTipResponseIsExact) {
     for (BeamVariant variant : {BeamVariant::Spatial, BeamVariant::Planar}) {
         const model::FiniteElementMesh mesh(steppedBeam(), 10, variant);
-        const model::CraigBamptonBasis cb = model::reduceCraigBampton(mesh, 2);
+        const model::BoundaryFirstBasis cb = model::reduceCraigBampton(mesh, 2);
         const int nb = cb.numBoundary, N = mesh.getNumFreeDofs();
         const Eigen::VectorXd tipLoad = test::randomVector(nb, 10.0, 7);
         Eigen::VectorXd fullLoad = Eigen::VectorXd::Zero(N);
@@ -81,7 +75,7 @@ TEST(CraigBampton, StaticTipResponseIsExact) {
 TEST(CraigBampton, BlockStructure) {
     const model::FiniteElementMesh mesh(steppedBeam(), 8, BeamVariant::Spatial);
     const int k = 3;
-    const model::CraigBamptonBasis cb = model::reduceCraigBampton(mesh, k);
+    const model::BoundaryFirstBasis cb = model::reduceCraigBampton(mesh, k);
     const int nb = cb.numBoundary;
     // Normal modes are mass-normalized and stiffness-orthogonal to the constraint modes.
     EXPECT_LT((cb.mass.bottomRightCorner(k, k) - Eigen::MatrixXd::Identity(k, k)).norm(), 1e-10);

@@ -44,6 +44,30 @@ TEST(SpinUp, OneBeamTwoModesMatchesTheConvergedSolution) {
     EXPECT_NEAR(r.timeOfMax, 6.8, 0.3);
 }
 
+TEST(SpinUp, FreeTipModesAgreeWithCraigBamptonInFewerSteps) {
+    // The example's default basis (free-tip modes) against the paper's (Craig-Bampton), 1 beam x
+    // 2 modes and 2 beams x 0 modes (the first beam Craig-Bampton in both): both converge to the
+    // same model, so their peaks agree far inside the 0.5 % the example is held to. One free-tip
+    // beam's highest frequency is the beam's own, about half Craig-Bampton's, and RK Merson,
+    // whose step it holds, takes fewer steps (docs/theory.md §11).
+    for (int beams : {1, 2}) {
+        examples::SpinUpOptions freeTip;
+        freeTip.run.duration = 9;  // the peak is near 6.8 s
+        freeTip.beams = beams, freeTip.modes = beams == 1 ? 2 : 0;
+        ASSERT_EQ(freeTip.basis, ReductionBasis::FreeTipModes);
+        examples::SpinUpOptions craigBampton = freeTip;
+        craigBampton.basis = ReductionBasis::CraigBampton;
+        const examples::SpinUpResult f = examples::runSpinUp(freeTip);
+        const examples::SpinUpResult c = examples::runSpinUp(craigBampton);
+        ASSERT_FALSE(f.diverged || c.diverged);
+        EXPECT_NEAR(f.maxDeflection / c.maxDeflection, 1, 1e-4) << beams << " beam(s)";
+        if (beams == 1) {  // in series the first, Craig-Bampton beam is the stiffest in both
+            EXPECT_LT(f.fastestBeamFrequency, 0.55 * c.fastestBeamFrequency);
+            EXPECT_LT(f.steps, c.steps);
+        }
+    }
+}
+
 TEST(StepPeak, IsExactForACubicSignal) {
     // y = t - t^3 on [0, 1]: the Hermite cubic is the signal itself; its maximum 2/(3 sqrt 3) is
     // at 1/sqrt 3, between the two ends where y = 0.

@@ -1,5 +1,6 @@
 #include "SpinUp.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -48,6 +49,7 @@ SpinUpModel::SpinUpModel(const SpinUpOptions& o)
     reduction.variant = BeamVariant::Planar;
     reduction.secondOrder = !o.linear;
     reduction.axial = o.axial;
+    reduction.basis = o.basis;
     series_.reset(new FlexibleBeamSeries(
         beams_, BeamDefinition::uniform(kLength, section, damping), o.beams, reduction,
         [&](const Body& hub) {
@@ -170,9 +172,12 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
         onSample, [&](const State& s) { return model.calcTipTransverseMotion(s); });
     if (visualizer && o.visualizeHold > 0)
         std::this_thread::sleep_for(std::chrono::duration<double>(o.visualizeHold));
-    const ReducedBeam& beam = model.getBeamModel();
-    result.fastestBeamFrequency =
-        beam.calcClampedFrequencies(beam.getNumClampedFrequencies()).maxCoeff();
+    for (int i = 0; i < model.getSeries().size(); ++i) {
+        const ReducedBeam& beam = model.getSeries().getBeam(i).getModel();
+        result.fastestBeamFrequency =
+            std::max(result.fastestBeamFrequency,
+                     beam.calcClampedFrequencies(beam.getNumClampedFrequencies()).maxCoeff());
+    }
     return result;
 }
 

@@ -50,11 +50,15 @@ struct SpinUpManoeuvre {
 
 struct SpinUpOptions {
     int beams = 1;            ///< in series
-    int modes = 2;            ///< fixed-interface normal modes per beam
+    int modes = 2;            ///< normal modes per beam (beyond the tip's coordinates)
     bool linear = false;      ///< classical linear FFR model instead of the second-order one
     /** Axial treatment: Inextensible (the default, the fastest within 0.5 % of the converged
     spin-up peak) or Dynamic (the paper's model with its axial vibration). */
     AxialModel axial = AxialModel::Inextensible;
+    /** Reduction basis: FreeTipModes (the default: the spin-up's tip is free, and its
+    subspace's highest frequency, which holds an explicit step, is half Craig-Bampton's) or
+    CraigBampton (the paper's). With beams in series only the last uses FreeTipModes. */
+    ReductionBasis basis = ReductionBasis::FreeTipModes;
     double youngsModulus = 6.8952e10;
     int elementsPerBeam = 12; ///< finite elements used to build each beam's invariants
     /** beta of stiffness-proportional damping D = beta K [s]; 0 (the benchmark) is undamped. A
@@ -93,7 +97,7 @@ struct SpinUpResult {
     bool diverged = false;
     int steps = 0;  ///< integrator steps taken
     int states = 0; ///< continuous states (q, u and the beams' modal velocities z)
-    /** runSpinUp: the fastest vibration of one beam clamped at its root
+    /** runSpinUp: the fastest vibration of any one beam clamped at its root
     (ReducedBeam::calcClampedFrequencies), which holds an explicit integrator's step [rad/s]. */
     double fastestBeamFrequency = 0;
 };
@@ -110,8 +114,9 @@ public:
     const SimTK::MultibodySystem& getSystem() const { return system_; }
     const SimTK::MobilizedBody& getHub() const { return series_->getBeam(0).getFrameBody(); }
     const SimTK::MobilizedBody& getTip() const { return series_->getTipBody(); }
-    /** The first beam's reduced model (every beam of the series is alike). */
-    const ReducedBeam& getBeamModel() const { return series_->getBeam(0).getModel(); }
+    /** The beams (alike but for the basis: with ReductionBasis::FreeTipModes only the last
+    uses it). */
+    const FlexibleBeamSeries& getSeries() const { return *series_; }
     /** The report of state `s` (realized through Position): tip centroid in the hub frame. */
     SpinUpSample sample(const SimTK::State& s) const;
     /** The tip centroid's transverse deflection and rate in the hub frame (`s` realized through

@@ -13,7 +13,7 @@
 int main(int argc, char** argv) {
     using namespace flexbeam::examples;
     SpinUpOptions options;
-    std::string out = "spinup.csv", axial = "inextensible";
+    std::string out = "spinup.csv", axial = "inextensible", basis = "free-tip";
     CommandLine command("spinup", "The planar spin-up of a flexible beam on a prescribed hub.");
     command.addCount("--beams", options.beams, 1, 100, "beams in series");
     command.addCount("--modes", options.modes, 0, 20, "normal modes per beam");
@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
                       "classical linear floating-frame model (no second-order terms)");
     command.addChoice("--axial", axial, {"inextensible", "dynamic"},
                       "axial model (inextensible: no axial vibration; dynamic: the paper's)");
+    command.addChoice("--basis", basis, {"free-tip", "craig-bampton"},
+                      "reduction basis (free-tip: the tip-free beam's modes, half the highest "
+                      "frequency; craig-bampton: the paper's)");
     command.addNumber("--E", options.youngsModulus, NumberRange::between(1e6, 1e13),
                       "Young's modulus [Pa]; the classic benchmark's is 6.8952e10");
     command.addNumber("--omega", options.manoeuvre.omega, NumberRange::between(-1e3, 1e3),
@@ -43,6 +46,8 @@ int main(int argc, char** argv) {
     return runExample(command, argc, argv, [&] {
         options.axial = axial == "dynamic" ? flexbeam::AxialModel::Dynamic
                                            : flexbeam::AxialModel::Inextensible;
+        options.basis = basis == "craig-bampton" ? flexbeam::ReductionBasis::CraigBampton
+                                                 : flexbeam::ReductionBasis::FreeTipModes;
         AtomicOutputFile csv(out, "--out");  // fails here, before simulating, if unwritable
         csv.stream() << "t,tip_transverse_m,tip_axial_m,theta_rad,root_moment_Nm\n";
         csv.stream().precision(10);
@@ -50,6 +55,7 @@ int main(int argc, char** argv) {
                   << options.modes << " mode(s), "
                   << (options.linear ? "linear FFR" : "second order")
                   << (axial == "dynamic" ? ", dynamic axial" : ", inextensible axis")
+                  << (basis == "craig-bampton" ? ", Craig-Bampton" : ", free-tip modes")
                   << ", E = " << options.youngsModulus
                   << " Pa, Omega = " << options.manoeuvre.omega
                   << " rad/s, T = " << options.manoeuvre.spinUpTime << " s, "

@@ -125,6 +125,25 @@ enum class ModeSelection {
     BelowFrequency
 };
 
+/** The subspace the beam's deformation is reduced to (docs/theory.md §4, §11). Both keep the tip
+node's coordinates as the first reduced coordinates, so the tip body, the tip map and every
+interface work the same way; they differ in what the remaining `normalModes` span. */
+enum class ReductionBasis {
+    /** The paper's: static constraint modes of the tip coordinates plus the lowest
+    fixed-interface modes (tip clamped). Tip forces and moments are represented exactly, which
+    beams in series and anything joined to the tip need; its highest frequency lies well above
+    the beam's (the constraint modes are stiff), and an explicit integrator's step follows it. */
+    CraigBampton,
+    /** The lowest bending modes of the beam with its tip free (cantilever modes), the axial
+    and torsional tip coordinates by their static shapes; `normalModes` bending modes beyond the
+    two per bending plane that the tip's displacement and slope take. The subspace's frequencies
+    are the beam's own, so the highest is about half Craig-Bampton's with the same coordinates,
+    and an explicit step about twice as long. A tip moment is not represented exactly (a free
+    tip has no curvature): for a beam whose tip carries no joint, body or load that bends it.
+    FlexibleBeamSeries uses it on the last beam only. ModeSelection::Lowest only. */
+    FreeTipModes
+};
+
 /** How the beam is discretized and reduced. */
 struct ReductionOptions {
     /** The largest `elements`: the reduction is dense (its matrices grow as elements^2 and its
@@ -133,13 +152,16 @@ struct ReductionOptions {
     /** Finite elements along the beam being reduced, in [1, kMaxElements] (>= 1 per segment).
     A FlexibleBeamSeries reduces each piece with this many. */
     int elements = 8;
-    int normalModes = 2;   ///< fixed-interface normal modes kept, >= 0 (ModeSelection::Lowest)
+    /** Normal modes kept beyond the tip's coordinates, >= 0 (ModeSelection::Lowest): fixed-
+    interface modes, or with ReductionBasis::FreeTipModes the further bending modes. */
+    int normalModes = 2;
     BeamVariant variant = BeamVariant::Spatial;
     /** true: the paper's second-order field (eq. 14); false: the classical linear FFR model,
     the same equations with every second-order term of the field set to zero. */
     bool secondOrder = true;
     AxialModel axial = AxialModel::Dynamic;
     ModeSelection modeSelection = ModeSelection::Lowest;
+    ReductionBasis basis = ReductionBasis::CraigBampton;
     /** ModeSelection::PerFamily: modes of each ModeFamily, each >= 0 (axial modes are refused
     with AxialModel::Inextensible, which has none). ReducedBeam::getNumNormalModes() is their
     sum. */

@@ -16,7 +16,8 @@ namespace flexbeam {
 
 /** N beams in series, a substructured beam (paper §3.2): the beam's properties are split into
 N equal lengths, each reduced with the same options, beam i+1 clamped to the tip body of beam
-i. The first beam is placed like a single FlexibleBeam. */
+i. The first beam is placed like a single FlexibleBeam. ReductionBasis::FreeTipModes applies to
+the last beam only; the others carry the next beam on their tips and use CraigBampton. */
 class FlexibleBeamSeries {
 public:
     FlexibleBeamSeries(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,

@@ -13,15 +13,6 @@ namespace model {
 
 namespace {
 
-// Nodal coordinate -> family: Spatial (u, v, w, phi, theta2, theta3), Planar (u, v, theta3).
-ModeFamily familyOfNodalCoordinate(int local, int dofsPerNode) {
-    if (dofsPerNode == 3) return local == 0 ? ModeFamily::Axial : ModeFamily::BendingB2;
-    static const ModeFamily spatial[] = {ModeFamily::Axial,     ModeFamily::BendingB2,
-                                         ModeFamily::BendingB3, ModeFamily::Torsion,
-                                         ModeFamily::BendingB3, ModeFamily::BendingB2};
-    return spatial[local];
-}
-
 const char* familyName(ModeFamily f) {
     switch (f) {
         case ModeFamily::Axial: return "Axial";
@@ -62,6 +53,22 @@ std::vector<int> selectModes(const std::vector<ModeFamily>& families,
 
 }  // namespace
 
+ModeFamily familyOfNodalCoordinate(int local, int dofsPerNode) {
+    if (dofsPerNode == 3) return local == 0 ? ModeFamily::Axial : ModeFamily::BendingB2;
+    static const ModeFamily spatial[] = {ModeFamily::Axial,     ModeFamily::BendingB2,
+                                         ModeFamily::BendingB3, ModeFamily::Torsion,
+                                         ModeFamily::BendingB3, ModeFamily::BendingB2};
+    return spatial[local];
+}
+
+void projectMeshMatrices(const FiniteElementMesh& mesh, BoundaryFirstBasis& basis) {
+    const Eigen::MatrixXd& T = basis.transformation;
+    basis.mass = T.transpose() * mesh.getMassMatrix() * T;
+    basis.stiffness = T.transpose() * mesh.getStiffnessMatrix() * T;
+    basis.mass = 0.5 * (basis.mass + basis.mass.transpose()).eval();
+    basis.stiffness = 0.5 * (basis.stiffness + basis.stiffness.transpose()).eval();
+}
+
 ModeFamily classifyModeFamily(const FiniteElementMesh& mesh, const Eigen::VectorXd& x) {
     const Eigen::VectorXd Mx = mesh.getMassMatrix() * x;
     std::array<double, 4> energy{};
@@ -71,7 +78,7 @@ ModeFamily classifyModeFamily(const FiniteElementMesh& mesh, const Eigen::Vector
     return ModeFamily(std::max_element(energy.begin(), energy.end()) - energy.begin());
 }
 
-CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalModes,
+BoundaryFirstBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalModes,
                                      bool inextensible) {
     ReductionOptions options;
     options.normalModes = normalModes;
@@ -79,7 +86,7 @@ CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalMo
     return reduceCraigBampton(mesh, options);
 }
 
-CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh,
+BoundaryFirstBasis reduceCraigBampton(const FiniteElementMesh& mesh,
                                      const ReductionOptions& options) {
     const bool inextensible = options.axial == AxialModel::Inextensible;
     const bool lowest = options.modeSelection == ModeSelection::Lowest;
@@ -106,7 +113,7 @@ CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh,
     const Eigen::MatrixXd& K = mesh.getStiffnessMatrix();
     const Eigen::MatrixXd Kii = K.topLeftCorner(ni, ni), Kib = K.topRightCorner(ni, nb);
 
-    CraigBamptonBasis basis;
+    BoundaryFirstBasis basis;
     basis.numBoundary = nb;
     // The fixed-interface modes, as columns over the free coordinates (zero on the tip).
     Eigen::MatrixXd shapes(N, 0);
@@ -144,12 +151,7 @@ CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh,
         basis.transformation.topLeftCorner(ni, nb) = -Kii.llt().solve(Kib);  // constraint modes
         basis.transformation.rightCols(n - nb) = shapes;
     }
-    const Eigen::MatrixXd& T = basis.transformation;
-    basis.mass = T.transpose() * M * T;
-    basis.stiffness = T.transpose() * K * T;
-    // Symmetrize away round-off so downstream Cholesky and eigen solvers see exact symmetry.
-    basis.mass = 0.5 * (basis.mass + basis.mass.transpose()).eval();
-    basis.stiffness = 0.5 * (basis.stiffness + basis.stiffness.transpose()).eval();
+    projectMeshMatrices(mesh, basis);
     return basis;
 }
 

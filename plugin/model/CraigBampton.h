@@ -15,14 +15,29 @@ mass-normalized. Reduced coordinates qbar = (qbar_b, qbar_n), boundary first. */
 namespace flexbeam {
 namespace model {
 
-struct CraigBamptonBasis {
+/** A reduction basis in Craig-Bampton's layout: the first numBoundary reduced coordinates are
+the tip node's FE coordinates (rows of the tip in `transformation` = [I 0]) and the others are
+normal coordinates of shapes that vanish at the tip, mass-normalized and stiffness-orthogonal.
+reduceCraigBampton and reduceFreeTipModes (FreeTipModes.h) both produce it. */
+struct BoundaryFirstBasis {
     int numBoundary = 0;
     /** N x n: FE free coordinates = transformation * qbar. */
     Eigen::MatrixXd transformation;
     Eigen::MatrixXd mass, stiffness;         ///< reduced, n x n
-    Eigen::VectorXd normalModeFrequencies;   ///< fixed-interface modes [rad/s], ascending
+    /** Of the normal coordinates [rad/s], ascending: the fixed-interface modes' frequencies
+    (Craig-Bampton) or the Ritz frequencies of the tip-clamped part of the subspace (free tip). */
+    Eigen::VectorXd normalModeFrequencies;
     std::vector<ModeFamily> normalModeFamilies;
 };
+
+/** The family of nodal coordinate `local` (0 .. dofsPerNode-1): Spatial (u, v, w, phi, theta2,
+theta3), Planar (u, v, theta3). */
+ModeFamily familyOfNodalCoordinate(int local, int dofsPerNode);
+
+/** Sets basis.mass = T^T M T and basis.stiffness = T^T K T from the mesh (T =
+basis.transformation), symmetrized so downstream Cholesky and eigen solvers see exact
+symmetry. */
+void projectMeshMatrices(const FiniteElementMesh& mesh, BoundaryFirstBasis& basis);
 
 /** The family of a deformation x of the mesh's free coordinates: the one whose coordinates hold
 the largest share of its kinetic energy x^T M x (theory §4.3). */
@@ -32,10 +47,10 @@ ModeFamily classifyModeFamily(const FiniteElementMesh& mesh, const Eigen::Vector
 AxialModel::Inextensible, the fixed-interface modes are those of the mesh with every axial
 coordinate held at zero, so no normal mode has axial content (theory §9); the boundary
 coordinates are the same. */
-CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh,
+BoundaryFirstBasis reduceCraigBampton(const FiniteElementMesh& mesh,
                                      const ReductionOptions& options);
 /** The `normalModes` lowest. */
-CraigBamptonBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalModes,
+BoundaryFirstBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalModes,
                                      bool inextensible = false);
 
 }  // namespace model

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "FreeTipModes.h"
 #include "InertiaEvaluation.h"
 #include "GaussQuadrature.h"
 #include "ModalAnalysis.h"
@@ -45,7 +46,17 @@ const ReductionOptions& validated(const ReductionOptions& options) {
             throw std::invalid_argument(
                 "ReductionOptions.modeSelection must be Lowest, PerFamily or BelowFrequency");
     }
+    if (options.basis != ReductionBasis::CraigBampton &&
+        options.basis != ReductionBasis::FreeTipModes)
+        throw std::invalid_argument("ReductionOptions.basis must be CraigBampton or FreeTipModes");
     return options;
+}
+
+model::BoundaryFirstBasis reduce(const model::FiniteElementMesh& mesh,
+                                 const ReductionOptions& options) {
+    return options.basis == ReductionBasis::FreeTipModes
+               ? model::reduceFreeTipModes(mesh, options)
+               : model::reduceCraigBampton(mesh, options);
 }
 
 /** Every number given to a ReducedBeam call: finite and within +-kMaxMagnitude. */
@@ -94,7 +105,7 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
     : options(validated(opts)),
       definition(beam),
       mesh(beam, opts.elements, opts.variant),
-      basis(model::reduceCraigBampton(mesh, opts)),
+      basis(reduce(mesh, opts)),
       field(mesh, basis.transformation, opts.secondOrder),
       monomials(int(basis.mass.rows()), opts.secondOrder),
       invariants(model::computeInertiaInvariants(mesh, field, monomials)),

@@ -27,7 +27,7 @@ public:
     ReductionOptions options;
     BeamDefinition definition;
     model::FiniteElementMesh mesh;
-    model::CraigBamptonBasis basis;
+    model::BoundaryFirstBasis basis;
     model::SecondOrderField field;  // refers to mesh
     model::MonomialBasis monomials;
     model::InertiaInvariants invariants;

@@ -7,13 +7,25 @@
 #include "EigenSimTK.h"
 
 namespace flexbeam {
+namespace {
+
+/** Piece i of `count`'s reduction: every piece but the last carries the next one on its tip,
+which a free-tip basis cannot bend (ReductionBasis::FreeTipModes), so those use Craig-Bampton. */
+ReductionOptions pieceOptions(const ReductionOptions& options, std::size_t i, std::size_t count) {
+    ReductionOptions piece = options;
+    if (i + 1 < count) piece.basis = ReductionBasis::CraigBampton;
+    return piece;
+}
+
+}  // namespace
 
 FlexibleBeamSeries::FlexibleBeamSeries(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,
                                        const SimTK::Transform& X_FB, const BeamDefinition& beam,
                                        int count, const ReductionOptions& options,
                                        const FlexibleBeamOptions& bodyOptions) {
     const std::vector<BeamDefinition> pieces = beam.splitIntoEqualPieces(count);
-    beams_.emplace_back(beams, frameBody, X_FB, ReducedBeam(pieces[0], options), bodyOptions);
+    beams_.emplace_back(beams, frameBody, X_FB, ReducedBeam(pieces[0], pieceOptions(options, 0, pieces.size())),
+                        bodyOptions);
     appendRest(beams, pieces, options, bodyOptions);
 }
 
@@ -23,7 +35,8 @@ FlexibleBeamSeries::FlexibleBeamSeries(
     const std::function<SimTK::MobilizedBody(const SimTK::Body&)>& makeMobilizer,
     const FlexibleBeamOptions& bodyOptions) {
     const std::vector<BeamDefinition> pieces = beam.splitIntoEqualPieces(count);
-    beams_.emplace_back(beams, ReducedBeam(pieces[0], options), makeMobilizer, bodyOptions);
+    beams_.emplace_back(beams, ReducedBeam(pieces[0], pieceOptions(options, 0, pieces.size())),
+                        makeMobilizer, bodyOptions);
     appendRest(beams, pieces, options, bodyOptions);
 }
 
@@ -34,7 +47,8 @@ void FlexibleBeamSeries::appendRest(FlexibleBeamSubsystem& beams,
     beams_.reserve(pieces.size());
     for (std::size_t i = 1; i < pieces.size(); ++i)
         beams_.emplace_back(beams, beams_.back().updTipBody(), SimTK::Transform(),
-                            ReducedBeam(pieces[i], options), bodyOptions);
+                            ReducedBeam(pieces[i], pieceOptions(options, i, pieces.size())),
+                            bodyOptions);
 }
 
 const FlexibleBeam& FlexibleBeamSeries::getBeam(int i) const {

@@ -1,0 +1,145 @@
+#include "FreeTipModes.h"
+
+#include <algorithm>
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ModalAnalysis.h"
+
+namespace flexbeam {
+namespace model {
+
+namespace {
+
+bool isBending(ModeFamily f) { return f == ModeFamily::BendingB2 || f == ModeFamily::BendingB3; }
+
+/** Columns over the free coordinates: the static tip shapes of the axial and torsional tip
+coordinates (Craig-Bampton's constraint modes of those coordinates), then the lowest bending
+modes of the tip-free beam, two per bending plane first (the tip's displacement and slope in
+that plane need two), then the lowest others, nb + k in all (theory §11.1). */
+Eigen::MatrixXd spanningShapes(const FiniteElementMesh& mesh, int normalModes,
+                               bool inextensible) {
+    const int N = mesh.getNumFreeDofs(), d = mesh.getNumDofsPerNode(), ni = N - d;
+    const Eigen::MatrixXd& M = mesh.getMassMatrix();
+    const Eigen::MatrixXd& K = mesh.getStiffnessMatrix();
+    std::vector<int> staticTip;
+    std::array<int, 4> tipCoordinatesPerFamily{};
+    for (int j = 0; j < d; ++j) {
+        const ModeFamily f = familyOfNodalCoordinate(j, d);
+        ++tipCoordinatesPerFamily[int(f)];
+        if (!isBending(f)) staticTip.push_back(j);
+    }
+    const int bendingWanted = d - int(staticTip.size()) + normalModes;
+
+    // The tip-free beam's modes, with the axial coordinates held when the axis is inextensible.
+    std::vector<int> modal;
+    for (int i = 0; i < N; ++i)
+        if (!inextensible || i % d != 0) modal.push_back(i);
+    const int nm = int(modal.size());
+    Eigen::MatrixXd Mmm(nm, nm), Kmm(nm, nm);
+    for (int a = 0; a < nm; ++a)
+        for (int b = 0; b < nm; ++b) {
+            Mmm(a, b) = M(modal[a], modal[b]);
+            Kmm(a, b) = K(modal[a], modal[b]);
+        }
+    const Modes free = allModesWithMass(Mmm, Kmm, "ReductionOptions.normalModes");
+    std::vector<Eigen::VectorXd> bending;
+    std::vector<ModeFamily> families;
+    for (int c = 0; c < free.frequencies.size(); ++c) {
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(N);
+        for (int a = 0; a < nm; ++a) x(modal[a]) = free.shapes(a, c);
+        const ModeFamily f = classifyModeFamily(mesh, x);
+        if (isBending(f)) bending.push_back(x), families.push_back(f);
+    }
+    std::vector<int> chosen;
+    std::array<int, 4> taken{};
+    for (int c = 0; c < int(bending.size()) && int(chosen.size()) < bendingWanted; ++c) {
+        int stillNeeded = 0;  // modes some plane still needs for its tip displacement and slope
+        for (int f = 0; f < 4; ++f)
+            if (isBending(ModeFamily(f)))
+                stillNeeded += std::max(0, tipCoordinatesPerFamily[f] - taken[f]);
+        const int f = int(families[c]);
+        if (taken[f] < tipCoordinatesPerFamily[f] ||
+            int(chosen.size()) + stillNeeded < bendingWanted)
+            chosen.push_back(c), ++taken[f];
+    }
+    if (int(chosen.size()) < bendingWanted) {
+        const int available = int(bending.size()) - (d - int(staticTip.size()));
+        throw std::invalid_argument(
+            "ReductionOptions.normalModes must be in [0, " + std::to_string(std::max(0, available)) +
+            "] with ReductionBasis::FreeTipModes (the bending modes of a " +
+            std::to_string(mesh.getNumElements()) + "-element mesh beyond the " +
+            std::to_string(d - int(staticTip.size())) + " the tip's bending coordinates take); got " +
+            std::to_string(normalModes) + ". Use more elements or fewer modes.");
+    }
+
+    Eigen::MatrixXd shapes = Eigen::MatrixXd::Zero(N, int(staticTip.size()) + bendingWanted);
+    const Eigen::MatrixXd staticShapes =
+        -K.topLeftCorner(ni, ni).llt().solve(K.topRightCorner(ni, d));
+    int column = 0;
+    for (int j : staticTip) {
+        shapes.col(column).head(ni) = staticShapes.col(j);
+        shapes(ni + j, column++) = 1;
+    }
+    for (int c : chosen) shapes.col(column++) = bending[c];
+    return shapes;
+}
+
+}  // namespace
+
+BoundaryFirstBasis reduceFreeTipModes(const FiniteElementMesh& mesh,
+                                      const ReductionOptions& options) {
+    if (options.modeSelection != ModeSelection::Lowest)
+        throw std::invalid_argument(
+            "ReductionOptions.modeSelection must be Lowest with ReductionBasis::FreeTipModes "
+            "(its modes are the tip-free beam's lowest bending modes); use "
+            "ReductionBasis::CraigBampton to choose modes per family or below a frequency");
+    const int k = options.normalModes;
+    if (k < 0)
+        throw std::invalid_argument("ReductionOptions.normalModes must be >= 0; got " +
+                                    std::to_string(k));
+    const Eigen::MatrixXd P =
+        spanningShapes(mesh, k, options.axial == AxialModel::Inextensible);
+    const int N = mesh.getNumFreeDofs(), nb = mesh.getNumDofsPerNode(), n = int(P.cols());
+
+    // The same subspace in Craig-Bampton's layout (theory §11.2): with P's tip rows B (nb x n,
+    // full rank), the normal coordinates are the Ritz modes of its part that vanishes at the
+    // tip, null(B) = span Y, and the boundary columns X solve B X = I while staying
+    // stiffness-orthogonal to it, so the reduced K is block-diagonal as Craig-Bampton's is.
+    const Eigen::MatrixXd B = P.bottomRows(nb);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::VectorXd& sigma = svd.singularValues();
+    if (!(sigma(nb - 1) > 1e-9 * sigma(0)))
+        throw std::runtime_error(
+            "ReductionBasis::FreeTipModes: the tip-free beam's modes do not span its tip's "
+            "coordinates (tip rows of rank below " + std::to_string(nb) +
+            "); use ReductionBasis::CraigBampton");
+    const Eigen::MatrixXd Y = svd.matrixV().rightCols(n - nb);
+    const Eigen::MatrixXd Kp = P.transpose() * mesh.getStiffnessMatrix() * P;
+    const Eigen::MatrixXd Mp = P.transpose() * mesh.getMassMatrix() * P;
+    const Eigen::MatrixXd Kyy = Y.transpose() * Kp * Y, Myy = Y.transpose() * Mp * Y;
+    const Modes interior = lowestModes(0.5 * (Myy + Myy.transpose()),
+                                       0.5 * (Kyy + Kyy.transpose()), n - nb,
+                                       "ReductionOptions.normalModes");
+    const Eigen::MatrixXd anyX = svd.solve(Eigen::MatrixXd::Identity(nb, nb));
+    const Eigen::MatrixXd X = anyX - Y * Kyy.llt().solve(Y.transpose() * Kp * anyX);
+
+    BoundaryFirstBasis basis;
+    basis.numBoundary = nb;
+    basis.transformation.resize(N, n);
+    basis.transformation.leftCols(nb) = P * X;
+    basis.transformation.rightCols(n - nb) = P * Y * interior.shapes;
+    // B X = I and B Y = 0 up to round-off; the layout promises them exactly.
+    basis.transformation.bottomRows(nb).setZero();
+    basis.transformation.bottomLeftCorner(nb, nb).setIdentity();
+    basis.normalModeFrequencies = interior.frequencies;
+    for (int i = nb; i < n; ++i)
+        basis.normalModeFamilies.push_back(classifyModeFamily(mesh, basis.transformation.col(i)));
+    projectMeshMatrices(mesh, basis);
+    return basis;
+}
+
+}  // namespace model
+}  // namespace flexbeam

@@ -51,6 +51,9 @@ struct SpatialBladeResult {
     /** Signed values of the largest |flap| and |lag| over the run [m], time of the flap's [s]. */
     double maxFlap = 0, timeOfMaxFlap = 0, maxLag = 0;
     int steps = 0, states = 0;
+    /** FlexBeam: the fastest vibration of any one beam clamped at its root
+    (ReducedBeam::calcClampedFrequencies), which holds an explicit step [rad/s]; 0 for a chain. */
+    double fastestBeamFrequency = 0;
 };
 
 /** Runs one model; throws std::invalid_argument naming a bad option. */

@@ -181,10 +181,10 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
 }
 
 void printRows(const std::vector<Row>& rows, double reference) {
-    std::printf("%-12s %-52s %6s %8s %10s %4s %12s %7s %9s\n", "model", "configuration", "states",
+    std::printf("%-12s %-62s %6s %8s %10s %4s %12s %7s %9s\n", "model", "configuration", "states",
                 "steps", "wall_s", "runs", "max_defl_m", "at_t_s", "error_%");
     for (const Row& r : rows) {
-        std::printf("%-12s %-52s %6d %8d %10.3f %4d %12.6f %7.2f ", r.model.c_str(),
+        std::printf("%-12s %-62s %6d %8d %10.3f %4d %12.6f %7.2f ", r.model.c_str(),
                     r.configuration.c_str(), r.states, r.steps, r.seconds, r.runs,
                     r.maxDeflection, r.timeOfMax);
         if (r.diverged) std::printf("%9s\n", "diverged");
@@ -663,8 +663,9 @@ void compareSpatialBlade(const Settings& settings) {
         o.run.accuracy = accuracy, o.run.duration = duration, o.basis = basis;
         return measureBlade(settings, o);
     };
-    // beta = 1e-4 s damps the stiffest (torsion, ~3400 rad/s) modes at zeta ~ 0.17 and the first
-    // flap mode (26 rad/s) at 0.0013.
+    // beta = 1e-4 s damps the fastest vibration of the beam (the table's last column: 2543 rad/s
+    // for Craig-Bampton's 1 beam x 2 modes, at zeta = 0.13) and leaves the first flap mode
+    // (26 rad/s) at 0.0013.
     const double beta = 1e-4;
     std::vector<BladeRow> chains, beams;
     std::vector<int> undamped = settings.quick ? std::vector<int>{2, 4} : std::vector<int>{4, 8, 16};
@@ -681,7 +682,8 @@ void compareSpatialBlade(const Settings& settings) {
         beams.push_back(beam(b, 2, "cpodes", beta, 1e-6));
     beams.push_back(beam(1, 2, "rkmerson", 0, 1e-4));
     // The blade's tip is free: the free-tip basis, whose bending frequencies are the blade's own
-    // (its torsion, the fastest motion, keeps its static tip shape in both bases).
+    // (its fastest, 1614 rad/s with 2 modes, is the stiff plane's second bending mode, which
+    // the tip's lag slope needs; torsion keeps its static tip shape in both bases).
     const flexbeam::ReductionBasis freeTip = flexbeam::ReductionBasis::FreeTipModes;
     if (!settings.quick)
         for (int m : {1, 2, 3}) beams.push_back(beam(1, m, "rkmerson", 0, 1e-6, freeTip));
@@ -710,13 +712,18 @@ void compareSpatialBlade(const Settings& settings) {
                     ratio(chains[c - 3].result.maxLag, chains[c - 2].result.maxLag,
                           chains[c - 1].result.maxLag));
     }
-    std::printf("\n%-12s %-48s %6s %8s %10s %4s %11s %11s %9s\n", "model", "configuration",
-                "states", "steps", "wall_s", "runs", "max_flap_m", "max_lag_m", "error_%");
+    std::printf("\n%-12s %-48s %6s %8s %10s %4s %11s %11s %9s %13s\n", "model", "configuration",
+                "states", "steps", "wall_s", "runs", "max_flap_m", "max_lag_m", "error_%",
+                "fastest_rad_s");
     for (const std::vector<BladeRow>* rows : {&beams, &chains})
         for (const BladeRow& r : *rows)
-            std::printf("%-12s %-48s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f\n", r.model.c_str(),
-                        r.configuration.c_str(), r.result.states, r.result.steps, r.seconds,
-                        r.runs, r.result.maxFlap, r.result.maxLag, 100 * r.error(flap, lag));
+            std::printf("%-12s %-48s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f %13s\n",
+                        r.model.c_str(), r.configuration.c_str(), r.result.states, r.result.steps,
+                        r.seconds, r.runs, r.result.maxFlap, r.result.maxLag,
+                        100 * r.error(flap, lag),
+                        r.result.fastestBeamFrequency > 0
+                            ? shortNumber(std::round(r.result.fastestBeamFrequency)).c_str()
+                            : "-");
     // The bands' rows as the planar headline chooses them (AccuracyBands.h): converged, i.e.
     // with their refinements in the band too, each row's error the larger of flap and lag.
     const auto asRows = [&](const std::vector<BladeRow>& blades, const std::string& family) {

@@ -32,18 +32,18 @@ ReductionOptions freeTip(int modes, AxialModel axial = AxialModel::Inextensible)
     return o;
 }
 
-/** The mesh's modes with its axial coordinates held (the tip-free beam of an inextensible
-axis), over all free coordinates, and their families. */
-struct HeldAxisModes {
+/** The tip-free mesh's modes, over all free coordinates, and their families; with
+`holdAxis` its axial coordinates are held (the tip-free beam of an inextensible axis). */
+struct TipFreeModes {
     model::Modes modes;
     std::vector<ModeFamily> families;
 };
 
-HeldAxisModes tipFreeModesWithAxisHeld(const model::FiniteElementMesh& mesh) {
+TipFreeModes tipFreeModes(const model::FiniteElementMesh& mesh, bool holdAxis = true) {
     const int N = mesh.getNumFreeDofs(), d = mesh.getNumDofsPerNode();
     std::vector<int> kept;
     for (int i = 0; i < N; ++i)
-        if (i % d != 0) kept.push_back(i);
+        if (!holdAxis || i % d != 0) kept.push_back(i);
     const int n = int(kept.size());
     Eigen::MatrixXd M(n, n), K(n, n);
     for (int a = 0; a < n; ++a)
@@ -52,7 +52,7 @@ HeldAxisModes tipFreeModesWithAxisHeld(const model::FiniteElementMesh& mesh) {
             K(a, b) = mesh.getStiffnessMatrix()(kept[a], kept[b]);
         }
     const model::Modes held = model::allModesWithMass(M, K, "test");
-    HeldAxisModes result;
+    TipFreeModes result;
     result.modes.frequencies = held.frequencies;
     result.modes.shapes = Eigen::MatrixXd::Zero(N, held.shapes.cols());
     for (int a = 0; a < n; ++a) result.modes.shapes.row(kept[a]) = held.shapes.row(a);
@@ -71,16 +71,19 @@ Eigen::VectorXd heldAxisFrequencies(const model::BoundaryFirstBasis& basis) {
 }
 
 TEST(FreeTipModes, SubspaceHoldsTheTipFreeBeamsLowestBendingModesExactly) {
-    for (BeamVariant variant : {BeamVariant::Planar, BeamVariant::Spatial}) {
+    for (BeamVariant variant : {BeamVariant::Planar, BeamVariant::Spatial})
+      for (AxialModel axial : {AxialModel::Inextensible, AxialModel::Dynamic}) {
         const model::FiniteElementMesh mesh(steppedBeam(), 12, variant);
         const int k = 2, bendingTip = variant == BeamVariant::Planar ? 2 : 4;
-        const model::BoundaryFirstBasis basis = model::reduceFreeTipModes(mesh, freeTip(k));
+        const model::BoundaryFirstBasis basis = model::reduceFreeTipModes(mesh, freeTip(k, axial));
         const Eigen::MatrixXd& T = basis.transformation;
         const Eigen::MatrixXd& M = mesh.getMassMatrix();
-        const HeldAxisModes full = tipFreeModesWithAxisHeld(mesh);
+        const TipFreeModes full = tipFreeModes(mesh, axial == AxialModel::Inextensible);
         int bending = 0;
         for (int c = 0; c < full.modes.frequencies.size() && bending < bendingTip + k; ++c) {
-            if (full.families[c] == ModeFamily::Torsion) continue;
+            if (full.families[c] != ModeFamily::BendingB2 &&
+                full.families[c] != ModeFamily::BendingB3)
+                continue;
             ++bending;
             // The mass-orthogonal projection of the mode onto span T leaves nothing out.
             const Eigen::VectorXd x = full.modes.shapes.col(c);
@@ -89,12 +92,12 @@ TEST(FreeTipModes, SubspaceHoldsTheTipFreeBeamsLowestBendingModesExactly) {
             EXPECT_LT(std::sqrt(rest.dot(M * rest)), 1e-9) << "mode " << c;  // x^T M x = 1
         }
         EXPECT_EQ(bending, bendingTip + k);
-    }
+      }
     // So the planar beam's reduced frequencies are the tip-free beam's lowest ones.
     const model::FiniteElementMesh planar(steppedBeam(), 12, BeamVariant::Planar);
     const Eigen::VectorXd reduced =
         heldAxisFrequencies(model::reduceFreeTipModes(planar, freeTip(2)));
-    const Eigen::VectorXd exact = tipFreeModesWithAxisHeld(planar).modes.frequencies;
+    const Eigen::VectorXd exact = tipFreeModes(planar).modes.frequencies;
     ASSERT_EQ(reduced.size(), 4);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(reduced(i) / exact(i), 1, 1e-9) << "frequency " << i;
 }
@@ -107,7 +110,9 @@ TEST(FreeTipModes, HasCraigBamptonsLayout) {
         const int nb = basis.numBoundary;
         ASSERT_EQ(nb, 6);
         ASSERT_EQ(basis.mass.rows(), nb + k);
-        // The first nb reduced coordinates are the tip node's, the others vanish there.
+        // The first nb reduced coordinates are the tip node's, the others vanish there (set
+        // exactly by the reduction after checking the residual; that the span is still the
+        // intended one is the test above).
         const Eigen::MatrixXd tipRows = basis.transformation.bottomRows(nb);
         EXPECT_EQ((tipRows.leftCols(nb) - Eigen::MatrixXd::Identity(nb, nb)).norm(), 0.0);
         EXPECT_EQ(tipRows.rightCols(k).norm(), 0.0);
@@ -116,7 +121,12 @@ TEST(FreeTipModes, HasCraigBamptonsLayout) {
         const Eigen::MatrixXd omega2 =
             basis.normalModeFrequencies.array().square().matrix().asDiagonal();
         EXPECT_LT((basis.stiffness.bottomRightCorner(k, k) - omega2).norm(), 1e-8 * omega2.norm());
-        EXPECT_LT(basis.stiffness.topRightCorner(nb, k).norm(), 1e-8 * basis.stiffness.norm());
+        // K_bn = 0, each entry against its own diagonal (the axial entries are far larger).
+        for (int i = 0; i < nb; ++i)
+            for (int j = nb; j < nb + k; ++j)
+                EXPECT_LT(std::abs(basis.stiffness(i, j)),
+                          1e-9 * std::sqrt(basis.stiffness(i, i) * basis.stiffness(j, j)))
+                    << i << ", " << j;
         for (int i = 1; i < k; ++i)
             EXPECT_LE(basis.normalModeFrequencies(i - 1), basis.normalModeFrequencies(i));
         for (ModeFamily f : basis.normalModeFamilies)
@@ -124,13 +134,13 @@ TEST(FreeTipModes, HasCraigBamptonsLayout) {
     }
 }
 
-TEST(FreeTipModes, HighestFrequencyIsTheBeamsOwnAtHalfCraigBamptonsOrBelow) {
+TEST(FreeTipModes, HighestFrequencyIsTheBeamsOwnFarBelowCraigBamptons) {
     // A uniform planar beam with an inextensible axis, as the spin-up's: with k normal modes the
     // free-tip subspace's highest frequency is the beam's (2 + k)-th; Craig-Bampton's, from the
-    // same number of coordinates, lies at twice that or more.
+    // same number of coordinates, lies 1.9-2.2 times higher for k = 1-3 (theory §11.1).
     const model::FiniteElementMesh mesh(BeamDefinition::uniform(1.3, test::distinctSection()), 12,
                                         BeamVariant::Planar);
-    const Eigen::VectorXd exact = tipFreeModesWithAxisHeld(mesh).modes.frequencies;
+    const Eigen::VectorXd exact = tipFreeModes(mesh).modes.frequencies;
     for (int k : {1, 2, 3}) {
         const Eigen::VectorXd free = heldAxisFrequencies(model::reduceFreeTipModes(mesh, freeTip(k)));
         ReductionOptions cb = freeTip(k);

@@ -80,7 +80,9 @@ struct BeamStation {
 struct BeamDamping {
     /** beta in D = beta K (stiffness proportional) [s], >= 0. */
     double stiffnessProportional = 0;
-    /** zeta: each fixed-interface normal mode i gets 2 zeta omega_i (mass normalized), >= 0. */
+    /** zeta: each normal coordinate i gets 2 zeta omega_i (mass normalized), >= 0: Craig-Bampton's
+    fixed-interface modes, or the free-tip basis's (which then depends on that basis, docs/theory.md
+    §11.2). */
     double modalDampingRatio = 0;
     void validate() const;
 };
@@ -136,11 +138,14 @@ enum class ReductionBasis {
     CraigBampton,
     /** The lowest bending modes of the beam with its tip free (cantilever modes), the axial
     and torsional tip coordinates by their static shapes; `normalModes` bending modes beyond the
-    two per bending plane that the tip's displacement and slope take. The subspace's frequencies
-    are the beam's own, so the highest is about half Craig-Bampton's with the same coordinates,
-    and an explicit step about twice as long. A tip moment is not represented exactly (a free
-    tip has no curvature): for a beam whose tip carries no joint, body or load that bends it.
-    FlexibleBeamSeries uses it on the last beam only. ModeSelection::Lowest only. */
+    two per bending plane that the tip's displacement and slope take. Its bending frequencies
+    are the beam's own: on the inextensible spin-up beam the highest is 0.46-0.53 of
+    Craig-Bampton's with 1-3 normal modes (0.63 with none), and RK Merson takes about half the
+    steps. Where the axial (AxialModel::Dynamic) or torsional vibration is the fastest, that
+    static shape's is the same in both bases. A tip moment is not represented exactly (its
+    rotation is about 10 % short: a free tip has no curvature): for a beam whose tip carries no
+    joint, body or load that bends it. FlexibleBeamSeries uses it on the last beam only.
+    ModeSelection::Lowest only. */
     FreeTipModes
 };
 

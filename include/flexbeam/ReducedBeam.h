@@ -9,9 +9,10 @@ along the undeformed axis, b2 and b3 the reference axes (the principal axes of a
 section; docs/theory.md §10). Its elastic coordinates are
 qbar = (qbar_b, qbar_n): the tip node's boundary coordinates (Spatial: u, v, w, phi, theta2,
 theta3 = translation and small-rotation vector of the tip section; Planar: u, v, theta3) and k
-fixed-interface normal modes. The root is clamped to B.
+normal coordinates (Craig-Bampton's fixed-interface modes, or those of the free-tip basis,
+ReductionBasis). The root is clamped to B.
 
-The only approximation beyond the finite-element/Craig-Bampton discretization is the field's:
+The only approximation beyond the finite-element discretization and its reduction is the field's:
 the displacement of every material point is the paper's second-order expansion (eq. 14),
 r = r0 + S qbar + G(qbar) qbar. The energies are exact functionals of that field:
   T = 1/2 ∫rho |pdot|^2 dV = 1/2 w^T M(qbar) w,   V = 1/2 qbar^T K qbar - g . (m c(qbar))
@@ -74,8 +75,8 @@ public:
     field's third-order error exceeds about 1 % of the deflection: put more beams in series. */
     static constexpr double kMaxTipRotation = 0.3;
 
-    /** Discretizes `beam` with `options.elements` elements, reduces it by Craig-Bampton with
-    `options.normalModes` fixed-interface modes and computes every invariant. Throws
+    /** Discretizes `beam` with `options.elements` elements, reduces it in `options.basis` with
+    `options.normalModes` normal modes and computes every invariant. Throws
     std::invalid_argument naming the parameter for invalid input. */
     ReducedBeam(const BeamDefinition& beam, const ReductionOptions& options);
     /** A uniform beam. */
@@ -93,15 +94,17 @@ public:
     const Eigen::MatrixXd& getStiffnessMatrix() const;
     const Eigen::MatrixXd& getModalMassMatrix() const;
     const Eigen::MatrixXd& getDampingMatrix() const;
-    /** Circular frequencies of the fixed-interface normal modes kept [rad/s]. */
+    /** Circular frequencies of the normal coordinates [rad/s]: Craig-Bampton's fixed-interface
+    modes, or the free-tip subspace's with its tip clamped (docs/theory.md §11.2). */
     const Eigen::VectorXd& getNormalModeFrequencies() const;
     /** The family of each normal mode kept, in the order of getNormalModeFrequencies(). */
     const std::vector<ModeFamily>& getNormalModeFamilies() const;
     /** Lowest `count` clamped-free circular frequencies of the reduced model [rad/s], `count`
     in [0, getNumClampedFrequencies()]. An inextensible beam's are those with its axial
     boundary coordinate held, as its constraint holds it. The last is the fastest vibration of
-    the model, which bounds an explicit integrator's step (docs/simbody.md §8); it is the top
-    Ritz value of Craig-Bampton's subspace and rises with every mode kept. */
+    the model, which bounds an explicit integrator's step (docs/simbody.md §8): in Craig-Bampton's
+    basis the top Ritz value of its subspace, far above the beam's own and rising steeply with
+    every mode kept; in the free-tip basis the beam's own (docs/theory.md §11). */
     Eigen::VectorXd calcClampedFrequencies(int count) const;
     /** The coordinates free to vibrate: getNumCoordinates(), less the axial one if inextensible. */
     int getNumClampedFrequencies() const;

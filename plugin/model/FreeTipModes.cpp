@@ -87,6 +87,24 @@ Eigen::MatrixXd spanningShapes(const FiniteElementMesh& mesh, int normalModes,
     return shapes;
 }
 
+/** Whether the tip rows B of the spanning shapes have rank nb, judged on B with its rotation
+rows in metres (times the beam's length) and its columns of unit length, so that neither the
+units nor the shapes' normalization decide. */
+bool hasFullRowRank(const Eigen::MatrixXd& B, const FiniteElementMesh& mesh) {
+    const int d = mesh.getNumDofsPerNode();
+    Eigen::MatrixXd scaled = B;
+    for (int j = 0; j < d; ++j) {
+        const bool rotation = d == 3 ? j == 2 : j >= 3;
+        if (rotation) scaled.row(j) *= mesh.getLength();
+    }
+    for (int c = 0; c < scaled.cols(); ++c) {
+        const double norm = scaled.col(c).norm();
+        if (norm > 0) scaled.col(c) /= norm;
+    }
+    const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(scaled).singularValues();
+    return sigma(d - 1) > 1e-9 * sigma(0);
+}
+
 }  // namespace
 
 BoundaryFirstBasis reduceFreeTipModes(const FiniteElementMesh& mesh,
@@ -109,13 +127,12 @@ BoundaryFirstBasis reduceFreeTipModes(const FiniteElementMesh& mesh,
     // tip, null(B) = span Y, and the boundary columns X solve B X = I while staying
     // stiffness-orthogonal to it, so the reduced K is block-diagonal as Craig-Bampton's is.
     const Eigen::MatrixXd B = P.bottomRows(nb);
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Eigen::VectorXd& sigma = svd.singularValues();
-    if (!(sigma(nb - 1) > 1e-9 * sigma(0)))
+    if (!hasFullRowRank(B, mesh))
         throw std::runtime_error(
             "ReductionBasis::FreeTipModes: the tip-free beam's modes do not span its tip's "
             "coordinates (tip rows of rank below " + std::to_string(nb) +
             "); use ReductionBasis::CraigBampton");
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const Eigen::MatrixXd Y = svd.matrixV().rightCols(n - nb);
     const Eigen::MatrixXd Kp = P.transpose() * mesh.getStiffnessMatrix() * P;
     const Eigen::MatrixXd Mp = P.transpose() * mesh.getMassMatrix() * P;
@@ -131,7 +148,17 @@ BoundaryFirstBasis reduceFreeTipModes(const FiniteElementMesh& mesh,
     basis.transformation.resize(N, n);
     basis.transformation.leftCols(nb) = P * X;
     basis.transformation.rightCols(n - nb) = P * Y * interior.shapes;
-    // B X = I and B Y = 0 up to round-off; the layout promises them exactly.
+    // B X = I and B Y = 0 up to round-off (checked, since the layout below then promises them
+    // exactly and would hide a failed solve).
+    const Eigen::MatrixXd tipRows = basis.transformation.bottomRows(nb);
+    const double layoutError =
+        (tipRows.leftCols(nb) - Eigen::MatrixXd::Identity(nb, nb)).cwiseAbs().maxCoeff() +
+        (n > nb ? (B * Y).norm() / B.norm() : 0.0);
+    if (!(layoutError < 1e-8))
+        throw std::runtime_error(
+            "ReductionBasis::FreeTipModes: the tip coordinates could not be separated from the "
+            "modes (residual " + std::to_string(layoutError) +
+            "); use ReductionBasis::CraigBampton");
     basis.transformation.bottomRows(nb).setZero();
     basis.transformation.bottomLeftCorner(nb, nb).setIdentity();
     basis.normalModeFrequencies = interior.frequencies;

@@ -2,7 +2,6 @@
 
 #include <Simbody.h>
 
-#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -94,12 +93,7 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
 
     State state = system.realizeTopology();
     SpatialBladeResult result;
-    for (int i = 0; series && i < series->size(); ++i) {
-        const ReducedBeam& beam = series->getBeam(i).getModel();
-        result.fastestBeamFrequency =
-            std::max(result.fastestBeamFrequency,
-                     beam.calcClampedFrequencies(beam.getNumClampedFrequencies()).maxCoeff());
-    }
+    if (series) result.fastestBeamFrequency = examples::calcFastestBeamFrequency(*series);
     result.states = state.getNY();
     const std::unique_ptr<Integrator> integrator = examples::makeIntegrator(o.run.integrator, system);
     integrator->setAccuracy(o.run.accuracy);

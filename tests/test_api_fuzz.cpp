@@ -13,6 +13,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "FuzzSupport.h"
@@ -120,6 +121,10 @@ TEST(ApiFuzz, DampingAndReductionOptions) {
         expectDocumentedOutcome("normalModes " + std::to_string(count), [&] {
             return reducesToFiniteModel(BeamDefinition::uniform(1.0, section), options);
         });
+        options.basis = ReductionBasis::FreeTipModes;
+        expectDocumentedOutcome("free-tip normalModes " + std::to_string(count), [&] {
+            return reducesToFiniteModel(BeamDefinition::uniform(1.0, section), options);
+        });
         expectDocumentedOutcome("splitIntoEqualPieces " + std::to_string(count), [&] {
             for (const BeamDefinition& piece :
                  BeamDefinition::uniform(1.0, section).splitIntoEqualPieces(count))
@@ -136,6 +141,11 @@ TEST(ApiFuzz, DampingAndReductionOptions) {
         options = ReductionOptions();
         options.axial = static_cast<AxialModel>(variant);
         expectDocumentedOutcome("axial " + std::to_string(variant), [&] {
+            return reducesToFiniteModel(BeamDefinition::uniform(1.0, section), options);
+        });
+        options = ReductionOptions();
+        options.basis = static_cast<ReductionBasis>(variant);
+        expectDocumentedOutcome("basis " + std::to_string(variant), [&] {
             return reducesToFiniteModel(BeamDefinition::uniform(1.0, section), options);
         });
     }
@@ -161,11 +171,13 @@ bool finiteDynamics(const BeamDynamics& d) {
            std::isfinite(d.strainEnergy) && std::isfinite(d.gravityEnergy);
 }
 
-class ApiFuzzOnModel : public ::testing::TestWithParam<BeamVariant> {};
+class ApiFuzzOnModel
+    : public ::testing::TestWithParam<std::tuple<BeamVariant, ReductionBasis>> {};
 
 TEST_P(ApiFuzzOnModel, EveryMethodWithAdversarialArguments) {
     ReductionOptions options;
-    options.elements = 6, options.normalModes = 2, options.variant = GetParam();
+    options.elements = 6, options.normalModes = 2;
+    options.variant = std::get<0>(GetParam()), options.basis = std::get<1>(GetParam());
     const ReducedBeam beam(1.0, test::distinctSection(), options);
     const int n = beam.getNumCoordinates(), nb = beam.getNumBoundaryCoordinates();
     const std::vector<Eigen::VectorXd> qs = adversarialVectors(n, 11);
@@ -232,8 +244,11 @@ TEST_P(ApiFuzzOnModel, EveryMethodWithAdversarialArguments) {
         }
 }
 
-INSTANTIATE_TEST_SUITE_P(Variants, ApiFuzzOnModel,
-                         ::testing::Values(BeamVariant::Planar, BeamVariant::Spatial));
+INSTANTIATE_TEST_SUITE_P(
+    Variants, ApiFuzzOnModel,
+    ::testing::Combine(::testing::Values(BeamVariant::Planar, BeamVariant::Spatial),
+                       ::testing::Values(ReductionBasis::CraigBampton,
+                                         ReductionBasis::FreeTipModes)));
 
 }  // namespace
 }  // namespace flexbeam

@@ -32,6 +32,16 @@ void prescribeSpinUp(MobilizedBody::Pin& pin, const SpinUpManoeuvre& manoeuvre) 
     flexbeam::prescribeSpinUp(pin, SpinUpLaw{manoeuvre.omega, manoeuvre.spinUpTime});
 }
 
+double calcFastestBeamFrequency(const FlexibleBeamSeries& series) {
+    double fastest = 0;
+    for (int i = 0; i < series.size(); ++i) {
+        const ReducedBeam& beam = series.getBeam(i).getModel();
+        fastest = std::max(fastest,
+                           beam.calcClampedFrequencies(beam.getNumClampedFrequencies()).maxCoeff());
+    }
+    return fastest;
+}
+
 SpinUpModel::SpinUpModel(const SpinUpOptions& o)
     : matter_(system_), forces_(system_), beams_(system_) {
     BeamSection section;  // Euler-Bernoulli, planar: no rotary inertia
@@ -172,12 +182,7 @@ SpinUpResult runSpinUp(const SpinUpOptions& o,
         onSample, [&](const State& s) { return model.calcTipTransverseMotion(s); });
     if (visualizer && o.visualizeHold > 0)
         std::this_thread::sleep_for(std::chrono::duration<double>(o.visualizeHold));
-    for (int i = 0; i < model.getSeries().size(); ++i) {
-        const ReducedBeam& beam = model.getSeries().getBeam(i).getModel();
-        result.fastestBeamFrequency =
-            std::max(result.fastestBeamFrequency,
-                     beam.calcClampedFrequencies(beam.getNumClampedFrequencies()).maxCoeff());
-    }
+    result.fastestBeamFrequency = calcFastestBeamFrequency(model.getSeries());
     return result;
 }
 

@@ -56,7 +56,7 @@ struct SpinUpOptions {
     spin-up peak) or Dynamic (the paper's model with its axial vibration). */
     AxialModel axial = AxialModel::Inextensible;
     /** Reduction basis: FreeTipModes (the default: the spin-up's tip is free, and its
-    subspace's highest frequency, which holds an explicit step, is half Craig-Bampton's) or
+    subspace's highest frequency, which holds an explicit step, is about half Craig-Bampton's) or
     CraigBampton (the paper's). With beams in series only the last uses FreeTipModes. */
     ReductionBasis basis = ReductionBasis::FreeTipModes;
     double youngsModulus = 6.8952e10;
@@ -139,6 +139,10 @@ std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
 /** The hub's prescribed angle (eq. 36) as a Simbody Motion on `pin`; throws
 std::invalid_argument for a non-finite omega or a T that is not positive and finite. */
 void prescribeSpinUp(SimTK::MobilizedBody::Pin& pin, const SpinUpManoeuvre& manoeuvre);
+
+/** The fastest vibration of any one beam of `series` clamped at its root
+(ReducedBeam::calcClampedFrequencies), which holds an explicit integrator's step [rad/s]. */
+double calcFastestBeamFrequency(const FlexibleBeamSeries& series);
 
 
 /** Throws std::invalid_argument naming the setting when `run`'s accuracy is not in (0, 1) or

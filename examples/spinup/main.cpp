@@ -22,8 +22,8 @@ int main(int argc, char** argv) {
     command.addChoice("--axial", axial, {"inextensible", "dynamic"},
                       "axial model (inextensible: no axial vibration; dynamic: the paper's)");
     command.addChoice("--basis", basis, {"free-tip", "craig-bampton"},
-                      "reduction basis (free-tip: the tip-free beam's modes, half the highest "
-                      "frequency; craig-bampton: the paper's)");
+                      "reduction basis (free-tip: the tip-free beam's modes, about half the "
+                      "highest frequency; craig-bampton: the paper's)");
     command.addNumber("--E", options.youngsModulus, NumberRange::between(1e6, 1e13),
                       "Young's modulus [Pa]; the classic benchmark's is 6.8952e10");
     command.addNumber("--omega", options.manoeuvre.omega, NumberRange::between(-1e3, 1e3),

@@ -115,9 +115,11 @@ BoundaryFirstBasis reduceFreeTipModes(const FiniteElementMesh& mesh,
             "(its modes are the tip-free beam's lowest bending modes); use "
             "ReductionBasis::CraigBampton to choose modes per family or below a frequency");
     const int k = options.normalModes;
-    if (k < 0)
-        throw std::invalid_argument("ReductionOptions.normalModes must be >= 0; got " +
-                                    std::to_string(k));
+    if (k < 0 || k > mesh.getNumFreeDofs())  // the latter before any count is formed with it
+        throw std::invalid_argument(
+            "ReductionOptions.normalModes must be in [0, " + std::to_string(mesh.getNumFreeDofs()) +
+            "] (at most the mesh's coordinates) with ReductionBasis::FreeTipModes; got " +
+            std::to_string(k) + ". Use more elements or fewer modes.");
     const Eigen::MatrixXd P =
         spanningShapes(mesh, k, options.axial == AxialModel::Inextensible);
     const int N = mesh.getNumFreeDofs(), nb = mesh.getNumDofsPerNode(), n = int(P.cols());

@@ -61,6 +61,14 @@ ModeFamily familyOfNodalCoordinate(int local, int dofsPerNode) {
     return spatial[local];
 }
 
+Eigen::MatrixXd principalSubmatrix(const Eigen::MatrixXd& A, const std::vector<int>& indices) {
+    const int n = int(indices.size());
+    Eigen::MatrixXd S(n, n);
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) S(a, b) = A(indices[a], indices[b]);
+    return S;
+}
+
 void projectMeshMatrices(const FiniteElementMesh& mesh, BoundaryFirstBasis& basis) {
     const Eigen::MatrixXd& T = basis.transformation;
     basis.mass = T.transpose() * mesh.getMassMatrix() * T;
@@ -118,12 +126,7 @@ BoundaryFirstBasis reduceCraigBampton(const FiniteElementMesh& mesh,
     // The fixed-interface modes, as columns over the free coordinates (zero on the tip).
     Eigen::MatrixXd shapes(N, 0);
     if (ni > 0) {
-        Eigen::MatrixXd Mmm(nm, nm), Kmm(nm, nm);
-        for (int a = 0; a < nm; ++a)
-            for (int b = 0; b < nm; ++b) {
-                Mmm(a, b) = M(modal[a], modal[b]);
-                Kmm(a, b) = K(modal[a], modal[b]);
-            }
+        const Eigen::MatrixXd Mmm = principalSubmatrix(M, modal), Kmm = principalSubmatrix(K, modal);
         const Modes fixedInterface =
             lowest ? lowestModes(Mmm, Kmm, normalModes, "ReductionOptions.normalModes")
                    : allModesWithMass(Mmm, Kmm, "ReductionOptions.modeSelection");

@@ -34,6 +34,9 @@ struct BoundaryFirstBasis {
 theta3), Planar (u, v, theta3). */
 ModeFamily familyOfNodalCoordinate(int local, int dofsPerNode);
 
+/** The rows and columns `indices` of A (the mesh's matrices with some coordinates held). */
+Eigen::MatrixXd principalSubmatrix(const Eigen::MatrixXd& A, const std::vector<int>& indices);
+
 /** Sets basis.mass = T^T M T and basis.stiffness = T^T K T from the mesh (T =
 basis.transformation), symmetrized so downstream Cholesky and eigen solvers see exact
 symmetry. */

@@ -38,13 +38,8 @@ Eigen::MatrixXd spanningShapes(const FiniteElementMesh& mesh, int normalModes,
     for (int i = 0; i < N; ++i)
         if (!inextensible || i % d != 0) modal.push_back(i);
     const int nm = int(modal.size());
-    Eigen::MatrixXd Mmm(nm, nm), Kmm(nm, nm);
-    for (int a = 0; a < nm; ++a)
-        for (int b = 0; b < nm; ++b) {
-            Mmm(a, b) = M(modal[a], modal[b]);
-            Kmm(a, b) = K(modal[a], modal[b]);
-        }
-    const Modes free = allModesWithMass(Mmm, Kmm, "ReductionOptions.normalModes");
+    const Modes free = allModesWithMass(principalSubmatrix(M, modal), principalSubmatrix(K, modal),
+                                        "ReductionOptions.normalModes");
     std::vector<Eigen::VectorXd> bending;
     std::vector<ModeFamily> families;
     for (int c = 0; c < free.frequencies.size(); ++c) {

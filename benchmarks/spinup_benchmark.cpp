@@ -53,6 +53,11 @@ using flexbeam::examples::SpinUpModel;
 using flexbeam::examples::SpinUpOptions;
 using flexbeam::examples::SpinUpResult;
 
+/** The looser integrator accuracies that the headline and spatial sections offer both models
+alike, beside the default 1e-6: a model's cheapest setting in a band is the loosest accuracy
+whose error (and whose refinements' errors) stay in it, and a grid that only one model gets, or
+that skips the step between 1e-6 and 1e-4, would choose for one model. */
+const std::vector<double> kLooseAccuracies = {1e-5, 3e-5, 1e-4};
 
 struct Settings {
     int runs = 3;
@@ -361,8 +366,8 @@ double compareAccuracyAndCost(const Settings& settings) {
               reference);
 
     // Each model at its cheapest: the integrator accuracy loosened while the error stays in the
-    // band. The beam is tried in the recommended setting, the chain with Runge-Kutta-Merson (its
-    // faster integrator here).
+    // band. The beam is tried in the recommended setting, the chain in the same and with
+    // Runge-Kutta-Merson.
     std::vector<Row> looseBeams, looseChains;
     for (double accuracy : settings.quick ? std::vector<double>{1e-4}
                                           : std::vector<double>{1e-3, 1e-4, 1e-5}) {
@@ -371,8 +376,10 @@ double compareAccuracyAndCost(const Settings& settings) {
             o.run.accuracy = accuracy;
             looseBeams.push_back(measureBeam(settings, o, "FlexBeam"));
         }
-        for (int n : settings.quick ? std::vector<int>{8} : std::vector<int>{16, 32})
+        for (int n : settings.quick ? std::vector<int>{8} : std::vector<int>{16, 32}) {
             looseChains.push_back(measureChain(settings, n, "rkmerson", accuracy));
+            looseChains.push_back(measureChain(settings, n, "cpodes", accuracy, 1e-3));
+        }
     }
     std::printf("\nLooser integrator accuracy (acc):\n");
     printRows(join(looseBeams, looseChains), reference);
@@ -533,8 +540,13 @@ void printHeadline(const Settings& given) {
     for (int n : {8, 16, 32}) chains.push_back(measureChain(settings, n, "rkmerson"));
     for (int n : {8, 16, 32, 64, 128})
         chains.push_back(measureChain(settings, n, "cpodes", 1e-6, 1e-3));
-    // Each model is offered the same looser accuracy: the cheapest row in a band may be either.
-    for (int n : {16, 32, 64}) chains.push_back(measureChain(settings, n, "cpodes", 1e-4, 1e-3));
+    // Each model is offered the same looser accuracies in CPodes (kLooseAccuracies), the
+    // setting in which loosening pays for both: the cheapest row in a band may be either. The
+    // chain's Runge-Kutta-Merson step is held by its stiffest joint, not by accuracy; one row
+    // shows it.
+    for (double accuracy : kLooseAccuracies)
+        for (int n : {16, 32, 64}) chains.push_back(measureChain(settings, n, "cpodes", accuracy, 1e-3));
+    chains.push_back(measureChain(settings, 16, "rkmerson", 1e-4));
     const double d16 = chains[1].maxDeflection, d32 = chains[2].maxDeflection;
     const double reference = (32.0 * 32 * d32 - 16.0 * 16 * d16) / (32.0 * 32 - 16.0 * 16);
 
@@ -559,18 +571,15 @@ void printHeadline(const Settings& given) {
     for (const auto& bm : std::vector<std::pair<int, int>>{
              {1, 0}, {1, 1}, {1, 2}, {2, 0}, {2, 1}, {2, 2}, {3, 0}, {3, 1}, {4, 0}, {4, 1}, {4, 2}})
         beams.push_back(measureBeam(settings, recommendedOptions(bm.first, bm.second), "FlexBeam"));
-    for (int b : {1, 2, 4}) {
-        SpinUpOptions o = recommendedOptions(b, 1);
-        o.run.accuracy = 1e-4;
-        beams.push_back(measureBeam(settings, o, "FlexBeam"));
-    }
+    for (double accuracy : kLooseAccuracies)
+        for (const auto& bm : std::vector<std::pair<int, int>>{{1, 1}, {2, 0}, {2, 1}, {3, 0}, {4, 0}, {4, 1}}) {
+            SpinUpOptions o = recommendedOptions(bm.first, bm.second);
+            o.run.accuracy = accuracy;
+            beams.push_back(measureBeam(settings, o, "FlexBeam"));
+        }
+    // One beam's undamped explicit step can be set by accuracy (its fastest vibration is slow).
     for (int b : {1, 2}) {
         SpinUpOptions o = beamOptions(b, 0);
-        o.run.accuracy = 1e-4;
-        beams.push_back(measureBeam(settings, o, "FlexBeam"));
-    }
-    for (int b : {2, 3}) {
-        SpinUpOptions o = recommendedOptions(b, 0);
         o.run.accuracy = 1e-4;
         beams.push_back(measureBeam(settings, o, "FlexBeam"));
     }
@@ -649,10 +658,11 @@ BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBla
 void compareSpatialBlade(const Settings& settings) {
     using flexbeam::benchmarks::SpatialBladeOptions;
     const double duration = settings.quick ? 0.2 : 3.0;
-    const auto chain = [&](int segments, const std::string& integrator, double beta) {
+    const auto chain = [&](int segments, const std::string& integrator, double beta,
+                           double accuracy = 1e-6) {
         SpatialBladeOptions o;
         o.segments = segments, o.run.integrator = integrator, o.stiffnessDamping = beta;
-        o.run.duration = duration;
+        o.run.accuracy = accuracy, o.run.duration = duration;
         return measureBlade(settings, o);
     };
     const auto beam = [&](int beams, int modes, const std::string& integrator, double beta,
@@ -689,6 +699,16 @@ void compareSpatialBlade(const Settings& settings) {
         for (int m : {1, 2, 3}) beams.push_back(beam(1, m, "rkmerson", 0, 1e-6, freeTip));
     beams.push_back(beam(1, 2, "rkmerson", 0, 1e-4, freeTip));
     if (!settings.quick) beams.push_back(beam(2, 2, "rkmerson", 0, 1e-6, freeTip));
+    // The same looser accuracies for both models (kLooseAccuracies), in CPodes for both and in
+    // Runge-Kutta-Merson for the beam, whose explicit step accuracy can set.
+    if (!settings.quick) {
+        beams.push_back(beam(1, 2, "cpodes", beta, 1e-6, freeTip));
+        for (double accuracy : kLooseAccuracies) {
+            beams.push_back(beam(1, 2, "cpodes", beta, accuracy, freeTip));
+            if (accuracy != 1e-4) beams.push_back(beam(1, 2, "rkmerson", 0, accuracy, freeTip));
+            for (int n : {8, 16, 32}) chains.push_back(chain(n, "cpodes", beta, accuracy));
+        }
+    }
 
     // Reference: Richardson extrapolation of the two finest undamped chains (O(1/N^2)).
     const std::size_t c = undamped.size();

@@ -99,19 +99,33 @@ SecondOrderField::SecondOrderField(const FiniteElementMesh& mesh,
             if (g >= 0) elementReduction_[e].row(i) = reduction.row(g);
         }
     }
-    if (secondOrder_) {
-        rotationAtGaussPoints_.resize(elements);
-        for (int e = 0; e < elements; ++e)
-            for (int k = 0; k < 5; ++k)
-                rotationAtGaussPoints_[e][k] = rotationIntegrand(rowsAt(
-                    mesh.getElementStart(e) + gaussLegendre5()[k].xi * mesh.getElementLength(e)));
-    }
     atElementStart_.resize(elements + 1);
     atElementStart_[0] = {zeros3(n_), zeros3(n_)};
-    for (int e = 0; e < elements; ++e)
-        atElementStart_[e + 1] =
-            secondOrder_ ? integrateWithin(e, mesh.getElementStart(e) + mesh.getElementLength(e))
-                         : atElementStart_[0];
+    if (!secondOrder_) {
+        for (int e = 0; e < elements; ++e) atElementStart_[e + 1] = atElementStart_[0];
+        return;
+    }
+    // Element by element: the axis integrand at a point needs the rotation integral up to it,
+    // which starts from the element's start value.
+    integrandsAtGaussPoints_.resize(elements);
+    const auto& nodes = gaussLegendre5();
+    for (int e = 0; e < elements; ++e) {
+        const double start = mesh.getElementStart(e), h = mesh.getElementLength(e);
+        std::array<DeformationRows, 5> rows;
+        for (int k = 0; k < 5; ++k) {
+            rows[k] = rowsAt(start + nodes[k].xi * h);
+            integrandsAtGaussPoints_[e][k].rotation = rotationIntegrand(rows[k]);
+        }
+        for (int k = 0; k < 5; ++k) {
+            const std::array<double, 5> W = lagrangeIntegralWeights(nodes[k].xi);
+            std::array<Eigen::MatrixXd, 3> rotation = atElementStart_[e].rotation;
+            for (int j = 0; j < 5; ++j)
+                for (int i = 0; i < 3; ++i)
+                    rotation[i] += (h * W[j]) * integrandsAtGaussPoints_[e][j].rotation[i];
+            integrandsAtGaussPoints_[e][k].axis = axisIntegrand(rows[k], rotation);
+        }
+        atElementStart_[e + 1] = integrateWithin(e, start + h);
+    }
 }
 
 DeformationRows SecondOrderField::rowsAt(double x) const {
@@ -138,31 +152,20 @@ std::array<Eigen::MatrixXd, 3> SecondOrderField::axisIntegrand(
             symmetricProduct(r.du, r.dw) - rot[1] + 0.5 * symmetricProduct(r.phi, r.dv)};
 }
 
-std::array<Eigen::MatrixXd, 3> SecondOrderField::integrateRotation(int e, double sigma) const {
-    // The integrand (2.6) is a cubic on the element (u, phi linear; v, w cubic: theory §5.3),
-    // so its interpolant through the 5 Gauss points is exact and integrates exactly.
-    const std::array<double, 5> W = lagrangeIntegralWeights(sigma);
-    const double h = mesh_.getElementLength(e);
-    std::array<Eigen::MatrixXd, 3> integral = zeros3(n_);
-    for (int k = 0; k < 5; ++k)
-        for (int i = 0; i < 3; ++i) integral[i] += (h * W[k]) * rotationAtGaussPoints_[e][k][i];
-    return integral;
-}
-
 SecondOrderField::NestedIntegrals SecondOrderField::integrateWithin(int e, double x) const {
-    const double start = mesh_.getElementStart(e), span = x - start;
-    const double h = mesh_.getElementLength(e);
+    // On an element the integrand (2.6) is a cubic and (2.8) a quartic (u, phi linear; v, w
+    // cubic: theory §5.3), so their interpolants through the 5 Gauss points are exact and
+    // integrate exactly: ∫[x_e, x] f = h sum_k W_k(sigma) f(xi_k), sigma = (x - x_e) / h.
+    const double start = mesh_.getElementStart(e), h = mesh_.getElementLength(e);
     NestedIntegrals result = atElementStart_[e];
-    if (span <= 0) return result;
-    const auto rotation = integrateRotation(e, span / h);
-    for (int i = 0; i < 3; ++i) result.rotation[i] += rotation[i];
-    for (const GaussPoint& g : gaussLegendre5()) {
-        const double s = start + g.xi * span;
-        // The rotation integral up to s, needed inside the axis integrand.
-        std::array<Eigen::MatrixXd, 3> rotationAtS = integrateRotation(e, (s - start) / h);
-        for (int i = 0; i < 3; ++i) rotationAtS[i] += atElementStart_[e].rotation[i];
-        const auto ax = axisIntegrand(rowsAt(s), rotationAtS);
-        for (int i = 0; i < 3; ++i) result.axis[i] += g.weight * span * ax[i];
+    if (x <= start) return result;
+    const std::array<double, 5> W = lagrangeIntegralWeights((x - start) / h);
+    for (int k = 0; k < 5; ++k) {
+        const NestedIntegrals& f = integrandsAtGaussPoints_[e][k];
+        for (int i = 0; i < 3; ++i) {
+            result.rotation[i] += (h * W[k]) * f.rotation[i];
+            result.axis[i] += (h * W[k]) * f.axis[i];
+        }
     }
     return result;
 }

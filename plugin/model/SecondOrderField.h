@@ -64,20 +64,19 @@ private:
     std::array<Eigen::MatrixXd, 3> rotationIntegrand(const DeformationRows& r) const;
     std::array<Eigen::MatrixXd, 3> axisIntegrand(const DeformationRows& r,
                                                  const std::array<Eigen::MatrixXd, 3>& rot) const;
-    /** Integrals from the start of element e to x, added to their values at the start. */
+    /** Integrals from the start of element e to x, added to their values at the start: from
+    the integrands' values at the element's Gauss points (docs/theory.md §5.3). */
     NestedIntegrals integrateWithin(int e, double x) const;
-    /** ∫[x_e, x_e + sigma h] of the rotation integrand (2.6) on element e, from its values at
-    the element's Gauss points (docs/theory.md §5.3). */
-    std::array<Eigen::MatrixXd, 3> integrateRotation(int e, double sigma) const;
 
     const FiniteElementMesh& mesh_;
     int n_;
     bool secondOrder_;
     std::vector<Eigen::MatrixXd> elementReduction_;  // per element: local dofs x n
     std::vector<NestedIntegrals> atElementStart_;
-    /** Per element, the rotation integrand (2.6) at its 5 Gauss points: a cubic in x, so its
-    interpolant through them is exact and gives its integral to any point of the element. */
-    std::vector<std::array<std::array<Eigen::MatrixXd, 3>, 5>> rotationAtGaussPoints_;
+    /** Per element, the integrands at its 5 Gauss points: the rotation integrand (2.6), a cubic
+    in x, and the axis integrand (2.8), a quartic. Each one's interpolant through them is
+    exact and gives its integral to any point of the element. */
+    std::vector<std::array<NestedIntegrals, 5>> integrandsAtGaussPoints_;
 };
 
 }  // namespace model

@@ -76,6 +76,43 @@ void BeamElement::checkTopology(const SimTK::MultibodySystem& system) const {
         throw std::invalid_argument(
             "FlexibleBeam: its frame body belongs to another MultibodySystem than its "
             "FlexibleBeamSubsystem; build the beam on a body of the subsystem's system");
+    if (model_.getOptions().basis == ReductionBasis::FreeTipModes)
+        warnIfFreeTipIsLoaded(system.getMatterSubsystem());
+}
+
+std::string BeamElement::describeTipAttachment(const SimTK::SimbodyMatterSubsystem& matter) const {
+    // Simbody builds the tree before any subsystem's Topology stage, and the matter subsystem
+    // realizes its Topology (constraints' bodies included) before the force subsystems.
+    const SimTK::MobilizedBodyIndex tip = tip_.getMobilizedBodyIndex();
+    for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b)
+        if (matter.getMobilizedBody(b).getParentMobilizedBody().getMobilizedBodyIndex() == tip)
+            return "MobilizedBodyIndex " + std::to_string(int(b)) + " is mobilized from it";
+    for (SimTK::ConstraintIndex c(0); c < matter.getNumConstraints(); ++c) {
+        const SimTK::Constraint& constraint = matter.getConstraint(c);
+        for (SimTK::ConstrainedBodyIndex k(0); k < constraint.getNumConstrainedBodies(); ++k)
+            if (constraint.getMobilizedBodyFromConstrainedBody(k).getMobilizedBodyIndex() == tip)
+                return "Constraint " + std::to_string(int(c)) + " acts on it";
+        for (SimTK::ConstrainedMobilizerIndex k(0); k < constraint.getNumConstrainedMobilizers();
+             ++k)
+            if (constraint.getMobilizedBodyFromConstrainedMobilizer(k).getMobilizedBodyIndex() ==
+                tip)
+                return "Constraint " + std::to_string(int(c)) + " acts on its mobilities";
+    }
+    return "";
+}
+
+void BeamElement::warnIfFreeTipIsLoaded(const SimTK::SimbodyMatterSubsystem& matter) const {
+    if (warnedLoadedFreeTip_.load(std::memory_order_relaxed)) return;
+    const std::string attachment = describeTipAttachment(matter);
+    if (attachment.empty() || warnedLoadedFreeTip_.exchange(true)) return;
+    std::cerr << "FlexBeam warning: " << describe()
+              << " is reduced in the free-tip basis (ReductionBasis::FreeTipModes), but its tip "
+                 "body carries more than the beam: "
+              << attachment
+              << ". That basis has no curvature at the tip, so a moment there is resisted too "
+                 "stiffly (its static rotation comes out about 10 % short; a tip force's deflection "
+                 "is within 0.1 %). Reduce a beam whose tip is loaded with "
+                 "ReductionBasis::CraigBampton (docs/theory.md §11). Said once per beam.\n";
 }
 
 void BeamElement::resolveInterface(const SimTK::State& state) {

@@ -142,6 +142,14 @@ private:
         int distinctTimes = 0;  // 0: nothing pending
     };
     void warnOutOfRange(double rotation, double time) const;
+    /** What carries loads on the tip body besides this beam (a body mobilized from it, or a
+    Constraint on it), described for a message; empty if nothing. Topology stage. */
+    std::string describeTipAttachment(const SimTK::SimbodyMatterSubsystem& matter) const;
+    /** Warns once on stderr when the beam is reduced in the free-tip basis (theory §11) but its
+    tip carries something that can load it with a moment, which that basis resists too stiffly
+    (a tip moment's static rotation comes out about 10 % short). */
+    void warnIfFreeTipIsLoaded(const SimTK::SimbodyMatterSubsystem& matter) const;
+    mutable std::atomic<bool> warnedLoadedFreeTip_{false};
     mutable std::mutex rangeWatchMutex_;  // States may be realized in several threads
     mutable RangeWatch rangeWatch_;
     mutable std::atomic<bool> warnedOutOfRange_{false};

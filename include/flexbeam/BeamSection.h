@@ -141,8 +141,9 @@ enum class ReductionBasis {
     two per bending plane that the tip's displacement and slope take. Its bending frequencies
     are the beam's own: on the inextensible spin-up beam the highest is 0.46-0.53 of
     Craig-Bampton's with 1-3 normal modes (0.63 with none), and RK Merson takes fewer steps
-    (with 2 modes a median 825 against 1899 over 31 accuracies around 1e-6). Where the axial (AxialModel::Dynamic) or torsional vibration is the fastest, that
-    static shape's is the same in both bases. A tip moment is not represented exactly (its
+    (with 2 modes a median 825 against 1899 over 31 accuracies around 1e-6). Where the axial
+    (AxialModel::Dynamic) or torsional vibration is the fastest, that static shape's is the
+    same in both bases. A tip moment is not represented exactly (its
     rotation is about 10 % short: a free tip has no curvature): for a beam whose tip carries no
     joint, body or load that bends it (a FlexibleBeam warns once, at realizeTopology, when a
     body is mobilized from its tip body or a Constraint acts on it). FlexibleBeamSeries uses it

@@ -43,6 +43,15 @@ std::array<double, 5> lagrangeIntegralWeights(double sigma) {
     return W;
 }
 
+/** sum += ∫[x_e, x_e + sigma h] f for an element of length h, from f's values at the element's
+5 Gauss points (exact for f of degree <= 4) and W = lagrangeIntegralWeights(sigma). */
+void addIntegral(const std::array<double, 5>& W, double h,
+                 const std::array<std::array<Eigen::MatrixXd, 3>, 5>& values,
+                 std::array<Eigen::MatrixXd, 3>& sum) {
+    for (int k = 0; k < 5; ++k)
+        for (int i = 0; i < 3; ++i) sum[i] += (h * W[k]) * values[k][i];
+}
+
 }  // namespace
 
 QuadraticVector3 SectionKinematics::sectionAxis(int j) const {
@@ -107,22 +116,20 @@ SecondOrderField::SecondOrderField(const FiniteElementMesh& mesh,
     }
     // Element by element: the axis integrand at a point needs the rotation integral up to it,
     // which starts from the element's start value.
-    integrandsAtGaussPoints_.resize(elements);
+    rotationAtGaussPoints_.resize(elements), axisAtGaussPoints_.resize(elements);
     const auto& nodes = gaussLegendre5();
     for (int e = 0; e < elements; ++e) {
         const double start = mesh.getElementStart(e), h = mesh.getElementLength(e);
         std::array<DeformationRows, 5> rows;
         for (int k = 0; k < 5; ++k) {
             rows[k] = rowsAt(start + nodes[k].xi * h);
-            integrandsAtGaussPoints_[e][k].rotation = rotationIntegrand(rows[k]);
+            rotationAtGaussPoints_[e][k] = rotationIntegrand(rows[k]);
         }
         for (int k = 0; k < 5; ++k) {
-            const std::array<double, 5> W = lagrangeIntegralWeights(nodes[k].xi);
             std::array<Eigen::MatrixXd, 3> rotation = atElementStart_[e].rotation;
-            for (int j = 0; j < 5; ++j)
-                for (int i = 0; i < 3; ++i)
-                    rotation[i] += (h * W[j]) * integrandsAtGaussPoints_[e][j].rotation[i];
-            integrandsAtGaussPoints_[e][k].axis = axisIntegrand(rows[k], rotation);
+            addIntegral(lagrangeIntegralWeights(nodes[k].xi), h, rotationAtGaussPoints_[e],
+                        rotation);
+            axisAtGaussPoints_[e][k] = axisIntegrand(rows[k], rotation);
         }
         atElementStart_[e + 1] = integrateWithin(e, start + h);
     }
@@ -160,13 +167,8 @@ SecondOrderField::NestedIntegrals SecondOrderField::integrateWithin(int e, doubl
     NestedIntegrals result = atElementStart_[e];
     if (x <= start) return result;
     const std::array<double, 5> W = lagrangeIntegralWeights((x - start) / h);
-    for (int k = 0; k < 5; ++k) {
-        const NestedIntegrals& f = integrandsAtGaussPoints_[e][k];
-        for (int i = 0; i < 3; ++i) {
-            result.rotation[i] += (h * W[k]) * f.rotation[i];
-            result.axis[i] += (h * W[k]) * f.axis[i];
-        }
-    }
+    addIntegral(W, h, rotationAtGaussPoints_[e], result.rotation);
+    addIntegral(W, h, axisAtGaussPoints_[e], result.axis);
     return result;
 }
 

@@ -73,10 +73,12 @@ private:
     bool secondOrder_;
     std::vector<Eigen::MatrixXd> elementReduction_;  // per element: local dofs x n
     std::vector<NestedIntegrals> atElementStart_;
-    /** Per element, the integrands at its 5 Gauss points: the rotation integrand (2.6), a cubic
-    in x, and the axis integrand (2.8), a quartic. Each one's interpolant through them is
-    exact and gives its integral to any point of the element. */
-    std::vector<std::array<NestedIntegrals, 5>> integrandsAtGaussPoints_;
+    /** An integrand's three coefficient matrices at an element's 5 Gauss points. */
+    using GaussPointValues = std::array<std::array<Eigen::MatrixXd, 3>, 5>;
+    /** Per element, the rotation integrand (2.6), a cubic in x, and the axis integrand (2.8), a
+    quartic, at its Gauss points: each one's interpolant through them is exact and gives its
+    integral to any point of the element. */
+    std::vector<GaussPointValues> rotationAtGaussPoints_, axisAtGaussPoints_;
 };
 
 }  // namespace model

@@ -110,8 +110,8 @@ void BeamElement::warnIfFreeTipIsLoaded(const SimTK::SimbodyMatterSubsystem& mat
                  "body carries more than the beam: "
               << attachment
               << ". That basis has no curvature at the tip, so a moment there is resisted too "
-                 "stiffly (its static rotation comes out about 10 % short; a tip force's deflection "
-                 "is within 0.1 %). Reduce a beam whose tip is loaded with "
+                 "stiffly (its static rotation comes out about 10 % short; a tip force's "
+                 "deflection is within 0.1 %). Reduce a beam whose tip is loaded with "
                  "ReductionBasis::CraigBampton (docs/theory.md §11). Said once per beam.\n";
 }
 

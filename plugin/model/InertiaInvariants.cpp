@@ -126,12 +126,18 @@ InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
         for (Eigen::MatrixXd& P : row) P.setZero(Ns, Ns);
 
     // P_ij += weight X_i^T Y_j, written into P_ij directly (noalias: no N_s x N_s temporary).
+    // A row that is exactly zero (a planar beam's out-of-plane axis components, the section
+    // normal's in-plane ones) adds exact zeros, so its products are skipped: the sums are the
+    // same to the bit, and a planar beam's invariants cost about a third.
     const auto addOuter = [&](const Eigen::Matrix<double, 3, Eigen::Dynamic>& X,
                               const Eigen::Matrix<double, 3, Eigen::Dynamic>& Y, double weight) {
         if (weight == 0) return;
-        for (int i = 0; i < 3; ++i)
+        for (int i = 0; i < 3; ++i) {
+            if (X.row(i).isZero(0)) continue;
             for (int j = 0; j < 3; ++j)
-                inv.secondMoment[i][j].noalias() += weight * X.row(i).transpose() * Y.row(j);
+                if (!Y.row(j).isZero(0))
+                    inv.secondMoment[i][j].noalias() += weight * X.row(i).transpose() * Y.row(j);
+        }
     };
     for (int e = 0; e < mesh.getNumElements(); ++e) {
         const double h = mesh.getElementLength(e);

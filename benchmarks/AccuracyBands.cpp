@@ -1,7 +1,11 @@
 #include "AccuracyBands.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+
+#include "Timing.h"
 
 namespace flexbeam {
 namespace benchmarks {
@@ -9,6 +13,56 @@ namespace benchmarks {
 double relativeError(const Row& row, double reference) {
     if (row.errorGiven) return row.givenError;
     return std::abs(row.maxDeflection - reference) / std::abs(reference);
+}
+
+double worstError(const Row& row, double reference) {
+    const double infinity = std::numeric_limits<double>::infinity();
+    double worst = row.diverged ? infinity : relativeError(row, reference);
+    for (const NearbyRun& run : row.nearby) {
+        const double error =
+            run.diverged ? infinity
+            : row.errorGiven ? run.givenError
+                             : std::abs(run.maxDeflection - reference) / std::abs(reference);
+        // std::max would drop a NaN that comes second; keep it, so that no band passes it.
+        if (std::isnan(error) || std::isnan(worst)) worst = std::nan("");
+        else worst = std::max(worst, error);
+    }
+    return worst;
+}
+
+namespace {
+
+/** The row's runs as (seconds, accuracy factor), its own first. */
+std::vector<std::pair<double, double>> timedRuns(const Row& row) {
+    std::vector<std::pair<double, double>> runs = {{row.seconds, 1.0}};
+    for (const NearbyRun& run : row.nearby) runs.push_back({run.seconds, run.accuracyFactor});
+    return runs;
+}
+
+}  // namespace
+
+double typicalSeconds(const Row& row) {
+    std::vector<double> seconds;
+    for (const auto& run : timedRuns(row)) seconds.push_back(run.first);
+    return median(seconds);
+}
+
+double typicalAccuracyFactor(const Row& row) {
+    // The run whose time is nearest the median (the median itself for an odd count).
+    const double typical = typicalSeconds(row);
+    double factor = 1, distance = std::numeric_limits<double>::infinity();
+    for (const auto& run : timedRuns(row))
+        if (std::abs(run.first - typical) < distance)
+            distance = std::abs(run.first - typical), factor = run.second;
+    return factor;
+}
+
+std::string describeNearbySteps(const Row& row) {
+    if (row.nearby.empty()) return "-";
+    std::string text;
+    for (const NearbyRun& run : row.nearby)
+        text += (text.empty() ? "" : ",") + std::to_string(run.steps);
+    return text;
 }
 
 std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows,
@@ -21,8 +75,8 @@ std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows
                 c.segments != segments || c.family != r.family)
                 continue;
             if (!found || (!found->diverged &&
-                           (c.diverged || !(relativeError(c, reference) <=
-                                            relativeError(*found, reference)))))
+                           (c.diverged || !(worstError(c, reference) <=
+                                            worstError(*found, reference)))))
                 found = &c;
         }
         return found;
@@ -37,10 +91,10 @@ std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows
 bool convergedWithin(const Row& r, const std::vector<Row>& rows, double reference,
                      double tolerance) {
     // !(error <= tolerance) also refuses a NaN error.
-    if (r.diverged || !(relativeError(r, reference) <= tolerance)) return false;
+    if (r.diverged || !(worstError(r, reference) <= tolerance)) return false;
     if (r.beams == 0 && r.segments == 0) return false;  // not a discretization of the beam
     for (const Row* refined : refinementsOf(r, rows, reference))
-        if (!refined || refined->diverged || !(relativeError(*refined, reference) <= tolerance))
+        if (!refined || refined->diverged || !(worstError(*refined, reference) <= tolerance))
             return false;
     return true;
 }
@@ -50,7 +104,7 @@ const Row* cheapestConvergedWithin(const std::vector<Row>& candidates, const std
     const Row* cheapest = nullptr;
     for (const Row& r : candidates)
         if (convergedWithin(r, all, reference, tolerance) &&
-            (!cheapest || r.seconds < cheapest->seconds))
+            (!cheapest || typicalSeconds(r) < typicalSeconds(*cheapest)))
             cheapest = &r;
     return cheapest;
 }
@@ -63,10 +117,10 @@ std::string describeRefinements(const Row& r, const std::vector<Row>& rows, doub
         const char* accuracy = refined->accuracy != r.accuracy ? " at acc 1e-6" : "";
         if (refined->segments > 0)
             std::snprintf(part, sizeof part, "%d segments%s %.3f %%", refined->segments, accuracy,
-                          100 * relativeError(*refined, reference));
+                          100 * worstError(*refined, reference));
         else
             std::snprintf(part, sizeof part, "%d x %d%s %.3f %%", refined->beams, refined->modes,
-                          accuracy, 100 * relativeError(*refined, reference));
+                          accuracy, 100 * worstError(*refined, reference));
         text += (text.empty() ? "" : ", ") + std::string(part);
     }
     return text;
@@ -75,8 +129,8 @@ std::string describeRefinements(const Row& r, const std::vector<Row>& rows, doub
 const Row* cheapestWithin(const std::vector<Row>& rows, double reference, double tolerance) {
     const Row* best = nullptr;
     for (const Row& r : rows)
-        if (!r.diverged && relativeError(r, reference) <= tolerance &&
-            (!best || r.seconds < best->seconds))
+        if (!r.diverged && worstError(r, reference) <= tolerance &&
+            (!best || typicalSeconds(r) < typicalSeconds(*best)))
             best = &r;
     return best;
 }

@@ -4,7 +4,15 @@
 /** @file
 The benchmark's rows and how a band's cheapest row is chosen (docs/simbody.md §8.1): by its own
 error against the reference, and, for the headline, only if its refinements are in the band too,
-so that a cancellation of errors cannot win a band. */
+so that a cancellation of errors cannot win a band.
+
+A row may also hold runs of the same model at accuracies a few per cent either side of its own
+(`nearby`). An integrator's step count is chaotic where its step-size control sits at a
+stability bound or a tolerance threshold: on the spin-up, two beams in CPodes take 205 steps at
+accuracy 1e-4 and 1485 and 1312 at 0.95e-4 and 1.05e-4. One run then measures luck, not the
+cost of the setting. With nearby runs, a row's cost is the median of its runs' times
+(typicalSeconds) and its error the worst of their errors (worstError): a setting counts for a
+band only if it stays in it at every accuracy tried, at the cost it typically has there. */
 
 #include <functional>
 #include <string>
@@ -12,6 +20,15 @@ so that a cancellation of errors cannot win a band. */
 
 namespace flexbeam {
 namespace benchmarks {
+
+/** A run of a row's model at a nearby accuracy (Row::nearby). */
+struct NearbyRun {
+    double accuracyFactor = 1;  ///< its accuracy over the row's
+    int steps = 0;
+    double seconds = 0, maxDeflection = 0;
+    bool diverged = false;
+    double givenError = 0;  ///< as Row::givenError, when the row's errorGiven
+};
 
 /** One measured spin-up. */
 struct Row {
@@ -31,13 +48,30 @@ struct Row {
     stands for |maxDeflection - reference| / |reference| everywhere below. */
     bool errorGiven = false;
     double givenError = 0;
-    /** Runs the case again (for timing only): the speed ratios re-time a band's two rows
-    alternately (Timing.h, timeAlternately). */
-    std::function<void()> rerun = nullptr;
+    /** The same model at nearby accuracies (file comment); empty: the row's own run alone
+    decides. */
+    std::vector<NearbyRun> nearby = {};
+    /** Runs the case again at its accuracy times the factor (for timing only): the speed
+    ratios re-time a band's two rows alternately (Timing.h, timeAlternately), each at the
+    accuracy of its typical run (typicalAccuracyFactor). */
+    std::function<void(double accuracyFactor)> rerun = nullptr;
 };
 
-/** |maxDeflection - reference| / |reference|, or the row's givenError. */
+/** |maxDeflection - reference| / |reference|, or the row's givenError: its own run's. */
 double relativeError(const Row& row, double reference);
+
+/** The largest relative error of the row's own run and its nearby runs (NaN if one is NaN);
+infinity if one diverged. */
+double worstError(const Row& row, double reference);
+
+/** The median of the times of the row's own run and its nearby runs: its own with none. */
+double typicalSeconds(const Row& row);
+
+/** The accuracy factor of the run whose time is typicalSeconds (1: the row's own run). */
+double typicalAccuracyFactor(const Row& row);
+
+/** The step counts of the nearby runs, e.g. "1485, 1312", or "-" without any. */
+std::string describeNearbySteps(const Row& row);
 
 /** The rows that refine `r`'s discretization once, each as a user without a reference would
 check convergence: for FlexBeam the same beams with one more mode and twice the beams with the
@@ -48,21 +82,22 @@ largest error: the strictest check), or nullptr when none was measured. */
 std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows,
                                       double reference);
 
-/** Whether `r` and each of its refinements are within `tolerance` of the reference: a row
-that is accurate only by a cancellation of errors (one beam without normal modes is, see
-docs/simbody.md §8.1) does not pass, since a refinement leaves the band. */
+/** Whether `r` and each of its refinements are within `tolerance` of the reference, each by
+its worstError: a row that is accurate only by a cancellation of errors (one beam without
+normal modes is, see docs/simbody.md §8.1) does not pass, since a refinement leaves the band;
+nor does one that is in the band at its own accuracy only. */
 bool convergedWithin(const Row& r, const std::vector<Row>& rows, double reference,
                      double tolerance);
 
-/** The cheapest row of `candidates` that is convergedWithin the band (refinements looked up in
-`all`), or nullptr. */
+/** The row of `candidates` with the least typicalSeconds that is convergedWithin the band
+(refinements looked up in `all`), or nullptr. */
 const Row* cheapestConvergedWithin(const std::vector<Row>& candidates, const std::vector<Row>& all,
                                    double reference, double tolerance);
 
 /** The refinements of `r` and their errors, for the printout. */
 std::string describeRefinements(const Row& r, const std::vector<Row>& rows, double reference);
 
-/** The cheapest row within `tolerance` of the reference, or nullptr. */
+/** The row with the least typicalSeconds whose worstError is within `tolerance`, or nullptr. */
 const Row* cheapestWithin(const std::vector<Row>& rows, double reference, double tolerance);
 
 }  // namespace benchmarks

@@ -59,6 +59,11 @@ whose error (and whose refinements' errors) stay in it, and a grid that only one
 that skips the step between 1e-6 and 1e-4, would choose for one model. */
 const std::vector<double> kLooseAccuracies = {1e-5, 3e-5, 1e-4};
 
+/** The nearby accuracies at which the headline and spatial sections run every row again
+(AccuracyBands.h, Row::nearby), as factors of its own: a band then takes a setting at the
+median cost of the three runs and the worst of their errors, not at one run's luck. */
+const std::vector<double> kNearbyAccuracyFactors = {0.95, 1.05};
+
 struct Settings {
     int runs = 3;
     double budget = 30;
@@ -70,7 +75,17 @@ struct Settings {
     bool reports = false;
     double duration = 20;
     std::string section = "all";
+    /** Run each row at the nearby accuracies too (kNearbyAccuracyFactors), once each; a row
+    whose own run took more than nearbyLimit seconds is not (the slow chains and series, which
+    cost several times a band's cheapest row), and counts by its own run alone. */
+    bool nearby = false;
+    double nearbyLimit = 2;
 };
+
+/** Whether a row whose own run took `seconds` gets nearby runs. */
+bool wantsNearbyRuns(const Settings& settings, double seconds) {
+    return settings.nearby && seconds <= settings.nearbyLimit;
+}
 
 std::string shortNumber(double x) {
     char text[32];
@@ -86,13 +101,32 @@ std::vector<Row> join(std::vector<Row> a, const std::vector<Row>& b) {
     return a;
 }
 
-/** Each band's speed ratio (chain time / FlexBeam time) between the cheapest rows that have
-converged (AccuracyBands.h), the two re-timed alternately (Timing.h; a pair that wins several
-bands is re-timed once); then, for comparison, the cheapest rows by their own error alone.
-Bands are printed with `decimals` decimals of a percent. */
+/** A band's row as the ratio lines name it: its configuration, its typical time and, with
+nearby runs, its own and their step counts. */
+std::string describeChoice(const Row& r) {
+    char text[320];
+    if (r.nearby.empty())
+        std::snprintf(text, sizeof text, "%s %.3f s (%d steps)", r.configuration.c_str(),
+                      r.seconds, r.steps);
+    else
+        std::snprintf(text, sizeof text, "%s typically %.3f s (%d steps; at %g and %g times its "
+                      "accuracy %s)", r.configuration.c_str(),
+                      flexbeam::benchmarks::typicalSeconds(r), r.steps,
+                      r.nearby.front().accuracyFactor, r.nearby.back().accuracyFactor,
+                      flexbeam::benchmarks::describeNearbySteps(r).c_str());
+    return text;
+}
+
+/** Each band's speed ratio (chain time / FlexBeam time) between the rows of least typical time
+that have converged (AccuracyBands.h), the two re-timed alternately (Timing.h), each at the
+accuracy of its typical run (a pair that wins several bands is re-timed once); then, for
+comparison, the cheapest rows by their own errors alone. Bands are printed with `decimals`
+decimals of a percent. */
 void printSpeedRatios(const std::vector<Row>& beams, const std::vector<Row>& chains,
                       double reference, const std::vector<double>& tolerances, int decimals,
                       const Settings& settings) {
+    using flexbeam::benchmarks::typicalAccuracyFactor;
+    using flexbeam::benchmarks::typicalSeconds;
     const std::vector<Row> all = join(beams, chains);
     const Row *retimedBeam = nullptr, *retimedChain = nullptr;
     Alternated retimed;
@@ -107,28 +141,30 @@ void printSpeedRatios(const std::vector<Row>& beams, const std::vector<Row>& cha
             std::printf("no row of %s passes\n", which(beam, chain));
             continue;
         }
-        if (beam != retimedBeam || chain != retimedChain)
-            retimed = timeAlternately(beam->rerun, chain->rerun, alternations(settings));
+        if (beam != retimedBeam || chain != retimedChain) {
+            const double beamFactor = typicalAccuracyFactor(*beam);
+            const double chainFactor = typicalAccuracyFactor(*chain);
+            retimed = timeAlternately([&] { beam->rerun(beamFactor); },
+                                      [&] { chain->rerun(chainFactor); }, alternations(settings));
+        }
         retimedBeam = beam, retimedChain = chain;
-        std::printf("FlexBeam %s %.3f s (refined: %s), rigid chain %s %.3f s (refined: %s): "
-                    "speed ratio %.1f (re-timed alternately: %.3f s against %.3f s; from the "
-                    "table: %.1f)\n",
-                    beam->configuration.c_str(), beam->seconds,
-                    describeRefinements(*beam, all, reference).c_str(),
-                    chain->configuration.c_str(), chain->seconds,
-                    describeRefinements(*chain, all, reference).c_str(),
+        std::printf("FlexBeam %s (refined: %s), rigid chain %s (refined: %s): speed ratio %.1f "
+                    "(re-timed alternately: %.3f s against %.3f s; from the table: %.1f)\n",
+                    describeChoice(*beam).c_str(), describeRefinements(*beam, all, reference).c_str(),
+                    describeChoice(*chain).c_str(), describeRefinements(*chain, all, reference).c_str(),
                     retimed.secondSeconds / retimed.firstSeconds, retimed.firstSeconds,
-                    retimed.secondSeconds, chain->seconds / beam->seconds);
+                    retimed.secondSeconds, typicalSeconds(*chain) / typicalSeconds(*beam));
     }
-    std::printf("Without the refinement check (the cheapest row whose own error is in the band):\n");
+    std::printf("Without the refinement check (the row of least typical time whose own worst "
+                "error is in the band):\n");
     for (double tolerance : tolerances) {
         const Row* beam = cheapestWithin(beams, reference, tolerance);
         const Row* chain = cheapestWithin(chains, reference, tolerance);
         std::printf("error <= %.*f %%: ", decimals, 100 * tolerance);
         if (beam && chain)
-            std::printf("FlexBeam %s %.3f s, rigid chain %s %.3f s: speed ratio %.1f\n",
-                        beam->configuration.c_str(), beam->seconds, chain->configuration.c_str(),
-                        chain->seconds, chain->seconds / beam->seconds);
+            std::printf("FlexBeam %s, rigid chain %s: speed ratio %.1f\n",
+                        describeChoice(*beam).c_str(), describeChoice(*chain).c_str(),
+                        typicalSeconds(*chain) / typicalSeconds(*beam));
         else
             std::printf("no row of %s within the band\n", which(beam, chain));
     }
@@ -157,7 +193,19 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
                  (options.axial == flexbeam::AxialModel::Dynamic ? ", dynamic axial" : "") +
                  (craigBampton ? ", Craig-Bampton" : "") +
                  ", " + std::to_string(options.elementsPerBeam) + " elements";
-    row.rerun = [options] { flexbeam::examples::runSpinUp(options); };
+    row.rerun = [options](double factor) {
+        SpinUpOptions o = options;
+        o.run.accuracy *= factor;
+        flexbeam::examples::runSpinUp(o);
+    };
+    if (wantsNearbyRuns(settings, row.seconds))
+        for (double factor : kNearbyAccuracyFactors) {
+            SpinUpOptions o = options;
+            o.run.accuracy *= factor;
+            const Timed once = timeMedian([&] { result = flexbeam::examples::runSpinUp(o); }, 1, 0);
+            row.nearby.push_back({factor, result.steps, once.medianSeconds, result.maxDeflection,
+                                  result.diverged});
+        }
     return row;
 }
 
@@ -181,20 +229,46 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
             result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
             result.timeOfMax, false};
     row.segments = segments, row.accuracy = accuracy, row.family = "rigid chain";
-    row.rerun = [options] { flexbeam::benchmarks::runRigidChainSpinUp(options); };
+    row.rerun = [options](double factor) {
+        flexbeam::benchmarks::RigidChainOptions o = options;
+        o.run.accuracy *= factor;
+        flexbeam::benchmarks::runRigidChainSpinUp(o);
+    };
+    if (wantsNearbyRuns(settings, row.seconds))
+        for (double factor : kNearbyAccuracyFactors) {
+            flexbeam::benchmarks::RigidChainOptions o = options;
+            o.run.accuracy *= factor;
+            const Timed once = timeMedian(
+                [&] { result = flexbeam::benchmarks::runRigidChainSpinUp(o); }, 1, 0);
+            row.nearby.push_back({factor, result.steps, once.medianSeconds, result.maxDeflection,
+                                  false});
+        }
     return row;
 }
 
+/** The table: each row's own run (steps, median time of its `runs`, peak, error), then, when
+it has nearby runs (Row::nearby), their step counts, the typical time (the median of the three
+runs) and the worst error of the three. */
 void printRows(const std::vector<Row>& rows, double reference) {
-    std::printf("%-12s %-62s %6s %8s %10s %4s %12s %7s %9s\n", "model", "configuration", "states",
-                "steps", "wall_s", "runs", "max_defl_m", "at_t_s", "error_%");
+    std::printf("%-12s %-62s %6s %8s %10s %4s %12s %7s %9s %11s %9s %8s\n", "model",
+                "configuration", "states", "steps", "wall_s", "runs", "max_defl_m", "at_t_s",
+                "error_%", "nearby_steps", "typical_s", "worst_%");
+    const auto percent = [&](double error) {
+        char text[16];
+        if (std::isinf(error)) return std::string("diverged");
+        if (std::isnan(reference)) return std::string("-");
+        std::snprintf(text, sizeof text, "%.3f", 100 * error);
+        return std::string(text);
+    };
     for (const Row& r : rows) {
         std::printf("%-12s %-62s %6d %8d %10.3f %4d %12.6f %7.2f ", r.model.c_str(),
                     r.configuration.c_str(), r.states, r.steps, r.seconds, r.runs,
                     r.maxDeflection, r.timeOfMax);
-        if (r.diverged) std::printf("%9s\n", "diverged");
-        else if (std::isnan(reference)) std::printf("%9s\n", "-");
-        else std::printf("%9.3f\n", 100 * relativeError(r, reference));
+        std::printf("%9s %11s %9.3f %8s\n",
+                    r.diverged ? "diverged" : percent(relativeError(r, reference)).c_str(),
+                    flexbeam::benchmarks::describeNearbySteps(r).c_str(),
+                    flexbeam::benchmarks::typicalSeconds(r),
+                    percent(flexbeam::benchmarks::worstError(r, reference)).c_str());
     }
 }
 
@@ -535,6 +609,7 @@ void printHeadline(const Settings& given) {
     // In a few minutes: a case that is slow (and so never a band's cheapest) is timed once.
     Settings settings = given;
     settings.budget = std::min(given.budget, 8.0);
+    settings.nearby = true;
     // Reference: Richardson extrapolation of the 16- and 32-segment chains (error O(1/N^2)).
     std::vector<Row> chains;
     for (int n : {8, 16, 32}) chains.push_back(measureChain(settings, n, "rkmerson"));
@@ -609,9 +684,10 @@ void printHeadline(const Settings& given) {
                 1e6 * e.seconds[3], e.ratio[3]);
 
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
-                "model's cheapest row above whose refinements (FlexBeam: one more mode, twice "
-                "the beams; chain: twice the segments; either: accuracy 1e-6) stay in the band "
-                "too:\n");
+                "model's row of least typical time (the median of its runs at 0.95, 1 and 1.05 "
+                "times its accuracy) whose worst error of those runs is in the band, and so are "
+                "its refinements' (FlexBeam: one more mode, twice the beams; chain: twice the "
+                "segments; either: accuracy 1e-6):\n");
     printSpeedRatios(beams, chains, reference, {0.005, 0.002, 0.0005}, 2, settings);
 }
 
@@ -621,14 +697,24 @@ struct BladeRow {
     flexbeam::benchmarks::SpatialBladeResult result;
     int runs = 0;
     double seconds = 0;
-    std::function<void()> rerun = nullptr;  ///< the case again, for the alternate re-timing
+    /** The case again at its accuracy times the factor, for the alternate re-timing. */
+    std::function<void(double accuracyFactor)> rerun = nullptr;
+    /** The same case at the nearby accuracies (Settings::nearby): factor, result, seconds. */
+    struct Nearby {
+        double accuracyFactor;
+        flexbeam::benchmarks::SpatialBladeResult result;
+        double seconds;
+    };
+    std::vector<Nearby> nearby;
     int beams = 0, modes = 0, segments = 0;  ///< the discretization (AccuracyBands.h, Row)
     double accuracy = 1e-6;
     bool freeTip = false;  ///< FlexBeam in ReductionBasis::FreeTipModes (a family of its own)
     /** The larger relative error of the flap and lag peaks against the reference. */
-    double error(double flap, double lag) const {
-        return std::max(std::abs(result.maxFlap - flap) / std::abs(flap),
-                        std::abs(result.maxLag - lag) / std::abs(lag));
+    double error(double flap, double lag) const { return errorOf(result, flap, lag); }
+    static double errorOf(const flexbeam::benchmarks::SpatialBladeResult& r, double flap,
+                          double lag) {
+        return std::max(std::abs(r.maxFlap - flap) / std::abs(flap),
+                        std::abs(r.maxLag - lag) / std::abs(lag));
     }
 };
 
@@ -638,7 +724,21 @@ BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBla
     const Timed t = timeMedian([&] { row.result = flexbeam::benchmarks::runSpatialBladeSpinUp(o); },
                                settings.runs, settings.budget);
     row.runs = t.runs, row.seconds = t.medianSeconds;
-    row.rerun = [o] { flexbeam::benchmarks::runSpatialBladeSpinUp(o); };
+    row.rerun = [o](double factor) {
+        flexbeam::benchmarks::SpatialBladeOptions nearby = o;
+        nearby.run.accuracy *= factor;
+        flexbeam::benchmarks::runSpatialBladeSpinUp(nearby);
+    };
+    if (wantsNearbyRuns(settings, row.seconds))
+        for (double factor : kNearbyAccuracyFactors) {
+            flexbeam::benchmarks::SpatialBladeOptions nearby = o;
+            nearby.run.accuracy *= factor;
+            BladeRow::Nearby run{factor, {}, 0};
+            run.seconds = timeMedian(
+                [&] { run.result = flexbeam::benchmarks::runSpatialBladeSpinUp(nearby); }, 1, 0)
+                              .medianSeconds;
+            row.nearby.push_back(run);
+        }
     row.accuracy = o.run.accuracy;
     if (o.segments > 0) row.segments = o.segments;
     else row.beams = o.beams, row.modes = o.modes;
@@ -655,8 +755,10 @@ BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBla
 }
 
 /** The spatial blade: FlexBeam against the Gimbal chain, accuracy per cost and speed ratios. */
-void compareSpatialBlade(const Settings& settings) {
+void compareSpatialBlade(const Settings& given) {
     using flexbeam::benchmarks::SpatialBladeOptions;
+    Settings settings = given;
+    settings.nearby = true;
     const double duration = settings.quick ? 0.2 : 3.0;
     const auto chain = [&](int segments, const std::string& integrator, double beta,
                            double accuracy = 1e-6) {
@@ -732,18 +834,6 @@ void compareSpatialBlade(const Settings& settings) {
                     ratio(chains[c - 3].result.maxLag, chains[c - 2].result.maxLag,
                           chains[c - 1].result.maxLag));
     }
-    std::printf("\n%-12s %-48s %6s %8s %10s %4s %11s %11s %9s %13s\n", "model", "configuration",
-                "states", "steps", "wall_s", "runs", "max_flap_m", "max_lag_m", "error_%",
-                "fastest_rad_s");
-    for (const std::vector<BladeRow>* rows : {&beams, &chains})
-        for (const BladeRow& r : *rows)
-            std::printf("%-12s %-48s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f %13s\n",
-                        r.model.c_str(), r.configuration.c_str(), r.result.states, r.result.steps,
-                        r.seconds, r.runs, r.result.maxFlap, r.result.maxLag,
-                        100 * r.error(flap, lag),
-                        r.result.fastestBeamFrequency > 0
-                            ? shortNumber(std::round(r.result.fastestBeamFrequency)).c_str()
-                            : "-");
     // The bands' rows as the planar headline chooses them (AccuracyBands.h): converged, i.e.
     // with their refinements in the band too, each row's error the larger of flap and lag.
     const auto asRows = [&](const std::vector<BladeRow>& blades, const std::string& family) {
@@ -756,16 +846,43 @@ void compareSpatialBlade(const Settings& settings) {
             r.family = b.freeTip ? family + ", free-tip" : family;
             r.beams = b.beams, r.modes = b.modes, r.segments = b.segments, r.accuracy = b.accuracy;
             r.errorGiven = true, r.givenError = b.error(flap, lag);
+            for (const BladeRow::Nearby& n : b.nearby) {
+                flexbeam::benchmarks::NearbyRun run;
+                run.accuracyFactor = n.accuracyFactor, run.steps = n.result.steps;
+                run.seconds = n.seconds, run.givenError = BladeRow::errorOf(n.result, flap, lag);
+                r.nearby.push_back(run);
+            }
             rows.push_back(r);
         }
         return rows;
     };
     const std::vector<Row> beamRows = asRows(beams, "FlexBeam"),
                            chainRows = asRows(chains, "rigid chain");
+    std::printf("\n%-12s %-62s %6s %8s %10s %4s %11s %11s %9s %13s %11s %9s %8s\n", "model",
+                "configuration", "states", "steps", "wall_s", "runs", "max_flap_m", "max_lag_m",
+                "error_%", "fastest_rad_s", "nearby_steps", "typical_s", "worst_%");
+    for (const auto& pair : {std::make_pair(&beams, &beamRows), std::make_pair(&chains, &chainRows)})
+        for (std::size_t i = 0; i < pair.first->size(); ++i) {
+            const BladeRow& r = (*pair.first)[i];
+            const Row& row = (*pair.second)[i];
+            std::printf("%-12s %-62s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f %13s %11s %9.3f "
+                        "%8.3f\n",
+                        r.model.c_str(), r.configuration.c_str(), r.result.states, r.result.steps,
+                        r.seconds, r.runs, r.result.maxFlap, r.result.maxLag,
+                        100 * r.error(flap, lag),
+                        r.result.fastestBeamFrequency > 0
+                            ? shortNumber(std::round(r.result.fastestBeamFrequency)).c_str()
+                            : "-",
+                        flexbeam::benchmarks::describeNearbySteps(row).c_str(),
+                        flexbeam::benchmarks::typicalSeconds(row),
+                        100 * flexbeam::benchmarks::worstError(row, 0));
+        }
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
-                "model's cheapest row above whose refinements (FlexBeam: one more mode, twice "
-                "the beams; chain: twice the segments; either: accuracy 1e-6; in any integrator "
-                "setting, the worst) stay in the band too, the two re-timed alternately:\n");
+                "model's row of least typical time (the median of its runs at 0.95, 1 and 1.05 "
+                "times its accuracy) whose worst error of those runs is in the band, and so are "
+                "its refinements' (FlexBeam: one more mode, twice the beams; chain: twice the "
+                "segments; either: accuracy 1e-6; in any integrator setting, the worst), the two "
+                "re-timed alternately:\n");
     printSpeedRatios(beamRows, chainRows, 0, {0.01, 0.005, 0.002}, 1, settings);
 }
 

@@ -1,9 +1,12 @@
 // The benchmark's choice of a band's cheapest row (benchmarks/AccuracyBands.h): a row counts
 // only if its refinements are in the band too, so that the spin-up's one beam without normal
-// modes, accurate by a cancellation of errors, cannot win the finer bands.
+// modes, accurate by a cancellation of errors, cannot win the finer bands; and with runs at
+// nearby accuracies, at its typical cost and its worst error, so that one lucky step count
+// cannot win a band either.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "AccuracyBands.h"
@@ -21,6 +24,13 @@ Row beam(int beams, int modes, double error, double seconds, double accuracy = 1
     r.model = "FlexBeam", r.beams = beams, r.modes = modes, r.accuracy = accuracy;
     r.family = "FlexBeam";
     r.maxDeflection = kReference * (1 + error), r.seconds = seconds;
+    return r;
+}
+
+/** `r` with runs at 0.95 and 1.05 times its accuracy, of these errors and times. */
+Row withNearby(Row r, double error1, double seconds1, double error2, double seconds2) {
+    r.nearby.push_back({0.95, 0, seconds1, kReference * (1 + error1), false});
+    r.nearby.push_back({1.05, 0, seconds2, kReference * (1 + error2), false});
     return r;
 }
 
@@ -96,6 +106,47 @@ TEST(AccuracyBands, AGivenErrorStandsForTheDeflectionError) {
     EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), &rows[0]);
     // Its refinement's given error (0.34 %), not its deflection (exact), keeps it out at 0.2 %.
     EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.002), nullptr);
+}
+
+TEST(AccuracyBands, ALuckyStepCountDoesNotWinABand) {
+    // The spin-up's pattern: two beams in CPodes at 1e-4 take 205 steps, at 0.95e-4 and
+    // 1.05e-4 about seven times as many; one beam's setting costs the same at all three.
+    const Row lucky = withNearby(beam(2, 0, 0.003, 0.016, 1e-4), 0.001, 0.112, 0.001, 0.097);
+    const Row steady = withNearby(beam(1, 0, 0.0002, 0.021), 0.0002, 0.019, 0.0002, 0.021);
+    EXPECT_DOUBLE_EQ(benchmarks::typicalSeconds(lucky), 0.097);
+    EXPECT_DOUBLE_EQ(benchmarks::typicalAccuracyFactor(lucky), 1.05);
+    EXPECT_DOUBLE_EQ(benchmarks::typicalSeconds(steady), 0.021);
+    EXPECT_EQ(benchmarks::describeNearbySteps(beam(1, 0, 0, 1)), "-");
+    const std::vector<Row> rows = {lucky, steady, beam(2, 0, 0.001, 0.2), beam(2, 1, 0.001, 0.3),
+                                   beam(4, 0, 0.0, 0.5), beam(1, 1, 0.001, 0.05)};
+    EXPECT_EQ(benchmarks::cheapestWithin(rows, kReference, 0.005), &rows[1]);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), &rows[1]);
+    // Without its nearby runs the lucky row is the cheapest, by its own run.
+    std::vector<Row> alone = rows;
+    alone[0].nearby.clear();
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(alone, alone, kReference, 0.005), &alone[0]);
+}
+
+TEST(AccuracyBands, ASettingCountsForABandOnlyIfEveryNearbyRunIsInIt) {
+    const Row r = withNearby(beam(1, 0, 0.004, 0.02), 0.003, 0.02, -0.006, 0.02);
+    EXPECT_DOUBLE_EQ(benchmarks::relativeError(r, kReference), 0.004);
+    EXPECT_NEAR(benchmarks::worstError(r, kReference), 0.006, 1e-15);
+    const std::vector<Row> rows = {r, beam(1, 1, 0.001, 0.2), beam(2, 0, 0.001, 0.5)};
+    EXPECT_EQ(benchmarks::cheapestWithin(rows, kReference, 0.005), &rows[1]);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), nullptr);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.007), &rows[0]);
+    // A refinement's nearby runs count too: its worst error keeps the row out.
+    std::vector<Row> refined = {beam(1, 0, 0.001, 0.02), beam(1, 1, 0.001, 0.2),
+                                withNearby(beam(2, 0, 0.001, 0.5), 0.001, 0.5, 0.008, 0.5)};
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(refined, refined, kReference, 0.005), nullptr);
+    // A diverged nearby run, or one whose error is NaN, passes no band.
+    Row diverged = r;
+    diverged.nearby[1].diverged = true;
+    EXPECT_TRUE(std::isinf(benchmarks::worstError(diverged, kReference)));
+    Row nan = r;
+    nan.nearby[0].maxDeflection = std::nan("");
+    EXPECT_TRUE(std::isnan(benchmarks::worstError(nan, kReference)));
+    EXPECT_EQ(benchmarks::cheapestWithin({nan}, kReference, 1.0), nullptr);
 }
 
 // The per-evaluation ratios pair the times of one round, so a drift between rounds cancels:

@@ -56,8 +56,11 @@ using flexbeam::examples::SpinUpResult;
 /** The looser integrator accuracies that the headline and spatial sections offer both models
 alike, beside the default 1e-6: a model's cheapest setting in a band is the loosest accuracy
 whose error (and whose refinements' errors) stay in it, and a grid that only one model gets, or
-that skips the step between 1e-6 and 1e-4, would choose for one model. */
-const std::vector<double> kLooseAccuracies = {1e-5, 3e-5, 1e-4};
+that skips the step between 1e-6 and 1e-4, would choose for one model. Rungs a factor of 2 or
+less apart: with 1e-5, 3e-5 and 1e-4 alone, the chain's 32 segments, which at 2e-5 typically
+cost three quarters of their time at 1e-5 in the 0.2 % band, were not offered their cheapest
+setting. */
+const std::vector<double> kLooseAccuracies = {1e-5, 2e-5, 3e-5, 5e-5, 1e-4};
 
 /** The nearby accuracies at which the headline and spatial sections run every row again
 (AccuracyBands.h, Row::nearby), as factors of its own: a band then takes a setting at the

@@ -90,6 +90,35 @@ bool wantsNearbyRuns(const Settings& settings, double seconds) {
     return settings.nearby && seconds <= settings.nearbyLimit;
 }
 
+/** `options` (any model's, with a SpinUpRun `run`) at its integrator accuracy times `factor`. */
+template <class Options>
+Options atAccuracyFactor(Options options, double factor) {
+    options.run.accuracy *= factor;
+    return options;
+}
+
+/** For a row whose own run took `seconds`: `run(options)` at each nearby accuracy
+(kNearbyAccuracyFactors), timed once, as (factor, result, seconds); none unless
+wantsNearbyRuns. */
+template <class Options, class Run>
+auto runNearby(const Settings& settings, double seconds, const Options& options, Run run) {
+    using Result = decltype(run(options));
+    struct Sample {
+        double factor;
+        Result result;
+        double seconds;
+    };
+    std::vector<Sample> samples;
+    if (!wantsNearbyRuns(settings, seconds)) return samples;
+    for (double factor : kNearbyAccuracyFactors) {
+        const Options nearby = atAccuracyFactor(options, factor);
+        Result result{};
+        const double t = timeMedian([&] { result = run(nearby); }, 1, 0).medianSeconds;
+        samples.push_back({factor, result, t});
+    }
+    return samples;
+}
+
 std::string shortNumber(double x) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", x);
@@ -196,19 +225,11 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
                  (options.axial == flexbeam::AxialModel::Dynamic ? ", dynamic axial" : "") +
                  (craigBampton ? ", Craig-Bampton" : "") +
                  ", " + std::to_string(options.elementsPerBeam) + " elements";
-    row.rerun = [options](double factor) {
-        SpinUpOptions o = options;
-        o.run.accuracy *= factor;
-        flexbeam::examples::runSpinUp(o);
-    };
-    if (wantsNearbyRuns(settings, row.seconds))
-        for (double factor : kNearbyAccuracyFactors) {
-            SpinUpOptions o = options;
-            o.run.accuracy *= factor;
-            const Timed once = timeMedian([&] { result = flexbeam::examples::runSpinUp(o); }, 1, 0);
-            row.nearby.push_back({factor, result.steps, once.medianSeconds, result.maxDeflection,
-                                  result.diverged});
-        }
+    const auto run = [](const SpinUpOptions& o) { return flexbeam::examples::runSpinUp(o); };
+    row.rerun = [options, run](double factor) { run(atAccuracyFactor(options, factor)); };
+    for (const auto& n : runNearby(settings, row.seconds, options, run))
+        row.nearby.push_back({n.factor, n.result.steps, n.seconds, n.result.maxDeflection,
+                              n.result.diverged});
     return row;
 }
 
@@ -232,20 +253,12 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
             result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
             result.timeOfMax, false};
     row.segments = segments, row.accuracy = accuracy, row.family = "rigid chain";
-    row.rerun = [options](double factor) {
-        flexbeam::benchmarks::RigidChainOptions o = options;
-        o.run.accuracy *= factor;
-        flexbeam::benchmarks::runRigidChainSpinUp(o);
+    const auto run = [](const flexbeam::benchmarks::RigidChainOptions& o) {
+        return flexbeam::benchmarks::runRigidChainSpinUp(o);
     };
-    if (wantsNearbyRuns(settings, row.seconds))
-        for (double factor : kNearbyAccuracyFactors) {
-            flexbeam::benchmarks::RigidChainOptions o = options;
-            o.run.accuracy *= factor;
-            const Timed once = timeMedian(
-                [&] { result = flexbeam::benchmarks::runRigidChainSpinUp(o); }, 1, 0);
-            row.nearby.push_back({factor, result.steps, once.medianSeconds, result.maxDeflection,
-                                  false});
-        }
+    row.rerun = [options, run](double factor) { run(atAccuracyFactor(options, factor)); };
+    for (const auto& n : runNearby(settings, row.seconds, options, run))
+        row.nearby.push_back({n.factor, n.result.steps, n.seconds, n.result.maxDeflection, false});
     return row;
 }
 
@@ -727,21 +740,12 @@ BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBla
     const Timed t = timeMedian([&] { row.result = flexbeam::benchmarks::runSpatialBladeSpinUp(o); },
                                settings.runs, settings.budget);
     row.runs = t.runs, row.seconds = t.medianSeconds;
-    row.rerun = [o](double factor) {
-        flexbeam::benchmarks::SpatialBladeOptions nearby = o;
-        nearby.run.accuracy *= factor;
-        flexbeam::benchmarks::runSpatialBladeSpinUp(nearby);
+    const auto run = [](const flexbeam::benchmarks::SpatialBladeOptions& options) {
+        return flexbeam::benchmarks::runSpatialBladeSpinUp(options);
     };
-    if (wantsNearbyRuns(settings, row.seconds))
-        for (double factor : kNearbyAccuracyFactors) {
-            flexbeam::benchmarks::SpatialBladeOptions nearby = o;
-            nearby.run.accuracy *= factor;
-            BladeRow::Nearby run{factor, {}, 0};
-            run.seconds = timeMedian(
-                [&] { run.result = flexbeam::benchmarks::runSpatialBladeSpinUp(nearby); }, 1, 0)
-                              .medianSeconds;
-            row.nearby.push_back(run);
-        }
+    row.rerun = [o, run](double factor) { run(atAccuracyFactor(o, factor)); };
+    for (const auto& n : runNearby(settings, row.seconds, o, run))
+        row.nearby.push_back({n.factor, n.result, n.seconds});
     row.accuracy = o.run.accuracy;
     if (o.segments > 0) row.segments = o.segments;
     else row.beams = o.beams, row.modes = o.modes;

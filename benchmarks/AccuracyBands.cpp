@@ -67,16 +67,20 @@ std::string describeNearbySteps(const Row& row) {
 
 std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows,
                                       double reference) {
-    // The worst measured row of a refinement decides: a diverged one, else the largest error.
+    // The worst measured row of a refinement decides: a diverged one or one whose error is NaN
+    // (neither passes a band), else the largest worst error.
+    const auto failsEveryBand = [&](const Row& c) {
+        return c.diverged || std::isnan(worstError(c, reference));
+    };
     const auto worst = [&](int beams, int modes, int segments) {
         const Row* found = nullptr;
         for (const Row& c : rows) {
             if (c.accuracy != 1e-6 || c.beams != beams || c.modes != modes ||
                 c.segments != segments || c.family != r.family)
                 continue;
-            if (!found || (!found->diverged &&
-                           (c.diverged || !(worstError(c, reference) <=
-                                            worstError(*found, reference)))))
+            if (!found || (!failsEveryBand(*found) &&
+                           (failsEveryBand(c) ||
+                            worstError(c, reference) > worstError(*found, reference))))
                 found = &c;
         }
         return found;

@@ -60,17 +60,19 @@ struct Row {
 /** |maxDeflection - reference| / |reference|, or the row's givenError: its own run's. */
 double relativeError(const Row& row, double reference);
 
-/** The largest relative error of the row's own run and its nearby runs (NaN if one is NaN);
-infinity if one diverged. */
+/** The largest relative error of the row's own run and its nearby runs: infinity if one
+diverged, NaN if one is NaN (NaN wins over infinity; neither passes a band). */
 double worstError(const Row& row, double reference);
 
 /** The median of the times of the row's own run and its nearby runs: its own with none. */
 double typicalSeconds(const Row& row);
 
-/** The accuracy factor of the run whose time is typicalSeconds (1: the row's own run). */
+/** The accuracy factor of the run whose time is typicalSeconds (1: the row's own run); with an
+even number of runs, where the median falls between two, of the run nearest it (the row's own
+on a tie). The benchmark always has one or three. */
 double typicalAccuracyFactor(const Row& row);
 
-/** The step counts of the nearby runs, e.g. "1485, 1312", or "-" without any. */
+/** The step counts of the nearby runs, e.g. "1485,1312", or "-" without any. */
 std::string describeNearbySteps(const Row& row);
 
 /** The rows that refine `r`'s discretization once, each as a user without a reference would

@@ -79,8 +79,10 @@ struct Settings {
     double duration = 20;
     std::string section = "all";
     /** Run each row at the nearby accuracies too (kNearbyAccuracyFactors), once each; a row
-    whose own run took more than nearbyLimit seconds is not (the slow chains and series, which
-    cost several times a band's cheapest row), and counts by its own run alone. */
+    whose own run took more than nearbyLimit seconds gets none and counts by its own run alone.
+    The limit is on measured time, so a row near it may get them in one run of the benchmark and
+    not in the next; in the published runs every row above it that passes a band costs more than
+    twice its model's cheapest row there (the slow chains and series), so it does not choose. */
     bool nearby = false;
     double nearbyLimit = 2;
 };
@@ -134,18 +136,20 @@ std::vector<Row> join(std::vector<Row> a, const std::vector<Row>& b) {
 }
 
 /** A band's row as the ratio lines name it: its configuration, its typical time and, with
-nearby runs, its own and their step counts. */
+nearby runs, its own and their step counts and the accuracy factor of its typical run (the one
+re-timed). */
 std::string describeChoice(const Row& r) {
-    char text[320];
+    char text[360];
     if (r.nearby.empty())
         std::snprintf(text, sizeof text, "%s %.3f s (%d steps)", r.configuration.c_str(),
                       r.seconds, r.steps);
     else
         std::snprintf(text, sizeof text, "%s typically %.3f s (%d steps; at %g and %g times its "
-                      "accuracy %s)", r.configuration.c_str(),
+                      "accuracy %s; typical run at %g times it)", r.configuration.c_str(),
                       flexbeam::benchmarks::typicalSeconds(r), r.steps,
                       r.nearby.front().accuracyFactor, r.nearby.back().accuracyFactor,
-                      flexbeam::benchmarks::describeNearbySteps(r).c_str());
+                      flexbeam::benchmarks::describeNearbySteps(r).c_str(),
+                      flexbeam::benchmarks::typicalAccuracyFactor(r));
     return text;
 }
 
@@ -266,7 +270,7 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
 it has nearby runs (Row::nearby), their step counts, the typical time (the median of the three
 runs) and the worst error of the three. */
 void printRows(const std::vector<Row>& rows, double reference) {
-    std::printf("%-12s %-62s %6s %8s %10s %4s %12s %7s %9s %11s %9s %8s\n", "model",
+    std::printf("%-12s %-62s %6s %8s %10s %4s %12s %7s %9s %12s %9s %8s\n", "model",
                 "configuration", "states", "steps", "wall_s", "runs", "max_defl_m", "at_t_s",
                 "error_%", "nearby_steps", "typical_s", "worst_%");
     const auto percent = [&](double error) {
@@ -280,7 +284,7 @@ void printRows(const std::vector<Row>& rows, double reference) {
         std::printf("%-12s %-62s %6d %8d %10.3f %4d %12.6f %7.2f ", r.model.c_str(),
                     r.configuration.c_str(), r.states, r.steps, r.seconds, r.runs,
                     r.maxDeflection, r.timeOfMax);
-        std::printf("%9s %11s %9.3f %8s\n",
+        std::printf("%9s %12s %9.3f %8s\n",
                     r.diverged ? "diverged" : percent(relativeError(r, reference)).c_str(),
                     flexbeam::benchmarks::describeNearbySteps(r).c_str(),
                     flexbeam::benchmarks::typicalSeconds(r),
@@ -865,14 +869,14 @@ void compareSpatialBlade(const Settings& given) {
     };
     const std::vector<Row> beamRows = asRows(beams, "FlexBeam"),
                            chainRows = asRows(chains, "rigid chain");
-    std::printf("\n%-12s %-62s %6s %8s %10s %4s %11s %11s %9s %13s %11s %9s %8s\n", "model",
+    std::printf("\n%-12s %-62s %6s %8s %10s %4s %11s %11s %9s %13s %12s %9s %8s\n", "model",
                 "configuration", "states", "steps", "wall_s", "runs", "max_flap_m", "max_lag_m",
                 "error_%", "fastest_rad_s", "nearby_steps", "typical_s", "worst_%");
     for (const auto& pair : {std::make_pair(&beams, &beamRows), std::make_pair(&chains, &chainRows)})
         for (std::size_t i = 0; i < pair.first->size(); ++i) {
             const BladeRow& r = (*pair.first)[i];
             const Row& row = (*pair.second)[i];
-            std::printf("%-12s %-62s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f %13s %11s %9.3f "
+            std::printf("%-12s %-62s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f %13s %12s %9.3f "
                         "%8.3f\n",
                         r.model.c_str(), r.configuration.c_str(), r.result.states, r.result.steps,
                         r.seconds, r.runs, r.result.maxFlap, r.result.maxLag,

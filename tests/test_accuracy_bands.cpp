@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "AccuracyBands.h"
@@ -147,6 +148,48 @@ TEST(AccuracyBands, ASettingCountsForABandOnlyIfEveryNearbyRunIsInIt) {
     nan.nearby[0].maxDeflection = std::nan("");
     EXPECT_TRUE(std::isnan(benchmarks::worstError(nan, kReference)));
     EXPECT_EQ(benchmarks::cheapestWithin({nan}, kReference, 1.0), nullptr);
+}
+
+TEST(AccuracyBands, TheTypicalRunIsTheOneOfMedianTime) {
+    Row r = withNearby(beam(1, 0, 0, 0.05), 0, 0.04, 0, 0.09);  // own run in the middle
+    r.nearby[0].steps = 1485, r.nearby[1].steps = 1312;
+    EXPECT_DOUBLE_EQ(benchmarks::typicalSeconds(r), 0.05);
+    EXPECT_DOUBLE_EQ(benchmarks::typicalAccuracyFactor(r), 1.0);
+    EXPECT_EQ(benchmarks::describeNearbySteps(r), "1485,1312");
+    r.nearby[0].seconds = 0.07;  // now the 0.95 run is the middle one
+    EXPECT_DOUBLE_EQ(benchmarks::typicalSeconds(r), 0.07);
+    EXPECT_DOUBLE_EQ(benchmarks::typicalAccuracyFactor(r), 0.95);
+    // Without nearby runs the row's own run is its typical one.
+    EXPECT_DOUBLE_EQ(benchmarks::typicalAccuracyFactor(beam(1, 0, 0, 0.05)), 1.0);
+}
+
+TEST(AccuracyBands, AGivenErrorCountsForNearbyRunsToo) {
+    // The spatial blade's path: its rows and their nearby runs carry given errors, and their
+    // deflections (left at 0 here, against a reference of 0) must not be used.
+    std::vector<Row> rows = {chain(16, 0.0, 1.0), chain(32, 0.0, 2.0)};
+    for (Row& r : rows) {
+        r.maxDeflection = 0, r.errorGiven = true, r.givenError = 0.001;
+        r.nearby.push_back({0.95, 0, r.seconds, 0.0, false, 0.004});
+        r.nearby.push_back({1.05, 0, r.seconds, 0.0, false, 0.002});
+    }
+    EXPECT_DOUBLE_EQ(benchmarks::worstError(rows[0], 0.0), 0.004);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, 0.0, 0.005), &rows[0]);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, 0.0, 0.003), nullptr);
+    EXPECT_EQ(benchmarks::cheapestWithin(rows, 0.0, 0.003), nullptr);
+}
+
+TEST(AccuracyBands, ARefinementWhoseErrorIsNaNIsTheStrictest) {
+    // Two measured 2 x 0 rows: one with a NaN peak, one in the band. The NaN one decides,
+    // whichever comes first.
+    Row nan = beam(2, 0, 0.0, 0.5);
+    nan.maxDeflection = std::nan("");
+    std::vector<Row> rows = {beam(1, 0, 0.001, 0.05), beam(1, 1, 0.001, 0.2), nan,
+                             beam(2, 0, 0.001, 0.4)};
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), nullptr);
+    std::swap(rows[2], rows[3]);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), nullptr);
+    rows[3] = beam(2, 0, 0.002, 0.5);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), &rows[0]);
 }
 
 // The per-evaluation ratios pair the times of one round, so a drift between rounds cancels:

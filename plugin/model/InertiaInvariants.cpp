@@ -128,7 +128,8 @@ InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
     // P_ij += weight X_i^T Y_j, written into P_ij directly (noalias: no N_s x N_s temporary).
     // A row that is exactly zero (a planar beam's out-of-plane axis components, the section
     // normal's in-plane ones) adds exact zeros, so its products are skipped: the sums are the
-    // same to the bit, and a planar beam's invariants cost about a third.
+    // same to the bit (for finite entries), and a planar beam needs about a third of the outer
+    // products.
     const auto addOuter = [&](const Eigen::Matrix<double, 3, Eigen::Dynamic>& X,
                               const Eigen::Matrix<double, 3, Eigen::Dynamic>& Y, double weight) {
         if (weight == 0) return;

@@ -266,29 +266,49 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
     return row;
 }
 
+/** The nearby accuracy factors as the printouts name them with the row's own: "0.95, 1 and
+1.05". */
+std::string describeNearbyFactors() {
+    std::string text = shortNumber(kNearbyAccuracyFactors.front()) + ", 1";
+    for (std::size_t i = 1; i < kNearbyAccuracyFactors.size(); ++i)
+        text += (i + 1 == kNearbyAccuracyFactors.size() ? " and " : ", ") +
+                shortNumber(kNearbyAccuracyFactors[i]);
+    return text;
+}
+
+/** An error in percent for a table: "diverged" for an infinite one, "-" without a reference. */
+std::string percentText(double error, double reference) {
+    if (std::isinf(error)) return "diverged";
+    if (std::isnan(reference)) return "-";
+    char text[16];
+    std::snprintf(text, sizeof text, "%.3f", 100 * error);
+    return text;
+}
+
+/** The columns both tables end with: the nearby step counts, the typical time (the median of
+the three runs) and the worst error of the three (AccuracyBands.h). */
+std::string nearbyColumns(const Row& r, double reference) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%12s %9.3f %8s",
+                  flexbeam::benchmarks::describeNearbySteps(r).c_str(),
+                  flexbeam::benchmarks::typicalSeconds(r),
+                  percentText(flexbeam::benchmarks::worstError(r, reference), reference).c_str());
+    return text;
+}
+
 /** The table: each row's own run (steps, median time of its `runs`, peak, error), then, when
-it has nearby runs (Row::nearby), their step counts, the typical time (the median of the three
-runs) and the worst error of the three. */
+it has nearby runs (Row::nearby), nearbyColumns. */
 void printRows(const std::vector<Row>& rows, double reference) {
     std::printf("%-12s %-62s %6s %8s %10s %4s %12s %7s %9s %12s %9s %8s\n", "model",
                 "configuration", "states", "steps", "wall_s", "runs", "max_defl_m", "at_t_s",
                 "error_%", "nearby_steps", "typical_s", "worst_%");
-    const auto percent = [&](double error) {
-        char text[16];
-        if (std::isinf(error)) return std::string("diverged");
-        if (std::isnan(reference)) return std::string("-");
-        std::snprintf(text, sizeof text, "%.3f", 100 * error);
-        return std::string(text);
-    };
     for (const Row& r : rows) {
         std::printf("%-12s %-62s %6d %8d %10.3f %4d %12.6f %7.2f ", r.model.c_str(),
                     r.configuration.c_str(), r.states, r.steps, r.seconds, r.runs,
                     r.maxDeflection, r.timeOfMax);
-        std::printf("%9s %12s %9.3f %8s\n",
-                    r.diverged ? "diverged" : percent(relativeError(r, reference)).c_str(),
-                    flexbeam::benchmarks::describeNearbySteps(r).c_str(),
-                    flexbeam::benchmarks::typicalSeconds(r),
-                    percent(flexbeam::benchmarks::worstError(r, reference)).c_str());
+        std::printf("%9s %s\n",
+                    r.diverged ? "diverged" : percentText(relativeError(r, reference), reference).c_str(),
+                    nearbyColumns(r, reference).c_str());
     }
 }
 
@@ -704,10 +724,11 @@ void printHeadline(const Settings& given) {
                 1e6 * e.seconds[3], e.ratio[3]);
 
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
-                "model's row of least typical time (the median of its runs at 0.95, 1 and 1.05 "
+                "model's row of least typical time (the median of its runs at %s "
                 "times its accuracy) whose worst error of those runs is in the band, and so are "
                 "its refinements' (FlexBeam: one more mode, twice the beams; chain: twice the "
-                "segments; either: accuracy 1e-6):\n");
+                "segments; either: accuracy 1e-6):\n",
+                describeNearbyFactors().c_str());
     printSpeedRatios(beams, chains, reference, {0.005, 0.002, 0.0005}, 2, settings);
 }
 
@@ -876,24 +897,22 @@ void compareSpatialBlade(const Settings& given) {
         for (std::size_t i = 0; i < pair.first->size(); ++i) {
             const BladeRow& r = (*pair.first)[i];
             const Row& row = (*pair.second)[i];
-            std::printf("%-12s %-62s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f %13s %12s %9.3f "
-                        "%8.3f\n",
+            std::printf("%-12s %-62s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f %13s %s\n",
                         r.model.c_str(), r.configuration.c_str(), r.result.states, r.result.steps,
                         r.seconds, r.runs, r.result.maxFlap, r.result.maxLag,
                         100 * r.error(flap, lag),
                         r.result.fastestBeamFrequency > 0
                             ? shortNumber(std::round(r.result.fastestBeamFrequency)).c_str()
                             : "-",
-                        flexbeam::benchmarks::describeNearbySteps(row).c_str(),
-                        flexbeam::benchmarks::typicalSeconds(row),
-                        100 * flexbeam::benchmarks::worstError(row, 0));
+                        nearbyColumns(row, 0).c_str());
         }
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
-                "model's row of least typical time (the median of its runs at 0.95, 1 and 1.05 "
+                "model's row of least typical time (the median of its runs at %s "
                 "times its accuracy) whose worst error of those runs is in the band, and so are "
                 "its refinements' (FlexBeam: one more mode, twice the beams; chain: twice the "
                 "segments; either: accuracy 1e-6; in any integrator setting, the worst), the two "
-                "re-timed alternately:\n");
+                "re-timed alternately:\n",
+                describeNearbyFactors().c_str());
     printSpeedRatios(beamRows, chainRows, 0, {0.01, 0.005, 0.002}, 1, settings);
 }
 

@@ -44,6 +44,7 @@ add_library(flexbeam_model
   plugin/model/FiniteElementMesh.cpp
   plugin/model/ModalAnalysis.cpp
   plugin/model/CraigBampton.cpp
+  plugin/model/CantileverModes.cpp
   plugin/model/FreeTipModes.cpp
   plugin/model/SecondOrderField.cpp
   plugin/model/InertiaInvariants.cpp

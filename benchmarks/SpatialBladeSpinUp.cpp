@@ -88,8 +88,13 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
         series.reset(new FlexibleBeamSeries(beams, hub, X_HB,
                                             BeamDefinition::uniform(kLength, bladeSection(), damping),
                                             o.beams, reduction));
-        tip = series->getTipBody();
+        // A cantilever-mode blade has no tip body: its tip section is read from the beam.
+        if (series->getBeam(series->size() - 1).hasTipBody()) tip = series->getTipBody();
     }
+    const FlexibleBeam* tipless =
+        series && !series->getBeam(series->size() - 1).hasTipBody()
+            ? &series->getBeam(series->size() - 1)
+            : nullptr;
 
     State state = system.realizeTopology();
     SpatialBladeResult result;
@@ -97,8 +102,18 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
     result.states = state.getNY();
     const std::unique_ptr<Integrator> integrator = examples::makeIntegrator(o.run.integrator, system);
     integrator->setAccuracy(o.run.accuracy);
-    const auto tipInHub = [&](const State& s) {
-        return ~hub.getBodyTransform(s) * tip.findStationLocationInGround(s, tipStation);
+    const auto tipInGround = [&](const State& s) {
+        return tipless ? tipless->calcSectionTransformInGround(s, tipless->getModel().getLength()).p()
+                       : tip.findStationLocationInGround(s, tipStation);
+    };
+    const auto tipInHub = [&](const State& s) { return ~hub.getBodyTransform(s) * tipInGround(s); };
+    // The tip's velocity relative to the hub, in the hub frame.
+    const auto tipRateInHub = [&](const State& s) {
+        if (!tipless) return tip.findStationVelocityInAnotherBody(s, tipStation, hub);
+        const Vec3 p_G = tipInGround(s);
+        const Vec3 v_G = tipless->calcSectionVelocityInGround(s, tipless->getModel().getLength()) -
+                         hub.findStationVelocityInGround(s, ~hub.getBodyTransform(s) * p_G);
+        return Vec3(~hub.getBodyTransform(s).R() * v_G);
     };
     const auto track = [&](double time, double flap, double lag) {
         if (std::abs(flap) > std::abs(result.maxFlap)) result.maxFlap = flap, result.timeOfMaxFlap = time;
@@ -110,7 +125,7 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
         examples::StepPeakTracker flap, lag;
         examples::integrateObservingSteps(system, *integrator, state, o.run.duration,
                                           [&](const State& s) {
-            const Vec3 p = tipInHub(s), v = tip.findStationVelocityInAnotherBody(s, tipStation, hub);
+            const Vec3 p = tipInHub(s), v = tipRateInHub(s);
             flap.add({s.getTime(), p[2], v[2]}), lag.add({s.getTime(), p[1], v[1]});
             return true;
         });

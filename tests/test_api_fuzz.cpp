@@ -125,6 +125,10 @@ TEST(ApiFuzz, DampingAndReductionOptions) {
         expectDocumentedOutcome("free-tip normalModes " + std::to_string(count), [&] {
             return reducesToFiniteModel(BeamDefinition::uniform(1.0, section), options);
         });
+        options.basis = ReductionBasis::CantileverModes;
+        expectDocumentedOutcome("cantilever normalModes " + std::to_string(count), [&] {
+            return reducesToFiniteModel(BeamDefinition::uniform(1.0, section), options);
+        });
         expectDocumentedOutcome("splitIntoEqualPieces " + std::to_string(count), [&] {
             for (const BeamDefinition& piece :
                  BeamDefinition::uniform(1.0, section).splitIntoEqualPieces(count))
@@ -132,7 +136,7 @@ TEST(ApiFuzz, DampingAndReductionOptions) {
             return true;
         });
     }
-    for (int variant : {-1, 2, 1000}) {
+    for (int variant : {-1, 2, 3, 1000}) {  // 2 is a valid basis (CantileverModes), 3 is not
         ReductionOptions options;
         options.variant = static_cast<BeamVariant>(variant);
         expectDocumentedOutcome("variant " + std::to_string(variant), [&] {
@@ -155,6 +159,8 @@ TEST(ApiFuzz, DampingAndReductionOptions) {
 /** Coordinate vectors of every kind a caller can pass: right and wrong sizes, random and
 adversarial entries. */
 std::vector<Eigen::VectorXd> adversarialVectors(int n, unsigned seed) {
+    // A beam without boundary coordinates (CantileverModes) takes no pose: anything is wrong.
+    if (n == 0) return {Eigen::VectorXd(), Eigen::VectorXd::Zero(1), test::randomVector(6, 1.0, seed)};
     std::vector<Eigen::VectorXd> vectors = {Eigen::VectorXd(), Eigen::VectorXd::Zero(n - 1),
                                             Eigen::VectorXd::Zero(n + 1), Eigen::VectorXd::Zero(n)};
     for (double scale : {1e-3, 0.1, 1.0, 10.0}) vectors.push_back(test::randomVector(n, scale, seed++));
@@ -248,7 +254,8 @@ INSTANTIATE_TEST_SUITE_P(
     Variants, ApiFuzzOnModel,
     ::testing::Combine(::testing::Values(BeamVariant::Planar, BeamVariant::Spatial),
                        ::testing::Values(ReductionBasis::CraigBampton,
-                                         ReductionBasis::FreeTipModes)));
+                                         ReductionBasis::FreeTipModes,
+                                         ReductionBasis::CantileverModes)));
 
 }  // namespace
 }  // namespace flexbeam

@@ -100,15 +100,25 @@ TEST(ApiFuzzSimbody, ConstructionArguments) {
     });
 }
 
+ReductionOptions planar(ReductionBasis basis) {
+    ReductionOptions r = planar();
+    r.basis = basis;
+    return r;
+}
+
 struct Cantilever : test::BeamTestSystem {
-    Cantilever() : model(1.0, test::softSection(1), planar()), beam(beams, matter.updGround(), Transform(), model) {}
+    explicit Cantilever(ReductionBasis basis)
+        : model(1.0, test::softSection(1), planar(basis)),
+          beam(beams, matter.updGround(), Transform(), model) {}
     ReducedBeam model;
     FlexibleBeam beam;
 };
 
-TEST(ApiFuzzSimbody, CallsAtEveryStageAndWithAdversarialArguments) {
-    Cantilever c;
-    Cantilever other;  // its states are foreign to c
+/** Every call of a beam reduced in `basis` on states at every stage, on a foreign one, and with
+adversarial arguments. */
+void fuzzCallsAtEveryStage(ReductionBasis basis) {
+    Cantilever c(basis);
+    Cantilever other(basis);  // its states are foreign to c
     const int n = c.model.getNumCoordinates();
     State topology = c.system.realizeTopology();
     State model = topology;
@@ -204,6 +214,14 @@ TEST(ApiFuzzSimbody, CallsAtEveryStageAndWithAdversarialArguments) {
     });
 }
 
+TEST(ApiFuzzSimbody, CallsAtEveryStageAndWithAdversarialArguments) {
+    fuzzCallsAtEveryStage(ReductionBasis::CraigBampton);
+}
+
+TEST(ApiFuzzSimbody, CallsOnABeamWithoutTipBody) {
+    fuzzCallsAtEveryStage(ReductionBasis::CantileverModes);
+}
+
 TEST(ApiFuzzSimbody, SeriesAccessorsAtEveryStage) {
     test::BeamTestSystem t;
     ReductionOptions spatial;
@@ -229,7 +247,7 @@ TEST(ApiFuzzSimbody, SeriesAccessorsAtEveryStage) {
 }
 
 TEST(ApiFuzzSimbody, StaticEquilibriumArguments) {
-    Cantilever c, other;
+    Cantilever c(ReductionBasis::CraigBampton), other(ReductionBasis::CraigBampton);
     State state = c.system.realizeTopology();
     c.system.realizeModel(state);
     State foreign = other.system.realizeTopology();

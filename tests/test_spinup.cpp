@@ -68,6 +68,34 @@ TEST(SpinUp, FreeTipModesAgreeWithCraigBamptonInFewerSteps) {
     }
 }
 
+TEST(SpinUp, CantileverModesAreTheFreeTipBeamWithoutItsTipBody) {
+    // Planar and inextensible, 2 + k cantilever modes span the free-tip subspace of k normal
+    // modes (theory §12.2): the same Lagrangian in other coordinates, so the same spin-up, with
+    // the same fastest vibration, and the tip is read from the modes instead of a tip body. The
+    // integrator tolerance is tight so that the two integrations agree to their own accuracy;
+    // also observed through the 100 Hz reports (SpinUpModel::sample).
+    for (int k : {0, 2}) {
+        for (bool reports : {false, true}) {
+            examples::SpinUpOptions freeTip;
+            freeTip.run.duration = 7.5;  // the peak is near 6.8 s
+            freeTip.run.accuracy = 1e-9;
+            freeTip.run.observeSteps = !reports;
+            freeTip.modes = k;
+            examples::SpinUpOptions modes = freeTip;
+            modes.basis = ReductionBasis::CantileverModes;
+            modes.modes = 2 + k;
+            const examples::SpinUpResult f = examples::runSpinUp(freeTip);
+            const examples::SpinUpResult m = examples::runSpinUp(modes);
+            ASSERT_FALSE(f.diverged || m.diverged);
+            EXPECT_NEAR(m.maxDeflection / f.maxDeflection, 1, 1e-7) << "k=" << k;
+            EXPECT_NEAR(m.timeOfMax, f.timeOfMax, reports ? 1e-9 : 1e-4) << "k=" << k;
+            EXPECT_NEAR(m.fastestBeamFrequency / f.fastestBeamFrequency, 1, 1e-9) << "k=" << k;
+            // The tip body's 3 mobilities (6 states) against 2 more modes (4 states).
+            EXPECT_EQ(m.states, f.states - 2);
+        }
+    }
+}
+
 TEST(StepPeak, IsExactForACubicSignal) {
     // y = t - t^3 on [0, 1]: the Hermite cubic is the signal itself; its maximum 2/(3 sqrt 3) is
     // at 1/sqrt 3, between the two ends where y = 0.

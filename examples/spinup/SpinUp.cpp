@@ -70,9 +70,12 @@ SpinUpModel::SpinUpModel(const SpinUpOptions& o)
 }
 
 SpinUpSample SpinUpModel::sample(const State& s) const {
-    // Tip centroid in the hub (root) frame, which rotates with the prescribed angle.
+    // Tip centroid in the hub (root) frame, which rotates with the prescribed angle; the hub
+    // frame is the first beam's.
     const MobilizedBody& hub = getHub();
-    const Vec3 tipInHub = ~hub.getBodyTransform(s) * getTip().getBodyOriginLocation(s);
+    const Vec3 tipInHub = series_->getBeam(series_->size() - 1).hasTipBody()
+                              ? ~hub.getBodyTransform(s) * getTip().getBodyOriginLocation(s)
+                              : series_->calcTipTransformInRootFrame(s).p();
     const double rootMoment = series_->getBeam(0).calcSectionLoads(s, 0)[0][2];  // M3, about b3
     return SpinUpSample{s.getTime(), tipInHub[1], tipInHub[0] - kLength, hub.getOneQ(s, 0),
                         rootMoment};
@@ -80,9 +83,18 @@ SpinUpSample SpinUpModel::sample(const State& s) const {
 
 TipTransverseMotion SpinUpModel::calcTipTransverseMotion(const State& s) const {
     const MobilizedBody& hub = getHub();
-    const Vec3 tipInHub = getTip().findStationLocationInAnotherBody(s, Vec3(0), hub);
-    const Vec3 rateInHub = getTip().findStationVelocityInAnotherBody(s, Vec3(0), hub);
-    return TipTransverseMotion{tipInHub[1], rateInHub[1]};
+    const FlexibleBeam& last = series_->getBeam(series_->size() - 1);
+    if (last.hasTipBody()) {
+        const Vec3 tipInHub = getTip().findStationLocationInAnotherBody(s, Vec3(0), hub);
+        const Vec3 rateInHub = getTip().findStationVelocityInAnotherBody(s, Vec3(0), hub);
+        return TipTransverseMotion{tipInHub[1], rateInHub[1]};
+    }
+    // A cantilever-mode beam has no tip body: its tip section's point, and its velocity
+    // relative to the hub point it passes, in the hub frame.
+    const Vec3 tipInHub = series_->calcTipTransformInRootFrame(s).p();
+    const Vec3 v_G = last.calcSectionVelocityInGround(s, last.getModel().getLength()) -
+                     hub.findStationVelocityInGround(s, tipInHub);
+    return TipTransverseMotion{tipInHub[1], (~hub.getBodyTransform(s).R() * v_G)[1]};
 }
 
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name, MultibodySystem& system) {

@@ -113,9 +113,10 @@ public:
     SimTK::MultibodySystem& updSystem() { return system_; }
     const SimTK::MultibodySystem& getSystem() const { return system_; }
     const SimTK::MobilizedBody& getHub() const { return series_->getBeam(0).getFrameBody(); }
+    /** The last beam's tip body; throws for a cantilever-mode last beam, which has none. */
     const SimTK::MobilizedBody& getTip() const { return series_->getTipBody(); }
-    /** The beams (alike but for the basis: with ReductionBasis::FreeTipModes only the last
-    uses it). */
+    /** The beams (alike but for the basis: with ReductionBasis::FreeTipModes or CantileverModes
+    only the last uses it). */
     const FlexibleBeamSeries& getSeries() const { return *series_; }
     /** The report of state `s` (realized through Position): tip centroid in the hub frame. */
     SpinUpSample sample(const SimTK::State& s) const;

@@ -16,14 +16,17 @@ int main(int argc, char** argv) {
     std::string out = "spinup.csv", axial = "inextensible", basis = "free-tip";
     CommandLine command("spinup", "The planar spin-up of a flexible beam on a prescribed hub.");
     command.addCount("--beams", options.beams, 1, 100, "beams in series");
-    command.addCount("--modes", options.modes, 0, 20, "normal modes per beam");
+    command.addCount("--modes", options.modes, 0, 20,
+                     "normal modes per beam (with --basis cantilever: the last beam's only "
+                     "coordinates, at least 1)");
     command.addSwitch("--linear", options.linear,
                       "classical linear floating-frame model (no second-order terms)");
     command.addChoice("--axial", axial, {"inextensible", "dynamic"},
                       "axial model (inextensible: no axial vibration; dynamic: the paper's)");
-    command.addChoice("--basis", basis, {"free-tip", "craig-bampton"},
+    command.addChoice("--basis", basis, {"free-tip", "craig-bampton", "cantilever"},
                       "reduction basis (free-tip: the tip-free beam's modes, about half the "
-                      "highest frequency; craig-bampton: the paper's)");
+                      "highest frequency; craig-bampton: the paper's; cantilever: the last "
+                      "beam's modes alone, without tip coordinates or tip body)");
     command.addNumber("--E", options.youngsModulus, NumberRange::between(1e6, 1e13),
                       "Young's modulus [Pa]; the classic benchmark's is 6.8952e10");
     command.addNumber("--omega", options.manoeuvre.omega, NumberRange::between(-1e3, 1e3),
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
         options.axial = axial == "dynamic" ? flexbeam::AxialModel::Dynamic
                                            : flexbeam::AxialModel::Inextensible;
         options.basis = basis == "craig-bampton" ? flexbeam::ReductionBasis::CraigBampton
+                        : basis == "cantilever"  ? flexbeam::ReductionBasis::CantileverModes
                                                  : flexbeam::ReductionBasis::FreeTipModes;
         AtomicOutputFile csv(out, "--out");  // fails here, before simulating, if unwritable
         csv.stream() << "t,tip_transverse_m,tip_axial_m,theta_rad,root_moment_Nm\n";
@@ -55,7 +59,9 @@ int main(int argc, char** argv) {
                   << options.modes << " mode(s), "
                   << (options.linear ? "linear FFR" : "second order")
                   << (axial == "dynamic" ? ", dynamic axial" : ", inextensible axis")
-                  << (basis == "craig-bampton" ? ", Craig-Bampton" : ", free-tip modes")
+                  << (basis == "craig-bampton" ? ", Craig-Bampton"
+                      : basis == "cantilever"  ? ", cantilever modes"
+                                               : ", free-tip modes")
                   << ", E = " << options.youngsModulus
                   << " Pa, Omega = " << options.manoeuvre.omega
                   << " rad/s, T = " << options.manoeuvre.spinUpTime << " s, "

@@ -127,9 +127,10 @@ enum class ModeSelection {
     BelowFrequency
 };
 
-/** The subspace the beam's deformation is reduced to (docs/theory.md §4, §11). Both keep the tip
-node's coordinates as the first reduced coordinates, so the tip body, the tip map and every
-interface work the same way; they differ in what the remaining `normalModes` span. */
+/** The subspace the beam's deformation is reduced to (docs/theory.md §4, §11, §12). The first
+two keep the tip node's coordinates as the first reduced coordinates, so the tip body, the tip
+map and every interface work the same way; they differ in what the remaining `normalModes`
+span. The third has no tip coordinates, and a FlexibleBeam reduced in it has no tip body. */
 enum class ReductionBasis {
     /** The paper's: static constraint modes of the tip coordinates plus the lowest
     fixed-interface modes (tip clamped). Tip forces and moments are represented exactly, which
@@ -149,7 +150,16 @@ enum class ReductionBasis {
     body is mobilized from its tip body or a Constraint acts on it). FlexibleBeamSeries uses it
     on the last beam only.
     ModeSelection::Lowest only. */
-    FreeTipModes
+    FreeTipModes,
+    /** The `normalModes` (>= 1) lowest modes of the beam with its tip free, of every family, or
+    as ModeSelection chooses them, and nothing else: the classical floating-frame model of a
+    free appendage. No coordinate is the tip's, so a FlexibleBeam reduced in it has no tip
+    body: nothing can be joined to its tip, and in a FlexibleBeamSeries it can be the last beam
+    only. Its fastest vibration is its highest mode kept, which the tip bases cannot go below
+    (they hold two bending shapes per plane; on a flat blade the stiff plane's second is far
+    above the soft plane's first ones). Planar and inextensible, `normalModes` = m spans the
+    same subspace as FreeTipModes with m - 2, so the dynamics are the same. */
+    CantileverModes
 };
 
 /** How the beam is discretized and reduced. */
@@ -161,7 +171,8 @@ struct ReductionOptions {
     A FlexibleBeamSeries reduces each piece with this many. */
     int elements = 8;
     /** Normal modes kept beyond the tip's coordinates, >= 0 (ModeSelection::Lowest): fixed-
-    interface modes, or with ReductionBasis::FreeTipModes the further bending modes. */
+    interface modes, or with ReductionBasis::FreeTipModes the further bending modes; with
+    ReductionBasis::CantileverModes the beam's only coordinates, >= 1. */
     int normalModes = 2;
     BeamVariant variant = BeamVariant::Spatial;
     /** true: the paper's second-order field (eq. 14); false: the classical linear FFR model,

@@ -8,8 +8,9 @@ The beam's frame B is fixed to a frame body F at X_FB: the root section is clamp
 either a body of yours (a hub, a link: the beam is clamped to it) or a body the beam creates
 and carries on a mobilizer you choose (a Free mobilizer for a floating beam, a Pin, ...). The
 tip is a real MobilizedBody, child of F, whose pose is the deformed tip section: rigid bodies,
-joints, constraints, forces and further beams attach to it. Its mobilities are the physical
-tip pose (MobilizedBody::Bushing for the spatial beam, MobilizedBody::Planar for the planar
+joints, constraints, forces and further beams attach to it (unless the beam is reduced with
+ReductionBasis::CantileverModes, which has no tip coordinates and so no tip body). Its
+mobilities are the physical tip pose (MobilizedBody::Bushing for the spatial beam, MobilizedBody::Planar for the planar
 one); the beam's normal modes are Z state of the FlexibleBeamSubsystem. The tip body's frame
 is the deformed tip section's: origin on its axis point, x along the section's normal (the
 deformed axis' tangent: no shear), y and z along b2 and b3 carried by the deformation
@@ -78,8 +79,12 @@ public:
     const SimTK::MobilizedBody& getFrameBody() const;
     SimTK::MobilizedBody& updFrameBody();
     const SimTK::Transform& getBeamFrameInFrameBody() const;  ///< X_FB
+    /** The tip body; throws std::invalid_argument for a beam without one (hasTipBody()). */
     const SimTK::MobilizedBody& getTipBody() const;
     SimTK::MobilizedBody& updTipBody();
+    /** False for a beam reduced with ReductionBasis::CantileverModes: its coordinates are its
+    modes alone (all Z state), so it has no tip body and nothing can be joined to its tip. */
+    bool hasTipBody() const;
 
     /** A uniform load per unit length on the axis, constant in Ground [N/m]. It is
     conservative: its potential is part of the subsystem's energy. Set before realizeTopology. */
@@ -92,8 +97,8 @@ public:
     Eigen::VectorXd calcElasticCoordinates(const SimTK::State& state) const;
     /** d/dt qbar (Velocity stage). */
     Eigen::VectorXd calcElasticRates(const SimTK::State& state) const;
-    /** Sets the tip mobilities and the normal modes so that the beam has elastic coordinates q
-    and rates qdot. */
+    /** Sets the tip mobilities (if it has a tip body) and the normal modes so that the beam has
+    elastic coordinates q and rates qdot. */
     void setElasticState(SimTK::State& state, const Eigen::VectorXd& q,
                          const Eigen::VectorXd& qdot) const;
 
@@ -102,7 +107,8 @@ public:
     SimTK::Transform calcBeamFrameInGround(const SimTK::State& state) const;
     /** The tip body's pose in the beam frame B: the deformed tip section relative to the root
     (Position stage). The tip body's frame is the tip section's, origin on its axis point; its
-    pose in Ground is getTipBody().getBodyTransform(). */
+    pose in Ground is getTipBody().getBodyTransform(). Without a tip body, the tip section's
+    pose (calcSectionTransformInGround at x = L, relative to B). */
     SimTK::Transform calcTipTransformInBeamFrame(const SimTK::State& state) const;
     /** The tip body's rotation relative to the beam frame B as a rotation vector (angle times
     unit axis, the log map), in B (Position stage). It is the model's vartheta(L) to third order
@@ -113,6 +119,9 @@ public:
     SimTK::Real calcTipTwist(const SimTK::State& state) const;
     /** Deformed section at x in [0, L]: axis point and orientation, in Ground. */
     SimTK::Transform calcSectionTransformInGround(const SimTK::State& state, double x) const;
+    /** Velocity in Ground of the deformed section's axis point at x in [0, L] (Velocity stage):
+    the frame's motion carried to the point plus the elastic rate. */
+    SimTK::Vec3 calcSectionVelocityInGround(const SimTK::State& state, double x) const;
     SimTK::Real calcStrainEnergy(const SimTK::State& state) const;
     /** Internal loads at station x in [0, L] from the elastic strains
     (ReducedBeam::calcSectionLoads): what the part beyond x exerts on the part before it,

@@ -16,8 +16,9 @@ namespace flexbeam {
 
 /** N beams in series, a substructured beam (paper §3.2): the beam's properties are split into
 N equal lengths, each reduced with the same options, beam i+1 clamped to the tip body of beam
-i. The first beam is placed like a single FlexibleBeam. ReductionBasis::FreeTipModes applies to
-the last beam only; the others carry the next beam on their tips and use CraigBampton. */
+i. The first beam is placed like a single FlexibleBeam. ReductionBasis::FreeTipModes and
+CantileverModes apply to the last beam only; the others carry the next beam on their tips and
+use CraigBampton. With CantileverModes the last beam has no tip body (getTipBody throws). */
 class FlexibleBeamSeries {
 public:
     FlexibleBeamSeries(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,
@@ -35,9 +36,8 @@ public:
     const SimTK::MobilizedBody& getTipBody() const { return beams_.back().getTipBody(); }
     SimTK::MobilizedBody& updTipBody() { return beams_.back().updTipBody(); }
 
-    /** The last tip body's pose in the first beam's frame (the root section's; Position
-    stage): the whole series' deflection, as FlexibleBeam::calcTipTransformInBeamFrame is one
-    beam's. */
+    /** The last tip's pose in the first beam's frame (the root section's; Position stage): the
+    whole series' deflection, as FlexibleBeam::calcTipTransformInBeamFrame is one beam's. */
     SimTK::Transform calcTipTransformInRootFrame(const SimTK::State& state) const;
     /** The last tip section's rotation relative to the root as a rotation vector (angle times
     unit axis) in the first beam's frame (Position stage). */

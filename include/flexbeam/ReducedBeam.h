@@ -10,7 +10,8 @@ section; docs/theory.md §10). Its elastic coordinates are
 qbar = (qbar_b, qbar_n): the tip node's boundary coordinates (Spatial: u, v, w, phi, theta2,
 theta3 = translation and small-rotation vector of the tip section; Planar: u, v, theta3) and k
 normal coordinates (Craig-Bampton's fixed-interface modes, or those of the free-tip basis,
-ReductionBasis). The root is clamped to B.
+ReductionBasis); in the cantilever-mode basis the k normal coordinates alone (no qbar_b). The
+root is clamped to B.
 
 The only approximation beyond the finite-element discretization and its reduction is the field's:
 the displacement of every material point is the paper's second-order expansion (eq. 14),
@@ -87,7 +88,8 @@ public:
     double getLength() const;
     double getMass() const;
     int getNumCoordinates() const;          ///< n = boundary + normal modes
-    int getNumBoundaryCoordinates() const;  ///< 6 (Spatial) or 3 (Planar)
+    /** 6 (Spatial) or 3 (Planar); 0 in ReductionBasis::CantileverModes. */
+    int getNumBoundaryCoordinates() const;
     int getNumNormalModes() const;
 
     /** Reduced elastic stiffness K, modal mass M_e = ∫rho S^T S and damping D (n x n). */
@@ -106,8 +108,13 @@ public:
     basis the top Ritz value of its subspace, far above the beam's own and rising steeply with
     every mode kept; in the free-tip basis the beam's own (docs/theory.md §11). */
     Eigen::VectorXd calcClampedFrequencies(int count) const;
-    /** The coordinates free to vibrate: getNumCoordinates(), less the axial one if inextensible. */
+    /** The coordinates free to vibrate: getNumCoordinates(), less the axial boundary coordinate
+    if holdsAxialBoundaryCoordinate(). */
     int getNumClampedFrequencies() const;
+    /** Inextensible with boundary coordinates: the axial one, qbar_b's first, is held at zero
+    (by the FlexibleBeam's constraint, theory §9). A cantilever-mode beam has no such coordinate
+    (its modes have no axial content), so nothing is held. */
+    bool holdsAxialBoundaryCoordinate() const;
 
     /** Deformed section at x in [0, L]. */
     SectionPose calcSectionPose(double x, const Eigen::VectorXd& q) const;
@@ -125,14 +132,16 @@ public:
     Eigen::Vector3d calcMaterialPoint(double x, double y, double z, const Eigen::VectorXd& q) const;
 
     /** Physical tip pose P(qbar) = qbar_b + h(qbar) (theory §4.3): Spatial (translation of the
-    tip section centroid, rotation vector vartheta(L)); Planar (t_x, t_y, vartheta_3). */
+    tip section centroid, rotation vector vartheta(L)); Planar (t_x, t_y, vartheta_3). In the
+    cantilever-mode basis P is the modes' tip displacement, linear part included. */
     Eigen::VectorXd calcTipPose(const Eigen::VectorXd& q) const;
-    /** dP/dqbar (nb x n). */
+    /** dP/dqbar (6 or 3 x n). */
     Eigen::MatrixXd calcTipPoseJacobian(const Eigen::VectorXd& q) const;
     /** d^2 P_j / dqbar^2 (n x n, constant: P is quadratic). */
     Eigen::MatrixXd getTipPoseHessian(int j) const;
     /** Solves P(qbar_b, qbar_n) = tipPose for qbar_b by Newton's method to round-off. Throws
-    std::runtime_error if the deformation is too large for the map to be inverted. */
+    std::runtime_error if the deformation is too large for the map to be inverted, and
+    std::invalid_argument for a beam without boundary coordinates (CantileverModes). */
     Eigen::VectorXd solveBoundaryCoordinates(const Eigen::VectorXd& tipPose,
                                              const Eigen::VectorXd& normalModes) const;
 
@@ -140,14 +149,15 @@ public:
     (theory §4.4): Planar (vartheta3, t1, t2) for MobilizedBody::Planar; Spatial body-fixed
     X-Y-Z angles then translation for MobilizedBody::Bushing. Quadratic in q. */
     Eigen::VectorXd calcMobilizerTipPose(const Eigen::VectorXd& q) const;
-    /** Its Jacobian (nb x n). */
+    /** Its Jacobian (6 or 3 x n). */
     Eigen::MatrixXd calcMobilizerTipPoseJacobian(const Eigen::VectorXd& q) const;
     /** Its Hessian d^2 p_j / dq^2 (n x n, constant). */
     Eigen::MatrixXd getMobilizerTipPoseHessian(int j) const;
     /** (qdot^T H_j qdot)_j: d^2 p/dt^2 along a motion with qddot = 0. */
     Eigen::VectorXd calcMobilizerTipPoseCurvature(const Eigen::VectorXd& qdot) const;
     /** Solves calcMobilizerTipPose(qbar_b, qbar_n) = mobilizerPose for qbar_b (Newton, to
-    round-off); throws std::runtime_error when the deformation is too large to invert. */
+    round-off); throws std::runtime_error when the deformation is too large to invert, and
+    std::invalid_argument for a beam without boundary coordinates (CantileverModes). */
     Eigen::VectorXd solveBoundaryFromMobilizerTipPose(const Eigen::VectorXd& mobilizerPose,
                                                       const Eigen::VectorXd& normalModes) const;
     /** m c(q): the first mass moment about the beam frame's origin, in the beam frame. */

@@ -94,6 +94,39 @@ BoundaryFirstBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalM
     return reduceCraigBampton(mesh, options);
 }
 
+SelectedModes selectNormalModes(const FiniteElementMesh& mesh, const std::vector<int>& modal,
+                                const ReductionOptions& options) {
+    const bool lowest = options.modeSelection == ModeSelection::Lowest;
+    const int N = mesh.getNumFreeDofs(), nm = int(modal.size());
+    SelectedModes selected;
+    selected.shapes.resize(N, 0);
+    if (nm == 0) {
+        if (!lowest && options.modeSelection == ModeSelection::PerFamily)
+            selectModes({}, Eigen::VectorXd(), options);  // names the family that cannot be had
+        return selected;
+    }
+    const Eigen::MatrixXd Mmm = principalSubmatrix(mesh.getMassMatrix(), modal);
+    const Eigen::MatrixXd Kmm = principalSubmatrix(mesh.getStiffnessMatrix(), modal);
+    const Modes modes =
+        lowest ? lowestModes(Mmm, Kmm, options.normalModes, "ReductionOptions.normalModes")
+               : allModesWithMass(Mmm, Kmm, "ReductionOptions.modeSelection");
+    Eigen::MatrixXd all = Eigen::MatrixXd::Zero(N, modes.frequencies.size());
+    for (int a = 0; a < nm; ++a) all.row(modal[a]) = modes.shapes.row(a);
+    std::vector<ModeFamily> families;
+    for (int i = 0; i < all.cols(); ++i) families.push_back(classifyModeFamily(mesh, all.col(i)));
+    std::vector<int> chosen(all.cols());
+    for (int i = 0; i < int(chosen.size()); ++i) chosen[i] = i;
+    if (!lowest) chosen = selectModes(families, modes.frequencies, options);
+    selected.shapes.resize(N, int(chosen.size()));
+    selected.frequencies.resize(int(chosen.size()));
+    for (std::size_t c = 0; c < chosen.size(); ++c) {
+        selected.shapes.col(int(c)) = all.col(chosen[c]);
+        selected.frequencies(int(c)) = modes.frequencies(chosen[c]);
+        selected.families.push_back(families[chosen[c]]);
+    }
+    return selected;
+}
+
 BoundaryFirstBasis reduceCraigBampton(const FiniteElementMesh& mesh,
                                      const ReductionOptions& options) {
     const bool inextensible = options.axial == AxialModel::Inextensible;
@@ -116,43 +149,21 @@ BoundaryFirstBasis reduceCraigBampton(const FiniteElementMesh& mesh,
             std::to_string(normalModes) +
             ". Use more elements or fewer modes.");
 
-    // The tip node is the last block of the free coordinates: interior = [0, ni).
-    const Eigen::MatrixXd& M = mesh.getMassMatrix();
+    // The tip node is the last block of the free coordinates: interior = [0, ni). The
+    // fixed-interface modes are columns over the free coordinates, zero on the tip.
     const Eigen::MatrixXd& K = mesh.getStiffnessMatrix();
-    const Eigen::MatrixXd Kii = K.topLeftCorner(ni, ni), Kib = K.topRightCorner(ni, nb);
-
+    const SelectedModes fixedInterface = selectNormalModes(mesh, modal, options);
     BoundaryFirstBasis basis;
     basis.numBoundary = nb;
-    // The fixed-interface modes, as columns over the free coordinates (zero on the tip).
-    Eigen::MatrixXd shapes(N, 0);
-    if (ni > 0) {
-        const Eigen::MatrixXd Mmm = principalSubmatrix(M, modal), Kmm = principalSubmatrix(K, modal);
-        const Modes fixedInterface =
-            lowest ? lowestModes(Mmm, Kmm, normalModes, "ReductionOptions.normalModes")
-                   : allModesWithMass(Mmm, Kmm, "ReductionOptions.modeSelection");
-        Eigen::MatrixXd all = Eigen::MatrixXd::Zero(N, fixedInterface.frequencies.size());
-        for (int a = 0; a < nm; ++a) all.row(modal[a]) = fixedInterface.shapes.row(a);
-        std::vector<ModeFamily> families;
-        for (int i = 0; i < all.cols(); ++i) families.push_back(classifyModeFamily(mesh, all.col(i)));
-        std::vector<int> chosen(all.cols());
-        for (int i = 0; i < int(chosen.size()); ++i) chosen[i] = i;
-        if (!lowest) chosen = selectModes(families, fixedInterface.frequencies, options);
-        shapes.resize(N, int(chosen.size()));
-        basis.normalModeFrequencies.resize(int(chosen.size()));
-        for (std::size_t c = 0; c < chosen.size(); ++c) {
-            shapes.col(int(c)) = all.col(chosen[c]);
-            basis.normalModeFrequencies(int(c)) = fixedInterface.frequencies(chosen[c]);
-            basis.normalModeFamilies.push_back(families[chosen[c]]);
-        }
-    } else if (!lowest && options.modeSelection == ModeSelection::PerFamily) {
-        selectModes({}, Eigen::VectorXd(), options);  // names the family that cannot be had
-    }
-    const int n = nb + int(shapes.cols());
+    basis.normalModeFrequencies = fixedInterface.frequencies;
+    basis.normalModeFamilies = fixedInterface.families;
+    const int n = nb + int(fixedInterface.shapes.cols());
     basis.transformation.setZero(N, n);
     basis.transformation.bottomLeftCorner(nb, nb).setIdentity();
     if (ni > 0) {
-        basis.transformation.topLeftCorner(ni, nb) = -Kii.llt().solve(Kib);  // constraint modes
-        basis.transformation.rightCols(n - nb) = shapes;
+        basis.transformation.topLeftCorner(ni, nb) =
+            -K.topLeftCorner(ni, ni).llt().solve(K.topRightCorner(ni, nb));  // constraint modes
+        basis.transformation.rightCols(n - nb) = fixedInterface.shapes;
     }
     projectMeshMatrices(mesh, basis);
     return basis;

@@ -46,6 +46,18 @@ void projectMeshMatrices(const FiniteElementMesh& mesh, BoundaryFirstBasis& basi
 the largest share of its kinetic energy x^T M x (theory §4.3). */
 ModeFamily classifyModeFamily(const FiniteElementMesh& mesh, const Eigen::VectorXd& x);
 
+/** Normal modes of the mesh with only the free coordinates `modal` moving (the others held at
+zero), as `options` selects them (the normalModes lowest, ModeSelection::PerFamily or
+BelowFrequency): columns over all the free coordinates, mass-normalized, in ascending
+frequency. Throws std::invalid_argument when the mesh lacks a family's modes. */
+struct SelectedModes {
+    Eigen::MatrixXd shapes;
+    Eigen::VectorXd frequencies;  ///< [rad/s]
+    std::vector<ModeFamily> families;
+};
+SelectedModes selectNormalModes(const FiniteElementMesh& mesh, const std::vector<int>& modal,
+                                const ReductionOptions& options);
+
 /** The modes `options` selects (normalModes, modeSelection and its parameters). With
 AxialModel::Inextensible, the fixed-interface modes are those of the mesh with every axial
 coordinate held at zero, so no normal mode has axial content (theory §9); the boundary

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "CantileverModes.h"
 #include "FreeTipModes.h"
 #include "InertiaEvaluation.h"
 #include "GaussQuadrature.h"
@@ -47,16 +48,30 @@ const ReductionOptions& validated(const ReductionOptions& options) {
                 "ReductionOptions.modeSelection must be Lowest, PerFamily or BelowFrequency");
     }
     if (options.basis != ReductionBasis::CraigBampton &&
-        options.basis != ReductionBasis::FreeTipModes)
-        throw std::invalid_argument("ReductionOptions.basis must be CraigBampton or FreeTipModes");
+        options.basis != ReductionBasis::FreeTipModes &&
+        options.basis != ReductionBasis::CantileverModes)
+        throw std::invalid_argument(
+            "ReductionOptions.basis must be CraigBampton, FreeTipModes or CantileverModes");
     return options;
 }
 
 model::BoundaryFirstBasis reduce(const model::FiniteElementMesh& mesh,
                                  const ReductionOptions& options) {
-    return options.basis == ReductionBasis::FreeTipModes
-               ? model::reduceFreeTipModes(mesh, options)
-               : model::reduceCraigBampton(mesh, options);
+    switch (options.basis) {
+        case ReductionBasis::FreeTipModes: return model::reduceFreeTipModes(mesh, options);
+        case ReductionBasis::CantileverModes: return model::reduceCantileverModes(mesh, options);
+        default: return model::reduceCraigBampton(mesh, options);
+    }
+}
+
+/** A beam reduced with ReductionBasis::CantileverModes has no boundary coordinates to solve
+for. */
+void requireBoundary(const ReducedBeam& beam, const char* call) {
+    if (beam.getNumBoundaryCoordinates() == 0)
+        throw std::invalid_argument(std::string(call) +
+                                    ": the beam has no boundary coordinates (it is reduced with "
+                                    "ReductionBasis::CantileverModes); its tip pose follows "
+                                    "from its modes alone (calcTipPose)");
 }
 
 /** Every number given to a ReducedBeam call: finite and within +-kMaxMagnitude. */
@@ -160,7 +175,11 @@ const Eigen::VectorXd& ReducedBeam::getNormalModeFrequencies() const {
 }
 
 int ReducedBeam::getNumClampedFrequencies() const {
-    return getNumCoordinates() - (getOptions().axial == AxialModel::Inextensible ? 1 : 0);
+    return getNumCoordinates() - (holdsAxialBoundaryCoordinate() ? 1 : 0);
+}
+
+bool ReducedBeam::holdsAxialBoundaryCoordinate() const {
+    return getOptions().axial == AxialModel::Inextensible && getNumBoundaryCoordinates() > 0;
 }
 
 Eigen::VectorXd ReducedBeam::calcClampedFrequencies(int count) const {
@@ -171,7 +190,8 @@ Eigen::VectorXd ReducedBeam::calcClampedFrequencies(int count) const {
                                     "] (the reduced coordinates free to vibrate); got " +
                                     std::to_string(count));
     // An inextensible beam holds its axial boundary coordinate (qbar_b's first, theory §9) at
-    // zero, which removes that coordinate from the clamped vibrations.
+    // zero, which removes that coordinate from the clamped vibrations (a cantilever-mode beam
+    // has none: its modes have no axial content).
     return model::lowestModes(getModalMassMatrix().bottomRightCorner(available, available),
                               getStiffnessMatrix().bottomRightCorner(available, available),
                               count, "calcClampedFrequencies count")
@@ -244,14 +264,15 @@ Eigen::MatrixXd ReducedBeam::calcTipPoseJacobian(const Eigen::VectorXd& q) const
 }
 
 Eigen::MatrixXd ReducedBeam::getTipPoseHessian(int j) const {
-    if (j < 0 || j >= getNumBoundaryCoordinates())
-        throw std::invalid_argument("getTipPoseHessian: j must be in [0, " +
-                                    std::to_string(getNumBoundaryCoordinates()) + ")");
+    const int components = impl_->tipPose.getNumBoundary();
+    if (j < 0 || j >= components)
+        throw std::invalid_argument("getTipPoseHessian: j must be in [0, " + std::to_string(components) + ")");
     return impl_->tipPose.hessian(j);
 }
 
 Eigen::VectorXd ReducedBeam::solveBoundaryCoordinates(const Eigen::VectorXd& tipPose,
                                                       const Eigen::VectorXd& normalModes) const {
+    requireBoundary(*this, "solveBoundaryCoordinates");
     requireSize(tipPose, getNumBoundaryCoordinates(), "solveBoundaryCoordinates: tipPose");
     requireSize(normalModes, getNumNormalModes(), "solveBoundaryCoordinates: normalModes");
     return impl_->tipPose.solveBoundary(tipPose, normalModes);
@@ -268,9 +289,9 @@ Eigen::MatrixXd ReducedBeam::calcMobilizerTipPoseJacobian(const Eigen::VectorXd&
 }
 
 Eigen::MatrixXd ReducedBeam::getMobilizerTipPoseHessian(int j) const {
-    if (j < 0 || j >= getNumBoundaryCoordinates())
-        throw std::invalid_argument("getMobilizerTipPoseHessian: j must be in [0, " +
-                                    std::to_string(getNumBoundaryCoordinates()) + ")");
+    const int components = impl_->tipPose.getNumBoundary();
+    if (j < 0 || j >= components)
+        throw std::invalid_argument("getMobilizerTipPoseHessian: j must be in [0, " + std::to_string(components) + ")");
     return impl_->mobilizerTipPose.hessian(j);
 }
 
@@ -281,6 +302,7 @@ Eigen::VectorXd ReducedBeam::calcMobilizerTipPoseCurvature(const Eigen::VectorXd
 
 Eigen::VectorXd ReducedBeam::solveBoundaryFromMobilizerTipPose(
     const Eigen::VectorXd& mobilizerPose, const Eigen::VectorXd& normalModes) const {
+    requireBoundary(*this, "solveBoundaryFromMobilizerTipPose");
     requireSize(mobilizerPose, getNumBoundaryCoordinates(),
                 "solveBoundaryFromMobilizerTipPose: mobilizerPose");
     requireSize(normalModes, getNumNormalModes(), "solveBoundaryFromMobilizerTipPose: normalModes");

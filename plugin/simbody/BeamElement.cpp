@@ -58,7 +58,7 @@ BeamElement::BeamElement(const ReducedBeam& model, const SimTK::MobilizedBody& f
                          double shareInertia)
     : model_(model), frame_(frameBody), X_FB_(X_FB),
       shareMass_(shareMass), shareInertia_(shareInertia), frameBodyIsShare_(frameBodyIsShare),
-      inextensible_(model.getOptions().axial == AxialModel::Inextensible) {
+      inextensible_(model.holdsAxialBoundaryCoordinate()) {
     // Drift of the inextensibility constraint decays at the beam's own slowest rate, so the
     // stabilization adds nothing faster than the dynamics it accompanies (simbody.md §3.5).
     if (inextensible_) stabilizationRate_ = model_.calcClampedFrequencies(1)(0);
@@ -66,9 +66,25 @@ BeamElement::BeamElement(const ReducedBeam& model, const SimTK::MobilizedBody& f
 
 void BeamElement::setTipBody(const SimTK::MobilizedBody& tip) {
     tip_ = tip;
+    hasTip_ = true;
     // The tip body's share is expressed through F and the tip mobilities (addMassShares), so
     // the interface is F's acceleration and the tip mobilities only.
     interface_.bodies = {frame_.getMobilizedBodyIndex()};
+}
+
+void BeamElement::setWithoutTipBody() {
+    hasTip_ = false;
+    interface_.bodies = {frame_.getMobilizedBodyIndex()};  // F's acceleration only
+}
+
+const SimTK::MobilizedBody& BeamElement::getTipBody() const {
+    if (!hasTip_)
+        throw std::invalid_argument(
+            "FlexibleBeam: this beam has no tip body (it is reduced with "
+            "ReductionBasis::CantileverModes, whose coordinates are its modes alone); reduce it "
+            "with ReductionBasis::CraigBampton or FreeTipModes to join something to its tip, or "
+            "read its tip with FlexibleBeam::calcTipTransformInBeamFrame");
+    return tip_;
 }
 
 void BeamElement::checkTopology(const SimTK::MultibodySystem& system) const {
@@ -76,7 +92,7 @@ void BeamElement::checkTopology(const SimTK::MultibodySystem& system) const {
         throw std::invalid_argument(
             "FlexibleBeam: its frame body belongs to another MultibodySystem than its "
             "FlexibleBeamSubsystem; build the beam on a body of the subsystem's system");
-    if (model_.getOptions().basis == ReductionBasis::FreeTipModes)
+    if (hasTip_ && model_.getOptions().basis == ReductionBasis::FreeTipModes)
         warnIfFreeTipIsLoaded(system.getMatterSubsystem());
 }
 
@@ -117,6 +133,7 @@ void BeamElement::warnIfFreeTipIsLoaded(const SimTK::SimbodyMatterSubsystem& mat
 
 void BeamElement::resolveInterface(const SimTK::State& state) {
     interface_.mobilities.clear();
+    if (!hasTip_) return;
     const SimTK::UIndex first = tip_.getFirstUIndex(state);
     for (int i = 0; i < tip_.getNumU(state); ++i)
         interface_.mobilities.push_back(SimTK::UIndex(first + i));
@@ -192,14 +209,21 @@ void BeamElement::computeElastic(const SimTK::State& state, const Eigen::VectorX
     const auto tipQ = [&](int i) { return state.getQ()[tipFirstQ_ + i]; };
     const auto tipU = [&](int i) { return state.getU()[interface_.mobilities[i]]; };
     if (stage < SimTK::Stage::Velocity) {
-        Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> p(nb);
-        for (int i = 0; i < nb; ++i) p(i) = tipQ(i);
         e.q.resize(n);
         e.q.tail(k) = z.head(k);
+        if (nb == 0) return;  // the modes are all the coordinates
+        Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> p(nb);
+        for (int i = 0; i < nb; ++i) p(i) = tipQ(i);
         e.q.head(nb) = model_.solveBoundaryFromMobilizerTipPose(p, z.head(k));
         return;
     }
     e.q = calcElastic(state, z, SimTK::Stage::Position).q;  // the Newton solve, done once
+    if (nb == 0) {  // Gamma = I, gamma = 0
+        e.qdot = z.tail(k);
+        e.Gamma.setIdentity(n, n);
+        e.gamma.setZero(n);
+        return;
+    }
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> JbInverse;
     calcCoordinateJacobian(e.q, e.Gamma, JbInverse);
     e.qdot.resize(n);
@@ -215,6 +239,11 @@ void BeamElement::calcCoordinateJacobian(const Eigen::VectorXd& q, Eigen::Matrix
                                          SmallMatrix& JbInverse) const {
     // P(qbar_b, qbar_n) = p (the mobilizer's q): d qbar_b = Jb^-1 (dp - Jn d qbar_n).
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes(), n = nb + k;
+    if (nb == 0) {
+        Gamma.setIdentity(n, n);
+        JbInverse.resize(0, 0);
+        return;
+    }
     const Eigen::MatrixXd J = model_.calcMobilizerTipPoseJacobian(q);
     // Fixed-size inverses: nb is 3 (Planar) or 6 (Spatial).
     if (nb == 3) JbInverse = Eigen::Matrix3d(J.leftCols<3>()).inverse();
@@ -227,13 +256,17 @@ void BeamElement::calcCoordinateJacobian(const Eigen::VectorXd& q, Eigen::Matrix
 
 void BeamElement::calcMobilities(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot,
                                  SimTK::Vector& p, SimTK::Vector& pdot, Eigen::VectorXd& z) const {
+    const int k = model_.getNumNormalModes();
+    z.resize(2 * k);
+    z << q.tail(k), qdot.tail(k);
+    if (!hasTip_) {
+        p.resize(0), pdot.resize(0);
+        return;
+    }
     const Eigen::VectorXd pose = model_.calcMobilizerTipPose(q);
     const Eigen::VectorXd rate = model_.calcMobilizerTipPoseJacobian(q) * qdot;
     p.resize(int(pose.size())), pdot.resize(int(pose.size()));
     for (int i = 0; i < pose.size(); ++i) p[i] = pose(i), pdot[i] = rate(i);
-    const int k = model_.getNumNormalModes();
-    z.resize(2 * k);
-    z << q.tail(k), qdot.tail(k);
 }
 
 BeamElement::CondensedEquations BeamElement::condenseModes(const SimTK::State& state,
@@ -306,8 +339,10 @@ double BeamElement::calcTipRotation(const Eigen::VectorXd& q) const {
 
 std::string BeamElement::describe() const {
     return "FlexibleBeam on frame body MobilizedBodyIndex " +
-           std::to_string(int(frame_.getMobilizedBodyIndex())) + ", tip body MobilizedBodyIndex " +
-           std::to_string(int(tip_.getMobilizedBodyIndex()));
+           std::to_string(int(frame_.getMobilizedBodyIndex())) +
+           (hasTip_ ? ", tip body MobilizedBodyIndex " +
+                          std::to_string(int(tip_.getMobilizedBodyIndex()))
+                    : std::string(", without tip body"));
 }
 
 void BeamElement::checkValidity(const SimTK::State& state, const Eigen::VectorXd& z,
@@ -316,7 +351,7 @@ void BeamElement::checkValidity(const SimTK::State& state, const Eigen::VectorXd
     // Planar: the tip mobilizer's angle is vartheta3 itself (TipPoseMap::inMobilizerCoordinates),
     // so the check costs nothing per evaluation; Spatial: from the tip pose.
     const double rotation =
-        model_.getOptions().variant == BeamVariant::Planar
+        model_.getOptions().variant == BeamVariant::Planar && hasTip_
             ? std::abs(state.getQ()[tipFirstQ_])
             : calcTipRotation(calcElastic(state, z, SimTK::Stage::Position).q);
     const double t = state.getTime();
@@ -445,8 +480,10 @@ void BeamElement::projectConstraints(SimTK::State& state, const Eigen::VectorXd&
 }
 
 std::vector<const SimTK::MobilizedBody*> BeamElement::getShareBodies() const {
-    if (frameBodyIsShare_) return {&frame_, &tip_};
-    return {&tip_};
+    std::vector<const SimTK::MobilizedBody*> bodies;
+    if (frameBodyIsShare_) bodies.push_back(&frame_);
+    if (hasTip_) bodies.push_back(&tip_);
+    return bodies;
 }
 
 void BeamElement::addMassShares(const SimTK::State& state, const ElementContext& context,
@@ -465,6 +502,7 @@ void BeamElement::addMassShares(const SimTK::State& state, const ElementContext&
         lin.inertia.block<3, 3>(3, 3).diagonal().array() -= shareMass_;
         lin.rhs.segment<3>(3) -= shareMass_ * g;
     }
+    if (!hasTip_) return;
     const SimTK::MobilizedBodyIndex tip = tip_.getMobilizedBodyIndex();
     const Eigen::Vector3d p_FT_G =
         toEigen(tip_.getBodyOriginLocation(state) - frame_.getBodyOriginLocation(state));
@@ -560,8 +598,8 @@ bool BeamElement::calcStaticForces(const SimTK::State& state, const ElementConte
         forces.bodies.push_back({body->getMobilizedBodyIndex(),
                                  SimTK::SpatialVec(Vec3(0), -shareMass_ * context.gravity)});
     const Eigen::VectorXd Qy = Gamma.transpose() * Q.tail(n);
-    const SimTK::UIndex firstU = tip_.getFirstUIndex(state);
-    for (int i = 0; i < nb; ++i) forces.mobilities.push_back({SimTK::UIndex(firstU + i), Qy(i)});
+    for (int i = 0; i < nb; ++i)
+        forces.mobilities.push_back({SimTK::UIndex(tip_.getFirstUIndex(state) + i), Qy(i)});
     forces.zPositions = Qy.tail(k);
     if (inextensible_) {
         // ubar_b(p, qbar_n) = 0 fixes the axial mobility p_a: dp_a = -(c_j dp_j + c_n dqbar_n)/c_a

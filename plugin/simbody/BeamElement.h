@@ -41,6 +41,10 @@ public:
                 double shareInertia);
     /** Called once the tip body exists. */
     void setTipBody(const SimTK::MobilizedBody& tip);
+    /** Instead, for a beam without boundary coordinates (ReductionBasis::CantileverModes): its
+    interface is the frame body's acceleration alone and its Z all of its coordinates. */
+    void setWithoutTipBody();
+    bool hasTipBody() const { return hasTip_; }
 
     std::string getName() const override { return "FlexibleBeam"; }
     /** "FlexibleBeam on frame body MobilizedBodyIndex f, tip body t". */
@@ -70,7 +74,8 @@ public:
 
     const ReducedBeam& getModel() const { return model_; }
     const SimTK::MobilizedBody& getFrameBody() const { return frame_; }
-    const SimTK::MobilizedBody& getTipBody() const { return tip_; }
+    /** Throws std::invalid_argument, saying why, for a beam without tip body. */
+    const SimTK::MobilizedBody& getTipBody() const;
     const SimTK::Transform& getX_FB() const { return X_FB_; }
 
     /** Elastic coordinates and rates from the Simbody state and z. */
@@ -153,7 +158,10 @@ private:
     mutable std::mutex rangeWatchMutex_;  // States may be realized in several threads
     mutable RangeWatch rangeWatch_;
     mutable std::atomic<bool> warnedOutOfRange_{false};
+    /** The axial boundary coordinate is held by a constraint (ReducedBeam::
+    holdsAxialBoundaryCoordinate: inextensible, with a tip). */
     bool inextensible_;
+    bool hasTip_ = false;
     struct ElasticCache {
         Elastic elastic;
         Eigen::VectorXd z;  // the element's z the entry was computed from

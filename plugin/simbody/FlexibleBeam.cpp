@@ -73,7 +73,8 @@ FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& f
             "FlexibleBeamSubsystem; build the beam on a body of the subsystem's system");
     element_ = std::make_shared<internal::BeamElement>(
         model, frameBody, X_FB, false, shareMass(model, options), shareInertia(model, options));
-    element_->setTipBody(makeTipBody(frameBody, X_FB, model, options));
+    if (model.getNumBoundaryCoordinates() == 0) element_->setWithoutTipBody();
+    else element_->setTipBody(makeTipBody(frameBody, X_FB, model, options));
     internal::SubsystemAccess::updGuts(beams).adoptElement(element_);
 }
 
@@ -92,7 +93,8 @@ FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, const ReducedBeam& mode
     element_ = std::make_shared<internal::BeamElement>(model, frame, SimTK::Transform(), true,
                                                        shareMass(model, options),
                                                        shareInertia(model, options));
-    element_->setTipBody(makeTipBody(frame, SimTK::Transform(), model, options));
+    if (model.getNumBoundaryCoordinates() == 0) element_->setWithoutTipBody();
+    else element_->setTipBody(makeTipBody(frame, SimTK::Transform(), model, options));
     internal::SubsystemAccess::updGuts(beams).adoptElement(element_);
 }
 
@@ -145,15 +147,17 @@ void FlexibleBeam::setElasticState(SimTK::State& state, const Eigen::VectorXd& q
                                     std::to_string(n) + " entries");
     if (!q.allFinite() || !qdot.allFinite())
         throw std::invalid_argument("FlexibleBeam::setElasticState: q and qdot must be finite");
-    if (getModel().getOptions().axial == AxialModel::Inextensible && (q(0) != 0 || qdot(0) != 0))
+    if (getModel().holdsAxialBoundaryCoordinate() && (q(0) != 0 || qdot(0) != 0))
         throw std::invalid_argument(
             "FlexibleBeam::setElasticState: the beam is inextensible (AxialModel::Inextensible), "
             "so its axial boundary coordinate q(0) and rate qdot(0) must be 0");
     SimTK::Vector p, pdot;
     Eigen::VectorXd z;
     element_->calcMobilities(q, qdot, p, pdot, z);
-    element_->getTipBody().setQFromVector(state, p);
-    element_->getTipBody().setUFromVector(state, pdot);
+    if (element_->hasTipBody()) {
+        element_->getTipBody().setQFromVector(state, p);
+        element_->getTipBody().setUFromVector(state, pdot);
+    }
     element_->setZ(state, z);
 }
 
@@ -162,8 +166,13 @@ SimTK::Transform FlexibleBeam::calcBeamFrameInGround(const SimTK::State& state) 
 }
 
 SimTK::Transform FlexibleBeam::calcTipTransformInBeamFrame(const SimTK::State& state) const {
+    if (!element_->hasTipBody())  // the deformed tip section itself
+        return ~element_->calcBeamFrame(state) *
+               calcSectionTransformInGround(state, getModel().getLength());
     return ~element_->calcBeamFrame(state) * element_->getTipBody().getBodyTransform(state);
 }
+
+bool FlexibleBeam::hasTipBody() const { return element_->hasTipBody(); }
 
 SimTK::Vec3 FlexibleBeam::calcTipRotationVector(const SimTK::State& state) const {
     return internal::toRotationVector(calcTipTransformInBeamFrame(state).R());
@@ -188,6 +197,17 @@ SimTK::Transform FlexibleBeam::calcSectionTransformInGround(const SimTK::State& 
     X_BS.updR().setRotationFromMat33TrustMe(M);
     X_BS.updP() = internal::toVec3(pose.position);
     return element_->calcBeamFrame(state) * X_BS;
+}
+
+SimTK::Vec3 FlexibleBeam::calcSectionVelocityInGround(const SimTK::State& state, double x) const {
+    const ReducedBeam& model = getModel();
+    const Eigen::VectorXd q = calcElasticCoordinates(state), qdot = calcElasticRates(state);
+    const SimTK::Vec3 r_B = internal::toVec3(model.calcSectionPose(x, q).position);
+    const SimTK::Vec3 rdot_B =
+        internal::toVec3(model.calcSectionPoseJacobian(x, q).bottomRows<3>() * qdot);
+    const SimTK::MobilizedBody& frame = element_->getFrameBody();
+    return frame.findStationVelocityInGround(state, element_->getX_FB() * r_B) +
+           element_->calcBeamFrame(state).R() * rdot_B;
 }
 
 SimTK::SpatialVec FlexibleBeam::calcMomentumInGround(const SimTK::State& state) const {

@@ -25,7 +25,7 @@ struct ModeCoordinates {
 
 ModeCoordinates differenceMode(const FlexibleBeam& beam, const SystemLinearization& linearization,
                                const SystemMode& mode) {
-    const SimTK::System& ownSystem = beam.getTipBody().getMatterSubsystem().getSystem();
+    const SimTK::System& ownSystem = beam.getFrameBody().getMatterSubsystem().getSystem();
     if (&ownSystem != &linearization.getBeamSubsystem().getMultibodySystem())
         throw std::invalid_argument(
             "FlexibleBeam: the linearization is of another system than this beam's");

@@ -10,7 +10,8 @@ namespace flexbeam {
 namespace {
 
 /** Piece i of `count`'s reduction: every piece but the last carries the next one on its tip,
-which a free-tip basis cannot bend (ReductionBasis::FreeTipModes), so those use Craig-Bampton. */
+which a free-tip basis cannot bend (ReductionBasis::FreeTipModes) and a cantilever-mode one
+cannot carry (CantileverModes has no tip body), so those use Craig-Bampton. */
 ReductionOptions pieceOptions(const ReductionOptions& options, std::size_t i, std::size_t count) {
     ReductionOptions piece = options;
     if (i + 1 < count) piece.basis = ReductionBasis::CraigBampton;
@@ -59,7 +60,10 @@ const FlexibleBeam& FlexibleBeamSeries::getBeam(int i) const {
 }
 
 SimTK::Transform FlexibleBeamSeries::calcTipTransformInRootFrame(const SimTK::State& state) const {
-    return ~beams_.front().calcBeamFrameInGround(state) * getTipBody().getBodyTransform(state);
+    // Through the last beam's frame, which works whether or not that beam has a tip body.
+    const FlexibleBeam& last = beams_.back();
+    return ~beams_.front().calcBeamFrameInGround(state) * last.calcBeamFrameInGround(state) *
+           last.calcTipTransformInBeamFrame(state);
 }
 
 SimTK::Vec3 FlexibleBeamSeries::calcTipRotationVectorInRootFrame(const SimTK::State& state) const {

@@ -218,7 +218,9 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
     if (options.run.accuracy != 1e-6) configuration += ", acc=" + shortNumber(options.run.accuracy);
     if (options.axial == flexbeam::AxialModel::Dynamic) configuration += ", dynamic axial";
     const bool craigBampton = options.basis == flexbeam::ReductionBasis::CraigBampton;
+    const bool cantilever = options.basis == flexbeam::ReductionBasis::CantileverModes;
     if (craigBampton) configuration += ", Craig-Bampton";
+    if (cantilever) configuration += ", cantilever modes";
     if (options.elementsPerBeam != SpinUpOptions().elementsPerBeam)
         configuration += ", " + std::to_string(options.elementsPerBeam) + " elements";
     Row row{model, configuration,
@@ -227,7 +229,7 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
     row.beams = options.beams, row.modes = options.modes, row.accuracy = options.run.accuracy;
     row.family = std::string(options.linear ? "linear" : "second-order") +
                  (options.axial == flexbeam::AxialModel::Dynamic ? ", dynamic axial" : "") +
-                 (craigBampton ? ", Craig-Bampton" : "") +
+                 (craigBampton ? ", Craig-Bampton" : "") + (cantilever ? ", cantilever modes" : "") +
                  ", " + std::to_string(options.elementsPerBeam) + " elements";
     const auto run = [](const SpinUpOptions& o) { return flexbeam::examples::runSpinUp(o); };
     row.rerun = [options, run](double factor) { run(atAccuracyFactor(options, factor)); };
@@ -698,9 +700,21 @@ void printHeadline(const Settings& given) {
         o.run.accuracy = 1e-4;
         beams.push_back(measureBeam(settings, o, "FlexBeam"));
     }
+    // The last beam in cantilever modes alone, without tip body: 2 + k of them span the
+    // free-tip subspace of k normal modes (the same model, docs/theory.md §12), 1 is the first
+    // bending mode alone.
+    for (const auto& bm : std::vector<std::pair<int, int>>{{1, 1}, {1, 2}, {1, 3}, {1, 4}, {2, 2}}) {
+        SpinUpOptions o = beamOptions(bm.first, bm.second);
+        o.basis = flexbeam::ReductionBasis::CantileverModes;
+        beams.push_back(measureBeam(settings, o, "FlexBeam"));
+        if (bm == std::make_pair(1, 2)) {
+            o.run.accuracy = 1e-4;
+            beams.push_back(measureBeam(settings, o, "FlexBeam"));
+        }
+    }
     std::printf("Headline: spin-up, %.0f s simulated; accuracy 1e-6 unless acc; inextensible axis "
                 "unless 'dynamic axial'; free-tip modes (on the last beam of a series) unless "
-                "'Craig-Bampton'; undamped unless beta (D = beta K, joints c = beta k); %s.\n",
+                "'Craig-Bampton' or 'cantilever modes' (the last beam's modes alone); undamped unless beta (D = beta K, joints c = beta k); %s.\n",
                 settings.duration,
                 settings.reports ? "100 Hz interpolated reports, as the spinup example"
                                  : "the tip observed at the integrator's steps (no reports)");
@@ -709,12 +723,13 @@ void printHeadline(const Settings& given) {
     printRows(join(beams, chains), reference);
 
     RigidBodyOnPin rigidModel;
-    SpinUpOptions coarse = beamOptions(1, 2), fine = beamOptions(1, 2);
+    SpinUpOptions coarse = beamOptions(1, 2), fine = beamOptions(1, 2), modal = beamOptions(1, 4);
     coarse.elementsPerBeam = 8, fine.elementsPerBeam = 64, dynamic.elementsPerBeam = 8;
-    SpinUpModel coarseModel(coarse), fineModel(fine), dynamicModel(dynamic);
+    modal.elementsPerBeam = 8, modal.basis = flexbeam::ReductionBasis::CantileverModes;
+    SpinUpModel coarseModel(coarse), fineModel(fine), dynamicModel(dynamic), modalModel(modal);
     const EvaluationCosts e = secondsPerEvaluation(
         {&rigidModel.system, &coarseModel.updSystem(), &fineModel.updSystem(),
-         &dynamicModel.updSystem()},
+         &dynamicModel.updSystem(), &modalModel.updSystem()},
         settings);
     std::printf("\nOne derivative evaluation against one rigid body on the same prescribed pin:\n");
     for (int i : {1, 2})
@@ -722,6 +737,8 @@ void printHeadline(const Settings& given) {
                     i == 1 ? 8 : 64, 1e6 * e.seconds[i], 1e6 * e.seconds[0], e.ratio[i]);
     std::printf("  1 beam x 2 modes, dynamic axial, 8 elements: %.1f us: ratio %.2f\n",
                 1e6 * e.seconds[3], e.ratio[3]);
+    std::printf("  1 beam x 4 cantilever modes (the same subspace, no tip body), 8 elements: "
+                "%.1f us: ratio %.2f\n", 1e6 * e.seconds[4], e.ratio[4]);
 
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
                 "model's row of least typical time (the median of its runs at %s "
@@ -730,6 +747,15 @@ void printHeadline(const Settings& given) {
                 "segments; either: accuracy 1e-6):\n",
                 describeNearbyFactors().c_str());
     printSpeedRatios(beams, chains, reference, {0.005, 0.002, 0.0005}, 2, settings);
+}
+
+/** The spatial table's name of a basis: "" for Craig-Bampton's. */
+std::string basisTag(flexbeam::ReductionBasis basis) {
+    switch (basis) {
+        case flexbeam::ReductionBasis::FreeTipModes: return ", free-tip";
+        case flexbeam::ReductionBasis::CantileverModes: return ", cantilever";
+        default: return "";
+    }
 }
 
 /** One run of the spatial blade (SpatialBladeSpinUp.h). */
@@ -749,7 +775,8 @@ struct BladeRow {
     std::vector<Nearby> nearby;
     int beams = 0, modes = 0, segments = 0;  ///< the discretization (AccuracyBands.h, Row)
     double accuracy = 1e-6;
-    bool freeTip = false;  ///< FlexBeam in ReductionBasis::FreeTipModes (a family of its own)
+    /** FlexBeam's reduction basis (each a family of its own). */
+    flexbeam::ReductionBasis basis = flexbeam::ReductionBasis::CraigBampton;
     /** The larger relative error of the flap and lag peaks against the reference. */
     double error(double flap, double lag) const { return errorOf(result, flap, lag); }
     static double errorOf(const flexbeam::benchmarks::SpatialBladeResult& r, double flap,
@@ -779,8 +806,8 @@ BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBla
                                        : std::to_string(o.beams) + " beam(s) x " +
                                              std::to_string(o.modes) + " modes";
     row.configuration += ", " + o.run.integrator;
-    row.freeTip = o.segments == 0 && o.basis == flexbeam::ReductionBasis::FreeTipModes;
-    if (row.freeTip) row.configuration += ", free-tip";
+    row.basis = o.basis;
+    if (o.segments == 0) row.configuration += basisTag(o.basis);
     if (o.stiffnessDamping > 0) row.configuration += ", beta=" + shortNumber(o.stiffnessDamping);
     if (o.run.accuracy != 1e-6) row.configuration += ", acc=" + shortNumber(o.run.accuracy);
     return row;
@@ -833,6 +860,17 @@ void compareSpatialBlade(const Settings& given) {
         for (int m : {1, 2, 3}) beams.push_back(beam(1, m, "rkmerson", 0, 1e-6, freeTip));
     beams.push_back(beam(1, 2, "rkmerson", 0, 1e-4, freeTip));
     if (!settings.quick) beams.push_back(beam(2, 2, "rkmerson", 0, 1e-6, freeTip));
+    // Cantilever modes alone, without tip body (docs/theory.md §12): the lowest of the tip-free
+    // blade, 3 being two flap and one lag mode (26, 162, 258 rad/s), with no stiff-plane second
+    // mode (1614 rad/s) for a tip slope; refined by one more mode and by two beams.
+    const flexbeam::ReductionBasis modal = flexbeam::ReductionBasis::CantileverModes;
+    beams.push_back(beam(1, 3, "rkmerson", 0, 1e-4, modal));
+    if (!settings.quick) {
+        for (int m : {3, 4, 5}) beams.push_back(beam(1, m, "rkmerson", 0, 1e-6, modal));
+        beams.push_back(beam(2, 3, "rkmerson", 0, 1e-6, modal));
+        for (double accuracy : kLooseAccuracies)
+            if (accuracy != 1e-4) beams.push_back(beam(1, 3, "rkmerson", 0, accuracy, modal));
+    }
     // The same looser accuracies for both models (kLooseAccuracies), in CPodes for both and in
     // Runge-Kutta-Merson for the beam, whose explicit step accuracy can set.
     if (!settings.quick) {
@@ -875,7 +913,7 @@ void compareSpatialBlade(const Settings& given) {
             r.model = b.model, r.configuration = b.configuration;
             r.states = b.result.states, r.steps = b.result.steps, r.runs = b.runs;
             r.seconds = b.seconds, r.rerun = b.rerun;
-            r.family = b.freeTip ? family + ", free-tip" : family;
+            r.family = family + (b.segments == 0 ? basisTag(b.basis) : std::string());
             r.beams = b.beams, r.modes = b.modes, r.segments = b.segments, r.accuracy = b.accuracy;
             r.errorGiven = true, r.givenError = b.error(flap, lag);
             for (const BladeRow::Nearby& n : b.nearby) {

@@ -3,6 +3,7 @@
 
 // Helpers shared by the tests of the Simbody element.
 
+#include <gtest/gtest.h>
 #include <Simbody.h>
 
 #include <memory>
@@ -51,6 +52,24 @@ struct FlexiblePendulum : BeamTestSystem {
     std::unique_ptr<FlexibleBeam> beam;
     SimTK::State state;
 };
+
+/** Integrates the undamped pendulum for 1 s at accuracy 1e-10, expecting its energy kept to
+1e-7 and the coupling residual below 1e-8 every 0.1 s, and that the beam does deform. */
+inline void expectPendulumConservesEnergy(FlexiblePendulum& p) {
+    SimTK::RungeKuttaMersonIntegrator integrator(p.system);
+    integrator.setAccuracy(1e-10);
+    integrator.initialize(p.state);
+    p.system.realize(integrator.getState(), SimTK::Stage::Dynamics);
+    const double e0 = p.beams.calcEnergy(integrator.getState());
+    for (double t = 0.1; t <= 1.0 + 1e-12; t += 0.1) {
+        advanceTo(integrator, t);
+        const SimTK::State& s = integrator.getState();
+        p.system.realize(s, SimTK::Stage::Acceleration);
+        EXPECT_LT(p.beams.getCouplingResidual(s), 1e-8) << "t=" << t;
+        EXPECT_NEAR(p.beams.calcEnergy(s) / e0, 1, 1e-7) << "t=" << t;
+    }
+    EXPECT_GT(p.beam->calcStrainEnergy(integrator.getState()), 1e-4);  // it does deform
+}
 
 /** A soft, heavy-sectioned beam (scaled stiffness): every mode stays below a few hundred rad/s
 so that explicit integration is quick; scale up for the stiff (rigid) limit. */

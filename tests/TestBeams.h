@@ -6,8 +6,11 @@
 
 #include <Eigen/Dense>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "flexbeam/BeamSection.h"
+#include "flexbeam/ReducedBeam.h"
 
 namespace flexbeam {
 namespace test {
@@ -39,6 +42,17 @@ inline Eigen::VectorXd randomVector(int n, double scale, unsigned seed) {
     Eigen::VectorXd v(n);
     for (int i = 0; i < n; ++i) v(i) = scale * dist(gen);
     return v;
+}
+
+/** The message of the std::invalid_argument that reducing a 1 m beam of distinctSection()
+with `o` throws, or "no exception". */
+inline std::string reductionError(const ReductionOptions& o) {
+    try {
+        ReducedBeam(1.0, distinctSection(), o);
+    } catch (const std::invalid_argument& e) {
+        return std::string(e.what());
+    }
+    return std::string("no exception");
 }
 
 }  // namespace test

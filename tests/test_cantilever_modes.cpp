@@ -171,14 +171,7 @@ TEST(CantileverModes, ModesPerFamilyAndBelowFrequency) {
 }
 
 TEST(CantileverModes, ClearErrors) {
-    const auto message = [](const ReductionOptions& o) {
-        try {
-            ReducedBeam(1.0, test::distinctSection(), o);
-        } catch (const std::invalid_argument& e) {
-            return std::string(e.what());
-        }
-        return std::string("no exception");
-    };
+    const auto message = test::reductionError;
     ReductionOptions o = cantilever(0, BeamVariant::Planar, AxialModel::Inextensible);
     EXPECT_NE(message(o).find("normalModes must be in [1, "), std::string::npos) << message(o);
     o = cantilever(100, BeamVariant::Planar, AxialModel::Inextensible);

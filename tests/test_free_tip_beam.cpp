@@ -30,19 +30,7 @@ TEST(FreeTipBeam, UndampedPendulumConservesEnergy) {
     for (BeamVariant variant : {BeamVariant::Spatial, BeamVariant::Planar})
         for (AxialModel axial : {AxialModel::Inextensible, AxialModel::Dynamic}) {
             test::FlexiblePendulum p(test::softSection(1), freeTip(variant, axial));
-            RungeKuttaMersonIntegrator integrator(p.system);
-            integrator.setAccuracy(1e-10);
-            integrator.initialize(p.state);
-            p.system.realize(integrator.getState(), Stage::Dynamics);
-            const double e0 = p.beams.calcEnergy(integrator.getState());
-            for (double t = 0.1; t <= 1.0 + 1e-12; t += 0.1) {
-                test::advanceTo(integrator, t);
-                const State& s = integrator.getState();
-                p.system.realize(s, Stage::Acceleration);
-                EXPECT_LT(p.beams.getCouplingResidual(s), 1e-8) << "t=" << t;
-                EXPECT_NEAR(p.beams.calcEnergy(s) / e0, 1, 1e-7) << "t=" << t;
-            }
-            EXPECT_GT(p.beam->calcStrainEnergy(integrator.getState()), 1e-4);  // it does deform
+            test::expectPendulumConservesEnergy(p);
         }
 }
 

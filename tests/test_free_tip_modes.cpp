@@ -183,14 +183,7 @@ TEST(FreeTipModes, TipLoadsAreRepresentedCloselyButNotExactly) {
 }
 
 TEST(FreeTipModes, ClearErrors) {
-    const auto message = [](const ReductionOptions& o) {
-        try {
-            ReducedBeam(1.0, test::distinctSection(), o);
-        } catch (const std::invalid_argument& e) {
-            return std::string(e.what());
-        }
-        return std::string("no exception");
-    };
+    const auto message = test::reductionError;
     ReductionOptions o = freeTip(2);
     o.modeSelection = ModeSelection::PerFamily;
     o.modesPerFamily = {0, 1, 1, 0};

@@ -88,7 +88,8 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
         series.reset(new FlexibleBeamSeries(beams, hub, X_HB,
                                             BeamDefinition::uniform(kLength, bladeSection(), damping),
                                             o.beams, reduction));
-        // A cantilever-mode blade has no tip body: its tip section is read from the beam.
+        // A cantilever-mode blade has no tip body: its tip section is read from the beam. A tip
+        // body is still read directly (cheaper, and the published rows observe it so).
         if (series->getBeam(series->size() - 1).hasTipBody()) tip = series->getTipBody();
     }
     const FlexibleBeam* tipless =

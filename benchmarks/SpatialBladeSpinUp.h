@@ -38,7 +38,8 @@ struct SpatialBladeOptions {
     int segments = 0;  ///< > 0: the rigid chain of that many segments; 0: FlexBeam
     int beams = 1;     ///< FlexBeam: beams in series
     int modes = 2;     ///< FlexBeam: normal modes per beam
-    /** FlexBeam: the reduction basis (FreeTipModes on the last beam only, FlexibleBeamSeries). */
+    /** FlexBeam: the reduction basis (FreeTipModes or CantileverModes on the last beam only,
+    FlexibleBeamSeries). */
     ReductionBasis basis = ReductionBasis::CraigBampton;
     /** beta [s]: D = beta K for the beam, c = beta k on every chain spring; 0: undamped. */
     double stiffnessDamping = 0;

@@ -23,6 +23,13 @@ echo "$out" | tail -1 | grep -Eq '^max_tip_deflection_m=-?[0-9.e+-]+ at_t_s=[0-9
   fail "spinup's default is not the inextensible axis"
 "$bin/spinup/spinup" --duration 0.1 --axial dynamic --out a.csv | head -1 | grep -q "dynamic axial" ||
   fail "spinup --axial dynamic"
+# --basis cantilever: the last beam's modes alone; at least one.
+"$bin/spinup/spinup" --duration 0.1 --basis cantilever --out a.csv | head -1 |
+  grep -q "cantilever modes" || fail "spinup --basis cantilever"
+if err=$("$bin/spinup/spinup" --basis cantilever --modes 0 2>&1 > /dev/null); then
+  fail "spinup --basis cantilever --modes 0 succeeded"
+fi
+echo "$err" | grep -q -- "--modes" || fail "spinup --basis cantilever --modes 0: $err"
 
 # Bad flags: a message naming the flag and a non-zero exit.
 for args in "--beams 0" "--modes x" "--E -1" "--bogus" "--integrator euler" "--accuracy 0" \

@@ -136,7 +136,9 @@ TEST(ApiFuzz, DampingAndReductionOptions) {
             return true;
         });
     }
-    for (int variant : {-1, 2, 3, 1000}) {  // 2 is a valid basis (CantileverModes), 3 is not
+    // Documented outcomes only: 2 is an invalid variant and axial model but a valid basis
+    // (CantileverModes); 3 is invalid for all three.
+    for (int variant : {-1, 2, 3, 1000}) {
         ReductionOptions options;
         options.variant = static_cast<BeamVariant>(variant);
         expectDocumentedOutcome("variant " + std::to_string(variant), [&] {

@@ -87,6 +87,36 @@ TEST(CantileverBeam, SectionVelocityIsTheRateOfItsPosition) {
     EXPECT_LT((v - difference).norm(), 1e-7 * v.norm()) << v << " vs " << difference;
 }
 
+TEST(CantileverBeam, SeriesEndingInItConservesEnergy) {
+    // Two spatial beams on a swinging pin, the second in cantilever modes clamped to the first's
+    // tip body: the coupling through that body is exact (residual at round-off), and the
+    // undamped system keeps its energy.
+    test::BeamTestSystem t;
+    Force::Gravity(t.forces, t.matter, -YAxis, 9.81);
+    const FlexibleBeamSeries series(
+        t.beams, BeamDefinition::uniform(1.0, test::softSection(1)), 2,
+        cantilever(BeamVariant::Spatial, AxialModel::Inextensible, 3), [&](const Body& body) {
+            return MobilizedBody::Pin(t.matter.Ground(), Transform(Rotation(0.3, XAxis)), body,
+                                      Transform());
+        });
+    State state = t.system.realizeTopology();
+    series.getBeam(0).getFrameBody().setOneQ(state, 0, 0.4);
+    series.getBeam(0).getFrameBody().setOneU(state, 0, -1.0);
+    RungeKuttaMersonIntegrator integrator(t.system);
+    integrator.setAccuracy(1e-10);
+    integrator.initialize(state);
+    t.system.realize(integrator.getState(), Stage::Dynamics);
+    const double e0 = t.beams.calcEnergy(integrator.getState());
+    for (double time = 0.1; time <= 0.5 + 1e-12; time += 0.1) {
+        test::advanceTo(integrator, time);
+        const State& s = integrator.getState();
+        t.system.realize(s, Stage::Acceleration);
+        EXPECT_LT(t.beams.getCouplingResidual(s), 1e-8) << "t=" << time;
+        EXPECT_NEAR(t.beams.calcEnergy(s) / e0, 1, 1e-7) << "t=" << time;
+    }
+    EXPECT_GT(series.getBeam(1).calcStrainEnergy(integrator.getState()), 1e-5);  // it deforms
+}
+
 TEST(CantileverBeam, SeriesEndsInIt) {
     test::BeamTestSystem t;
     MobilizedBody::Pin hub(t.matter.Ground(), Transform(),
@@ -142,7 +172,7 @@ TEST(CantileverBeam, StaticSagIsTheFreeTipBeamsWhereTheirSubspacesAgree) {
     const Vec3 a = sag(freeTip), b = sag(cantilever(BeamVariant::Planar, AxialModel::Inextensible, 3));
     EXPECT_LT(a[1], -0.05);  // a large sag: the second-order terms matter
     EXPECT_NEAR(b[1] / a[1], 1, 1e-7);
-    EXPECT_NEAR(b[0] / a[0], 1, 1e-7);  // the foreshortened axis
+    EXPECT_NEAR((1 - b[0]) / (1 - a[0]), 1, 1e-6);  // the foreshortening (L = 1)
 }
 
 }  // namespace

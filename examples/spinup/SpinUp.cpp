@@ -73,6 +73,8 @@ SpinUpSample SpinUpModel::sample(const State& s) const {
     // Tip centroid in the hub (root) frame, which rotates with the prescribed angle; the hub
     // frame is the first beam's.
     const MobilizedBody& hub = getHub();
+    // With a tip body, its origin (as before the cantilever basis; the published runs observe
+    // it so); without, the tip section from the modes.
     const Vec3 tipInHub = series_->getBeam(series_->size() - 1).hasTipBody()
                               ? ~hub.getBodyTransform(s) * getTip().getBodyOriginLocation(s)
                               : series_->calcTipTransformInRootFrame(s).p();

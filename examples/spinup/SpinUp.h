@@ -50,14 +50,17 @@ struct SpinUpManoeuvre {
 
 struct SpinUpOptions {
     int beams = 1;            ///< in series
-    int modes = 2;            ///< normal modes per beam (beyond the tip's coordinates)
+    /** Normal modes per beam: beyond the tip's coordinates, or with CantileverModes the last
+    beam's only coordinates (the others, Craig-Bampton, get as many beyond their tips'). */
+    int modes = 2;
     bool linear = false;      ///< classical linear FFR model instead of the second-order one
     /** Axial treatment: Inextensible (the default, the fastest within 0.5 % of the converged
     spin-up peak) or Dynamic (the paper's model with its axial vibration). */
     AxialModel axial = AxialModel::Inextensible;
     /** Reduction basis: FreeTipModes (the default: the spin-up's tip is free, and its
     subspace's highest frequency, which holds an explicit step, is about half Craig-Bampton's) or
-    CraigBampton (the paper's). With beams in series only the last uses FreeTipModes. */
+    CraigBampton (the paper's), or CantileverModes (the modes alone, no tip body). With beams
+    in series only the last uses FreeTipModes or CantileverModes. */
     ReductionBasis basis = ReductionBasis::FreeTipModes;
     double youngsModulus = 6.8952e10;
     int elementsPerBeam = 12; ///< finite elements used to build each beam's invariants

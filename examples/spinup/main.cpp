@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include "AtomicOutputFile.h"
@@ -52,6 +53,10 @@ int main(int argc, char** argv) {
         options.basis = basis == "craig-bampton" ? flexbeam::ReductionBasis::CraigBampton
                         : basis == "cantilever"  ? flexbeam::ReductionBasis::CantileverModes
                                                  : flexbeam::ReductionBasis::FreeTipModes;
+        if (basis == "cantilever" && options.modes < 1)
+            throw std::invalid_argument("--modes must be at least 1 with --basis cantilever (the "
+                                        "modes are the last beam's only coordinates); got " +
+                                        std::to_string(options.modes));
         AtomicOutputFile csv(out, "--out");  // fails here, before simulating, if unwritable
         csv.stream() << "t,tip_transverse_m,tip_axial_m,theta_rad,root_moment_Nm\n";
         csv.stream().precision(10);

@@ -10,8 +10,8 @@ and carries on a mobilizer you choose (a Free mobilizer for a floating beam, a P
 tip is a real MobilizedBody, child of F, whose pose is the deformed tip section: rigid bodies,
 joints, constraints, forces and further beams attach to it (unless the beam is reduced with
 ReductionBasis::CantileverModes, which has no tip coordinates and so no tip body). Its
-mobilities are the physical tip pose (MobilizedBody::Bushing for the spatial beam, MobilizedBody::Planar for the planar
-one); the beam's normal modes are Z state of the FlexibleBeamSubsystem. The tip body's frame
+mobilities are the physical tip pose (MobilizedBody::Bushing for the spatial beam,
+MobilizedBody::Planar for the planar one); the beam's normal modes are Z state of the FlexibleBeamSubsystem. The tip body's frame
 is the deformed tip section's: origin on its axis point, x along the section's normal (the
 deformed axis' tangent: no shear), y and z along b2 and b3 carried by the deformation
 (the section's principal axes when it has no twist).

@@ -18,7 +18,9 @@ namespace flexbeam {
 N equal lengths, each reduced with the same options, beam i+1 clamped to the tip body of beam
 i. The first beam is placed like a single FlexibleBeam. ReductionBasis::FreeTipModes and
 CantileverModes apply to the last beam only; the others carry the next beam on their tips and
-use CraigBampton. With CantileverModes the last beam has no tip body (getTipBody throws). */
+use CraigBampton, with `normalModes` fixed-interface modes each (so with CantileverModes, where
+`normalModes` counts the last beam's only coordinates, the others have as many beyond their
+tips'). With CantileverModes the last beam has no tip body (getTipBody throws). */
 class FlexibleBeamSeries {
 public:
     FlexibleBeamSeries(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,

@@ -10,11 +10,8 @@ namespace model {
 BoundaryFirstBasis reduceCantileverModes(const FiniteElementMesh& mesh,
                                          const ReductionOptions& options) {
     const bool inextensible = options.axial == AxialModel::Inextensible;
-    // Every free coordinate moves (the tip included), or all but the axial ones (the first
-    // coordinate of every node).
-    std::vector<int> modal;
-    for (int i = 0; i < mesh.getNumFreeDofs(); ++i)
-        if (!inextensible || i % mesh.getNumDofsPerNode() != 0) modal.push_back(i);
+    // Every free coordinate moves, the tip's included.
+    const std::vector<int> modal = movableCoordinates(mesh, mesh.getNumFreeDofs(), options.axial);
     const int nm = int(modal.size());
     if (options.modeSelection == ModeSelection::Lowest &&
         (options.normalModes < 1 || options.normalModes > nm))

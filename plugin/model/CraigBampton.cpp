@@ -94,6 +94,14 @@ BoundaryFirstBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalM
     return reduceCraigBampton(mesh, options);
 }
 
+std::vector<int> movableCoordinates(const FiniteElementMesh& mesh, int count, AxialModel axial) {
+    std::vector<int> movable;
+    for (int i = 0; i < count; ++i)
+        if (axial != AxialModel::Inextensible || i % mesh.getNumDofsPerNode() != 0)
+            movable.push_back(i);
+    return movable;
+}
+
 SelectedModes selectNormalModes(const FiniteElementMesh& mesh, const std::vector<int>& modal,
                                 const ReductionOptions& options) {
     const bool lowest = options.modeSelection == ModeSelection::Lowest;
@@ -135,11 +143,8 @@ BoundaryFirstBasis reduceCraigBampton(const FiniteElementMesh& mesh,
     const int N = mesh.getNumFreeDofs();
     const std::vector<int> boundary = mesh.getTipDofs();
     const int nb = int(boundary.size()), ni = N - nb;
-    // Interior coordinates the normal modes may use: all, or all but the axial ones (the first
-    // coordinate of every node).
-    std::vector<int> modal;
-    for (int i = 0; i < ni; ++i)
-        if (!inextensible || i % mesh.getNumDofsPerNode() != 0) modal.push_back(i);
+    // The interior coordinates (the tip node is the last block of the free coordinates).
+    const std::vector<int> modal = movableCoordinates(mesh, ni, options.axial);
     const int nm = int(modal.size());
     if (lowest && (normalModes < 0 || normalModes > nm))
         throw std::invalid_argument(

@@ -46,15 +46,21 @@ void projectMeshMatrices(const FiniteElementMesh& mesh, BoundaryFirstBasis& basi
 the largest share of its kinetic energy x^T M x (theory §4.3). */
 ModeFamily classifyModeFamily(const FiniteElementMesh& mesh, const Eigen::VectorXd& x);
 
-/** Normal modes of the mesh with only the free coordinates `modal` moving (the others held at
-zero), as `options` selects them (the normalModes lowest, ModeSelection::PerFamily or
-BelowFrequency): columns over all the free coordinates, mass-normalized, in ascending
-frequency. Throws std::invalid_argument when the mesh lacks a family's modes. */
+/** The first `count` free coordinates of the mesh that a normal mode may move: all of them, or
+with AxialModel::Inextensible all but the axial ones (the first coordinate of every node). */
+std::vector<int> movableCoordinates(const FiniteElementMesh& mesh, int count, AxialModel axial);
+
+/** Normal modes chosen from a mesh: shapes as columns over all its free coordinates. */
 struct SelectedModes {
     Eigen::MatrixXd shapes;
     Eigen::VectorXd frequencies;  ///< [rad/s]
     std::vector<ModeFamily> families;
 };
+/** The modes of the mesh with only the free coordinates `modal` moving (the others held at
+zero), as `options` selects them (the normalModes lowest, ModeSelection::PerFamily or
+BelowFrequency), mass-normalized, in ascending frequency. Throws std::invalid_argument when the
+mesh lacks a family's modes. Craig-Bampton's fixed-interface modes and the cantilever modes
+(CantileverModes.h) are this with different `modal` sets. */
 SelectedModes selectNormalModes(const FiniteElementMesh& mesh, const std::vector<int>& modal,
                                 const ReductionOptions& options);
 

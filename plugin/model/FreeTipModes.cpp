@@ -34,9 +34,8 @@ Eigen::MatrixXd spanningShapes(const FiniteElementMesh& mesh, int normalModes,
     const int bendingWanted = d - int(staticTip.size()) + normalModes;
 
     // The tip-free beam's modes, with the axial coordinates held when the axis is inextensible.
-    std::vector<int> modal;
-    for (int i = 0; i < N; ++i)
-        if (!inextensible || i % d != 0) modal.push_back(i);
+    const std::vector<int> modal = movableCoordinates(
+        mesh, N, inextensible ? AxialModel::Inextensible : AxialModel::Dynamic);
     const int nm = int(modal.size());
     const Modes free = allModesWithMass(principalSubmatrix(M, modal), principalSubmatrix(K, modal),
                                         "ReductionOptions.normalModes");

@@ -266,7 +266,8 @@ Eigen::MatrixXd ReducedBeam::calcTipPoseJacobian(const Eigen::VectorXd& q) const
 Eigen::MatrixXd ReducedBeam::getTipPoseHessian(int j) const {
     const int components = impl_->tipPose.getNumBoundary();
     if (j < 0 || j >= components)
-        throw std::invalid_argument("getTipPoseHessian: j must be in [0, " + std::to_string(components) + ")");
+        throw std::invalid_argument("getTipPoseHessian: j must be in [0, " +
+                                    std::to_string(components) + ")");
     return impl_->tipPose.hessian(j);
 }
 
@@ -291,7 +292,8 @@ Eigen::MatrixXd ReducedBeam::calcMobilizerTipPoseJacobian(const Eigen::VectorXd&
 Eigen::MatrixXd ReducedBeam::getMobilizerTipPoseHessian(int j) const {
     const int components = impl_->tipPose.getNumBoundary();
     if (j < 0 || j >= components)
-        throw std::invalid_argument("getMobilizerTipPoseHessian: j must be in [0, " + std::to_string(components) + ")");
+        throw std::invalid_argument("getMobilizerTipPoseHessian: j must be in [0, " +
+                                    std::to_string(components) + ")");
     return impl_->mobilizerTipPose.hessian(j);
 }
 

@@ -4,7 +4,10 @@
 /** @file
 The physical tip pose as a function of the reduced coordinates (docs/theory.md §4.3):
 P(qbar) = qbar_b + h(qbar), h quadratic. The linear part is exactly qbar_b because the tip
-node's coordinates are the boundary coordinates and every normal mode vanishes at the tip. */
+node's coordinates are the boundary coordinates and every normal mode vanishes at the tip; in
+the cantilever-mode basis (no boundary coordinates) it is the modes' tip displacement, and the
+map is evaluated but never inverted. getNumBoundary() is the number of pose components (6 or
+3), whatever the number of boundary coordinates. */
 
 #include <Eigen/Dense>
 

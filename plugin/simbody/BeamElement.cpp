@@ -58,22 +58,26 @@ BeamElement::BeamElement(const ReducedBeam& model, const SimTK::MobilizedBody& f
                          double shareInertia)
     : model_(model), frame_(frameBody), X_FB_(X_FB),
       shareMass_(shareMass), shareInertia_(shareInertia), frameBodyIsShare_(frameBodyIsShare),
-      inextensible_(model.holdsAxialBoundaryCoordinate()) {
+      axialConstraint_(model.holdsAxialBoundaryCoordinate()),
+      hasTip_(model.getNumBoundaryCoordinates() > 0) {
     // Drift of the inextensibility constraint decays at the beam's own slowest rate, so the
     // stabilization adds nothing faster than the dynamics it accompanies (simbody.md §3.5).
-    if (inextensible_) stabilizationRate_ = model_.calcClampedFrequencies(1)(0);
+    if (axialConstraint_) stabilizationRate_ = model_.calcClampedFrequencies(1)(0);
 }
 
 void BeamElement::setTipBody(const SimTK::MobilizedBody& tip) {
+    if (!hasTip_)
+        throw std::logic_error("BeamElement::setTipBody: the model has no boundary coordinates");
     tip_ = tip;
-    hasTip_ = true;
     // The tip body's share is expressed through F and the tip mobilities (addMassShares), so
     // the interface is F's acceleration and the tip mobilities only.
     interface_.bodies = {frame_.getMobilizedBodyIndex()};
 }
 
 void BeamElement::setWithoutTipBody() {
-    hasTip_ = false;
+    if (hasTip_)
+        throw std::logic_error(
+            "BeamElement::setWithoutTipBody: the model has boundary coordinates");
     interface_.bodies = {frame_.getMobilizedBodyIndex()};  // F's acceleration only
 }
 
@@ -348,8 +352,9 @@ std::string BeamElement::describe() const {
 void BeamElement::checkValidity(const SimTK::State& state, const Eigen::VectorXd& z,
                                 bool accepted) const {
     if (warnedOutOfRange_.load(std::memory_order_relaxed)) return;
-    // Planar: the tip mobilizer's angle is vartheta3 itself (TipPoseMap::inMobilizerCoordinates),
-    // so the check costs nothing per evaluation; Spatial: from the tip pose.
+    // Planar with a tip body: the tip mobilizer's angle is vartheta3 itself
+    // (TipPoseMap::inMobilizerCoordinates), so the check costs nothing per evaluation; otherwise
+    // from the tip pose of the elastic coordinates.
     const double rotation =
         model_.getOptions().variant == BeamVariant::Planar && hasTip_
             ? std::abs(state.getQ()[tipFirstQ_])
@@ -398,7 +403,7 @@ InterfaceLinearization BeamElement::linearize(const SimTK::State& state,
         lin.zdotBias << z.tail(k), r.modalForceSolved - r.modalCouplingSolved * r.e0;
         lin.zdotGain.bottomRows(k) = -timesE(r.modalCouplingSolved, r.T);
     }
-    if (inextensible_) addAxialConstraint(r, lin);
+    if (axialConstraint_) addAxialConstraint(r, lin);
     return lin;
 }
 
@@ -441,18 +446,18 @@ int BeamElement::getAxialMobility() const {
 }
 
 std::vector<SimTK::QIndex> BeamElement::getDependentQ(const SimTK::State& state) const {
-    if (!inextensible_) return {};
+    if (!axialConstraint_) return {};
     return {SimTK::QIndex(tip_.getFirstQIndex(state) + getAxialMobility())};
 }
 
 std::vector<SimTK::UIndex> BeamElement::getDependentU(const SimTK::State& state) const {
     // The tip mobilizers (Planar, Bushing) have qdot = u, coordinate by coordinate.
-    if (!inextensible_) return {};
+    if (!axialConstraint_) return {};
     return {SimTK::UIndex(tip_.getFirstUIndex(state) + getAxialMobility())};
 }
 
 void BeamElement::projectConstraints(SimTK::State& state, const Eigen::VectorXd& z) const {
-    if (!inextensible_) return;
+    if (!axialConstraint_) return;
     // Newton on the axial mobility alone: ubar_b(p) = 0, dubar_b/dp_axial = (Jb^-1)(0, axial).
     const int nb = model_.getNumBoundaryCoordinates(), k = model_.getNumNormalModes();
     const int axial = getAxialMobility();
@@ -598,10 +603,13 @@ bool BeamElement::calcStaticForces(const SimTK::State& state, const ElementConte
         forces.bodies.push_back({body->getMobilizedBodyIndex(),
                                  SimTK::SpatialVec(Vec3(0), -shareMass_ * context.gravity)});
     const Eigen::VectorXd Qy = Gamma.transpose() * Q.tail(n);
-    for (int i = 0; i < nb; ++i)
-        forces.mobilities.push_back({SimTK::UIndex(tip_.getFirstUIndex(state) + i), Qy(i)});
+    if (hasTip_) {
+        const SimTK::UIndex firstU = tip_.getFirstUIndex(state);
+        for (int i = 0; i < nb; ++i)
+            forces.mobilities.push_back({SimTK::UIndex(firstU + i), Qy(i)});
+    }
     forces.zPositions = Qy.tail(k);
-    if (inextensible_) {
+    if (axialConstraint_) {
         // ubar_b(p, qbar_n) = 0 fixes the axial mobility p_a: dp_a = -(c_j dp_j + c_n dqbar_n)/c_a
         // with c = d ubar_b / d(p, qbar_n), Gamma's first row.
         const int a = getAxialMobility();

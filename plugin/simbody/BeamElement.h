@@ -39,22 +39,24 @@ public:
     BeamElement(const ReducedBeam& model, const SimTK::MobilizedBody& frameBody,
                 const SimTK::Transform& X_FB, bool frameBodyIsShare, double shareMass,
                 double shareInertia);
-    /** Called once the tip body exists. */
+    /** Called once the tip body exists (a model with boundary coordinates). */
     void setTipBody(const SimTK::MobilizedBody& tip);
-    /** Instead, for a beam without boundary coordinates (ReductionBasis::CantileverModes): its
-    interface is the frame body's acceleration alone and its Z all of its coordinates. */
+    /** Instead, for a model without boundary coordinates (ReductionBasis::CantileverModes): its
+    interface is the frame body's acceleration alone and its Z all of its coordinates. Each
+    throws std::logic_error for the other kind of model. */
     void setWithoutTipBody();
     bool hasTipBody() const { return hasTip_; }
 
     std::string getName() const override { return "FlexibleBeam"; }
-    /** "FlexibleBeam on frame body MobilizedBodyIndex f, tip body t". */
+    /** "FlexibleBeam on frame body MobilizedBodyIndex f, tip body t" (", without tip body" for
+    a beam in cantilever modes). */
     std::string describe() const override;
     void checkTopology(const SimTK::MultibodySystem& system) const override;
     void resolveInterface(const SimTK::State& state) override;
     const ElementInterface& getInterface() const override { return interface_; }
     int getNumZ() const override { return 2 * model_.getNumNormalModes(); }
     /** Inextensible: one constraint, the axial boundary coordinate ubar_b = 0 (theory §9). */
-    int getNumConstraints() const override { return inextensible_ ? 1 : 0; }
+    int getNumConstraints() const override { return axialConstraint_ ? 1 : 0; }
     std::vector<SimTK::QIndex> getDependentQ(const SimTK::State& state) const override;
     std::vector<SimTK::UIndex> getDependentU(const SimTK::State& state) const override;
     void projectConstraints(SimTK::State& state, const Eigen::VectorXd& z) const override;
@@ -160,8 +162,10 @@ private:
     mutable std::atomic<bool> warnedOutOfRange_{false};
     /** The axial boundary coordinate is held by a constraint (ReducedBeam::
     holdsAxialBoundaryCoordinate: inextensible, with a tip). */
-    bool inextensible_;
-    bool hasTip_ = false;
+    bool axialConstraint_;
+    /** The model has boundary coordinates (not CantileverModes), so the beam has a tip body:
+    set by setTipBody, which the constructor's caller must then call. */
+    bool hasTip_;
     struct ElasticCache {
         Elastic elastic;
         Eigen::VectorXd z;  // the element's z the entry was computed from

@@ -55,6 +55,31 @@ SimTK::MobilizedBody makeTipBody(SimTK::MobilizedBody& frame, const SimTK::Trans
     return SimTK::MobilizedBody::Bushing(frame, X_FT0, body, SimTK::Transform());
 }
 
+/** The tip body on `frame`, or none for a model without boundary coordinates (CantileverModes). */
+void attachTip(internal::BeamElement& element, SimTK::MobilizedBody& frame,
+               const SimTK::Transform& X_FB, const ReducedBeam& model,
+               const FlexibleBeamOptions& o) {
+    if (model.getNumBoundaryCoordinates() == 0) element.setWithoutTipBody();
+    else element.setTipBody(makeTipBody(frame, X_FB, model, o));
+}
+
+/** The deformed section at x in the beam frame B: its axis point and its exact rotation
+exp(vartheta~) (Rodrigues), consistent with the field's R to second order. */
+SimTK::Transform sectionInBeamFrame(const ReducedBeam& model, double x, const Eigen::VectorXd& q) {
+    const SectionPose pose = model.calcSectionPose(x, q);
+    const Eigen::Vector3d& v = pose.rotationVector;
+    const double angle = v.norm();
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    if (angle > 0) R = Eigen::AngleAxisd(angle, v / angle).toRotationMatrix();
+    SimTK::Mat33 M;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) M(i, j) = R(i, j);
+    SimTK::Transform X_BS;
+    X_BS.updR().setRotationFromMat33TrustMe(M);
+    X_BS.updP() = internal::toVec3(pose.position);
+    return X_BS;
+}
+
 }  // namespace
 
 FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,
@@ -73,8 +98,7 @@ FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& f
             "FlexibleBeamSubsystem; build the beam on a body of the subsystem's system");
     element_ = std::make_shared<internal::BeamElement>(
         model, frameBody, X_FB, false, shareMass(model, options), shareInertia(model, options));
-    if (model.getNumBoundaryCoordinates() == 0) element_->setWithoutTipBody();
-    else element_->setTipBody(makeTipBody(frameBody, X_FB, model, options));
+    attachTip(*element_, frameBody, X_FB, model, options);
     internal::SubsystemAccess::updGuts(beams).adoptElement(element_);
 }
 
@@ -93,8 +117,7 @@ FlexibleBeam::FlexibleBeam(FlexibleBeamSubsystem& beams, const ReducedBeam& mode
     element_ = std::make_shared<internal::BeamElement>(model, frame, SimTK::Transform(), true,
                                                        shareMass(model, options),
                                                        shareInertia(model, options));
-    if (model.getNumBoundaryCoordinates() == 0) element_->setWithoutTipBody();
-    else element_->setTipBody(makeTipBody(frame, SimTK::Transform(), model, options));
+    attachTip(*element_, frame, SimTK::Transform(), model, options);
     internal::SubsystemAccess::updGuts(beams).adoptElement(element_);
 }
 
@@ -167,8 +190,8 @@ SimTK::Transform FlexibleBeam::calcBeamFrameInGround(const SimTK::State& state) 
 
 SimTK::Transform FlexibleBeam::calcTipTransformInBeamFrame(const SimTK::State& state) const {
     if (!element_->hasTipBody())  // the deformed tip section itself
-        return ~element_->calcBeamFrame(state) *
-               calcSectionTransformInGround(state, getModel().getLength());
+        return sectionInBeamFrame(getModel(), getModel().getLength(),
+                                  calcElasticCoordinates(state));
     return ~element_->calcBeamFrame(state) * element_->getTipBody().getBodyTransform(state);
 }
 
@@ -184,19 +207,8 @@ SimTK::Real FlexibleBeam::calcTipTwist(const SimTK::State& state) const {
 
 SimTK::Transform FlexibleBeam::calcSectionTransformInGround(const SimTK::State& state,
                                                             double x) const {
-    const SectionPose pose = getModel().calcSectionPose(x, calcElasticCoordinates(state));
-    // The section's exact rotation exp(vartheta~) (Rodrigues), consistent with R to 2nd order.
-    const Eigen::Vector3d& v = pose.rotationVector;
-    const double angle = v.norm();
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    if (angle > 0) R = Eigen::AngleAxisd(angle, v / angle).toRotationMatrix();
-    SimTK::Mat33 M;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) M(i, j) = R(i, j);
-    SimTK::Transform X_BS;
-    X_BS.updR().setRotationFromMat33TrustMe(M);
-    X_BS.updP() = internal::toVec3(pose.position);
-    return element_->calcBeamFrame(state) * X_BS;
+    return element_->calcBeamFrame(state) *
+           sectionInBeamFrame(getModel(), x, calcElasticCoordinates(state));
 }
 
 SimTK::Vec3 FlexibleBeam::calcSectionVelocityInGround(const SimTK::State& state, double x) const {

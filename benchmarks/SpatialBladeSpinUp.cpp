@@ -88,14 +88,7 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
         series.reset(new FlexibleBeamSeries(beams, hub, X_HB,
                                             BeamDefinition::uniform(kLength, bladeSection(), damping),
                                             o.beams, reduction));
-        // A cantilever-mode blade has no tip body: its tip section is read from the beam. A tip
-        // body is still read directly (cheaper, and the published rows observe it so).
-        if (series->getBeam(series->size() - 1).hasTipBody()) tip = series->getTipBody();
     }
-    const FlexibleBeam* tipless =
-        series && !series->getBeam(series->size() - 1).hasTipBody()
-            ? &series->getBeam(series->size() - 1)
-            : nullptr;
 
     State state = system.realizeTopology();
     SpatialBladeResult result;
@@ -103,18 +96,16 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
     result.states = state.getNY();
     const std::unique_ptr<Integrator> integrator = examples::makeIntegrator(o.run.integrator, system);
     integrator->setAccuracy(o.run.accuracy);
-    const auto tipInGround = [&](const State& s) {
-        return tipless ? tipless->calcSectionTransformInGround(s, tipless->getModel().getLength()).p()
-                       : tip.findStationLocationInGround(s, tipStation);
+    // The tip in the hub frame and its velocity relative to the hub: the chain's last segment's
+    // station, or the beam's tip (examples::findTipLocationInBody: a cantilever-mode blade has
+    // no tip body).
+    const auto tipInHub = [&](const State& s) {
+        return series ? examples::findTipLocationInBody(*series, s, hub)
+                      : tip.findStationLocationInAnotherBody(s, tipStation, hub);
     };
-    const auto tipInHub = [&](const State& s) { return ~hub.getBodyTransform(s) * tipInGround(s); };
-    // The tip's velocity relative to the hub, in the hub frame.
     const auto tipRateInHub = [&](const State& s) {
-        if (!tipless) return tip.findStationVelocityInAnotherBody(s, tipStation, hub);
-        const Vec3 p_G = tipInGround(s);
-        const Vec3 v_G = tipless->calcSectionVelocityInGround(s, tipless->getModel().getLength()) -
-                         hub.findStationVelocityInGround(s, ~hub.getBodyTransform(s) * p_G);
-        return Vec3(~hub.getBodyTransform(s).R() * v_G);
+        return series ? examples::findTipVelocityInBody(*series, s, hub)
+                      : tip.findStationVelocityInAnotherBody(s, tipStation, hub);
     };
     const auto track = [&](double time, double flap, double lag) {
         if (std::abs(flap) > std::abs(result.maxFlap)) result.maxFlap = flap, result.timeOfMaxFlap = time;

@@ -42,6 +42,26 @@ double calcFastestBeamFrequency(const FlexibleBeamSeries& series) {
     return fastest;
 }
 
+SimTK::Vec3 findTipLocationInBody(const FlexibleBeamSeries& series, const State& s,
+                                  const MobilizedBody& body) {
+    const FlexibleBeam& last = series.getBeam(series.size() - 1);
+    if (last.hasTipBody())
+        return series.getTipBody().findStationLocationInAnotherBody(s, Vec3(0), body);
+    return body.findStationAtGroundPoint(
+        s, last.calcSectionTransformInGround(s, last.getModel().getLength()).p());
+}
+
+SimTK::Vec3 findTipVelocityInBody(const FlexibleBeamSeries& series, const State& s,
+                                  const MobilizedBody& body) {
+    const FlexibleBeam& last = series.getBeam(series.size() - 1);
+    if (last.hasTipBody())
+        return series.getTipBody().findStationVelocityInAnotherBody(s, Vec3(0), body);
+    // The tip's velocity less that of the body's point it passes, in the body's frame.
+    const Vec3 v_G = last.calcSectionVelocityInGround(s, last.getModel().getLength()) -
+                     body.findStationVelocityInGround(s, findTipLocationInBody(series, s, body));
+    return ~body.getBodyTransform(s).R() * v_G;
+}
+
 SpinUpModel::SpinUpModel(const SpinUpOptions& o)
     : matter_(system_), forces_(system_), beams_(system_) {
     BeamSection section;  // Euler-Bernoulli, planar: no rotary inertia
@@ -70,14 +90,9 @@ SpinUpModel::SpinUpModel(const SpinUpOptions& o)
 }
 
 SpinUpSample SpinUpModel::sample(const State& s) const {
-    // Tip centroid in the hub (root) frame, which rotates with the prescribed angle; the hub
-    // frame is the first beam's.
+    // Tip centroid in the hub (root) frame, which rotates with the prescribed angle.
     const MobilizedBody& hub = getHub();
-    // With a tip body, its origin (as before the cantilever basis; the published runs observe
-    // it so); without, the tip section from the modes.
-    const Vec3 tipInHub = series_->getBeam(series_->size() - 1).hasTipBody()
-                              ? ~hub.getBodyTransform(s) * getTip().getBodyOriginLocation(s)
-                              : series_->calcTipTransformInRootFrame(s).p();
+    const Vec3 tipInHub = findTipLocationInBody(*series_, s, hub);
     const double rootMoment = series_->getBeam(0).calcSectionLoads(s, 0)[0][2];  // M3, about b3
     return SpinUpSample{s.getTime(), tipInHub[1], tipInHub[0] - kLength, hub.getOneQ(s, 0),
                         rootMoment};
@@ -85,18 +100,8 @@ SpinUpSample SpinUpModel::sample(const State& s) const {
 
 TipTransverseMotion SpinUpModel::calcTipTransverseMotion(const State& s) const {
     const MobilizedBody& hub = getHub();
-    const FlexibleBeam& last = series_->getBeam(series_->size() - 1);
-    if (last.hasTipBody()) {
-        const Vec3 tipInHub = getTip().findStationLocationInAnotherBody(s, Vec3(0), hub);
-        const Vec3 rateInHub = getTip().findStationVelocityInAnotherBody(s, Vec3(0), hub);
-        return TipTransverseMotion{tipInHub[1], rateInHub[1]};
-    }
-    // A cantilever-mode beam has no tip body: its tip section's point, and its velocity
-    // relative to the hub point it passes, in the hub frame.
-    const Vec3 tipInHub = series_->calcTipTransformInRootFrame(s).p();
-    const Vec3 v_G = last.calcSectionVelocityInGround(s, last.getModel().getLength()) -
-                     hub.findStationVelocityInGround(s, tipInHub);
-    return TipTransverseMotion{tipInHub[1], (~hub.getBodyTransform(s).R() * v_G)[1]};
+    return TipTransverseMotion{findTipLocationInBody(*series_, s, hub)[1],
+                               findTipVelocityInBody(*series_, s, hub)[1]};
 }
 
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name, MultibodySystem& system) {

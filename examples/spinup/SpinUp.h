@@ -148,6 +148,15 @@ void prescribeSpinUp(SimTK::MobilizedBody::Pin& pin, const SpinUpManoeuvre& mano
 (ReducedBeam::calcClampedFrequencies), which holds an explicit integrator's step [rad/s]. */
 double calcFastestBeamFrequency(const FlexibleBeamSeries& series);
 
+/** The series' last tip point (its tip body's origin, or the deformed tip section's axis point
+read from the modes when the last beam has no tip body) measured in `body`: its location in
+`body`'s frame (Position stage), and its velocity relative to `body`, the time derivative of
+that location, in `body`'s frame (Velocity stage). */
+SimTK::Vec3 findTipLocationInBody(const FlexibleBeamSeries& series, const SimTK::State& s,
+                                  const SimTK::MobilizedBody& body);
+SimTK::Vec3 findTipVelocityInBody(const FlexibleBeamSeries& series, const SimTK::State& s,
+                                  const SimTK::MobilizedBody& body);
+
 
 /** Throws std::invalid_argument naming the setting when `run`'s accuracy is not in (0, 1) or
 its report schedule is not valid (checkReportSchedule); the integrator name is checked by

@@ -80,6 +80,8 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
     } else {
         ReductionOptions reduction;
         reduction.normalModes = o.modes;
+        reduction.modeSelection = o.modeSelection;
+        reduction.modesPerFamily = o.modesPerFamily;
         reduction.variant = BeamVariant::Spatial;
         reduction.axial = AxialModel::Inextensible;
         reduction.basis = o.basis;

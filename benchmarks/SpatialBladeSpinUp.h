@@ -26,6 +26,7 @@ measure and rejected: they do not converge monotonically with the chain's segmen
 segments gave ratios of successive differences of 1.8 and -13 instead of 4), so no reference
 could be extrapolated from them. */
 
+#include <array>
 #include <limits>
 #include <string>
 
@@ -37,7 +38,12 @@ namespace benchmarks {
 struct SpatialBladeOptions {
     int segments = 0;  ///< > 0: the rigid chain of that many segments; 0: FlexBeam
     int beams = 1;     ///< FlexBeam: beams in series
-    int modes = 2;     ///< FlexBeam: normal modes per beam
+    int modes = 2;     ///< FlexBeam: normal modes per beam (ModeSelection::Lowest)
+    /** FlexBeam: which modes (ReductionOptions::modeSelection). With PerFamily, `modes` is not
+    read and every beam keeps modesPerFamily (ModeFamily order: axial, lag along the chord b2,
+    flap along the thickness b3, torsion); the blade's axis is inextensible, so no axial. */
+    ModeSelection modeSelection = ModeSelection::Lowest;
+    std::array<int, 4> modesPerFamily{};
     /** FlexBeam: the reduction basis (FreeTipModes or CantileverModes on the last beam only,
     FlexibleBeamSeries). */
     ReductionBasis basis = ReductionBasis::CraigBampton;

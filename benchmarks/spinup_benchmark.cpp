@@ -26,6 +26,7 @@ rho Omega^2 L^2 / E = 4e-5 of the length's effect: far below the 0.5 % accuracy 
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -61,6 +62,9 @@ less apart: with 1e-5, 3e-5 and 1e-4 alone, the chain's 32 segments, which at 2e
 cost three quarters of their time at 1e-5 in the 0.2 % band, were not offered their cheapest
 setting. */
 const std::vector<double> kLooseAccuracies = {1e-5, 2e-5, 3e-5, 5e-5, 1e-4};
+
+/** The spatial blade's cantilever rows that keep its first torsion mode (compareSpatialBlade). */
+const char* const kWithTorsion = "+torsion";
 
 /** The nearby accuracies at which the headline and spatial sections run every row again
 (AccuracyBands.h, Row::nearby), as factors of its own: a band then takes a setting at the
@@ -160,7 +164,7 @@ comparison, the cheapest rows by their own errors alone. Bands are printed with 
 decimals of a percent. */
 void printSpeedRatios(const std::vector<Row>& beams, const std::vector<Row>& chains,
                       double reference, const std::vector<double>& tolerances, int decimals,
-                      const Settings& settings) {
+                      const Settings& settings, bool withoutCheckToo = true) {
     using flexbeam::benchmarks::typicalAccuracyFactor;
     using flexbeam::benchmarks::typicalSeconds;
     const std::vector<Row> all = join(beams, chains);
@@ -191,6 +195,7 @@ void printSpeedRatios(const std::vector<Row>& beams, const std::vector<Row>& cha
                     retimed.secondSeconds / retimed.firstSeconds, retimed.firstSeconds,
                     retimed.secondSeconds, typicalSeconds(*chain) / typicalSeconds(*beam));
     }
+    if (!withoutCheckToo) return;
     std::printf("Without the refinement check (the row of least typical time whose own worst "
                 "error is in the band):\n");
     for (double tolerance : tolerances) {
@@ -775,8 +780,9 @@ struct BladeRow {
     std::vector<Nearby> nearby;
     int beams = 0, modes = 0, segments = 0;  ///< the discretization (AccuracyBands.h, Row)
     double accuracy = 1e-6;
-    /** FlexBeam's reduction basis (each a family of its own). */
+    /** FlexBeam's reduction basis and mode selection (each a family of its own). */
     flexbeam::ReductionBasis basis = flexbeam::ReductionBasis::CraigBampton;
+    std::string selection;
     /** The larger relative error of the flap and lag peaks against the reference. */
     double error(double flap, double lag) const { return errorOf(result, flap, lag); }
     static double errorOf(const flexbeam::benchmarks::SpatialBladeResult& r, double flap,
@@ -786,7 +792,10 @@ struct BladeRow {
     }
 };
 
-BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBladeOptions o) {
+/** `selection`: FlexBeam's mode selection in words, appended to its basis in the configuration
+and, like the basis, a family of its own for the refinement check ("" for the lowest modes). */
+BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBladeOptions o,
+                      const std::string& selection = "") {
     o.run.observeSteps = !settings.reports;
     BladeRow row;
     const Timed t = timeMedian([&] { row.result = flexbeam::benchmarks::runSpatialBladeSpinUp(o); },
@@ -799,15 +808,18 @@ BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBla
     for (const auto& n : runNearby(settings, row.seconds, o, run))
         row.nearby.push_back({n.factor, n.result, n.seconds});
     row.accuracy = o.run.accuracy;
+    const int modes = o.modeSelection == flexbeam::ModeSelection::PerFamily
+                          ? std::accumulate(o.modesPerFamily.begin(), o.modesPerFamily.end(), 0)
+                          : o.modes;
     if (o.segments > 0) row.segments = o.segments;
-    else row.beams = o.beams, row.modes = o.modes;
+    else row.beams = o.beams, row.modes = modes;
     row.model = o.segments > 0 ? "rigid chain" : "FlexBeam";
     row.configuration = o.segments > 0 ? std::to_string(o.segments) + " segments"
                                        : std::to_string(o.beams) + " beam(s) x " +
-                                             std::to_string(o.modes) + " modes";
+                                             std::to_string(modes) + " modes";
     row.configuration += ", " + o.run.integrator;
-    row.basis = o.basis;
-    if (o.segments == 0) row.configuration += basisTag(o.basis);
+    row.basis = o.basis, row.selection = selection;
+    if (o.segments == 0) row.configuration += basisTag(o.basis) + selection;
     if (o.stiffnessDamping > 0) row.configuration += ", beta=" + shortNumber(o.stiffnessDamping);
     if (o.run.accuracy != 1e-6) row.configuration += ", acc=" + shortNumber(o.run.accuracy);
     return row;
@@ -871,6 +883,25 @@ void compareSpatialBlade(const Settings& given) {
         for (double accuracy : kLooseAccuracies)
             if (accuracy != 1e-4) beams.push_back(beam(1, 3, "rkmerson", 0, accuracy, modal));
     }
+    // The same with the blade's first torsion mode (940 rad/s, the fastest): m cantilever modes
+    // chosen per family as 1 lag, m - 2 flap and 1 torsion mode; refined by one more flap mode
+    // and by two beams.
+    const auto twisting = [&](int beams, int modes, double accuracy) {
+        SpatialBladeOptions o;
+        o.beams = beams, o.run.integrator = "rkmerson", o.run.accuracy = accuracy;
+        o.run.duration = duration, o.basis = modal;
+        o.modeSelection = flexbeam::ModeSelection::PerFamily;
+        o.modesPerFamily = {0, 1, modes - 2, 1};  // axial, lag (b2), flap (b3), torsion
+        return measureBlade(settings, o, kWithTorsion);
+    };
+    beams.push_back(twisting(1, 4, 1e-4));
+    if (!settings.quick) {
+        beams.push_back(twisting(1, 4, 1e-6));
+        beams.push_back(twisting(1, 5, 1e-6));
+        beams.push_back(twisting(2, 4, 1e-6));
+        for (double accuracy : kLooseAccuracies)
+            if (accuracy != 1e-4) beams.push_back(twisting(1, 4, accuracy));
+    }
     // The same looser accuracies for both models (kLooseAccuracies), in CPodes for both and in
     // Runge-Kutta-Merson for the beam, whose explicit step accuracy can set.
     if (!settings.quick) {
@@ -913,7 +944,7 @@ void compareSpatialBlade(const Settings& given) {
             r.model = b.model, r.configuration = b.configuration;
             r.states = b.result.states, r.steps = b.result.steps, r.runs = b.runs;
             r.seconds = b.seconds, r.rerun = b.rerun;
-            r.family = family + (b.segments == 0 ? basisTag(b.basis) : std::string());
+            r.family = family + (b.segments == 0 ? basisTag(b.basis) + b.selection : std::string());
             r.beams = b.beams, r.modes = b.modes, r.segments = b.segments, r.accuracy = b.accuracy;
             r.errorGiven = true, r.givenError = b.error(flap, lag);
             for (const BladeRow::Nearby& n : b.nearby) {
@@ -952,6 +983,18 @@ void compareSpatialBlade(const Settings& given) {
                 "re-timed alternately:\n",
                 describeNearbyFactors().c_str());
     printSpeedRatios(beamRows, chainRows, 0, {0.01, 0.005, 0.002}, 1, settings);
+    // The blade's three lowest cantilever modes, which win the bands, hold no torsion (a
+    // cantilever-mode beam twists only through the torsion modes it keeps, docs/theory.md
+    // §12.3): what keeping the first one costs, by the same rules.
+    const std::string withTorsion = "FlexBeam" + basisTag(modal) + kWithTorsion;
+    std::vector<Row> twistingRows;
+    for (const Row& r : beamRows)
+        if (r.family == withTorsion) twistingRows.push_back(r);
+    std::printf("With the blade's first torsion mode kept (FlexBeam's '%s' rows only: 1 lag, "
+                "m - 2 flap and 1 torsion cantilever mode), by the same rules:\n",
+                withTorsion.substr(std::string("FlexBeam, ").size()).c_str());
+    printSpeedRatios(twistingRows, chainRows, 0, {0.01, 0.005, 0.002}, 1, settings,
+                     /*withoutCheckToo*/ false);
 }
 
 /** How fast the root bending moment converges with modes and beams (RootMomentConvergence.h);

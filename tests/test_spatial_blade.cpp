@@ -57,12 +57,37 @@ TEST(SpatialBlade, ObservingTheStepsFindsThePeaksOfTheReports) {
     EXPECT_NEAR(observed.timeOfMaxFlap, reported.timeOfMaxFlap, 0.005);
 }
 
+TEST(SpatialBlade, CantileverModesPerFamilyKeepTheTorsionModeTheLowestLeaveOut) {
+    // The benchmark's 'cantilever+torsion' rows: the lowest three cantilever modes (two flap,
+    // one lag) hold no torsion; with 1 lag, 2 flap and 1 torsion mode chosen per family, the
+    // fastest is the blade's first torsion mode (about (pi / 2L) sqrt(GJ / rho I_p) = 970 rad/s
+    // for the 50 x 5 mm section; the Lowest selection's fourth is the third flap mode, 454),
+    // and the peaks stay with the three-mode beam's (the twist moves them little).
+    SpatialBladeOptions o;
+    o.basis = ReductionBasis::CantileverModes, o.run.duration = 0.3, o.modes = 3;
+    const SpatialBladeResult lowest = benchmarks::runSpatialBladeSpinUp(o);
+    o.modes = 4;
+    const SpatialBladeResult lowestFour = benchmarks::runSpatialBladeSpinUp(o);
+    o.modeSelection = ModeSelection::PerFamily, o.modesPerFamily = {0, 1, 2, 1};
+    const SpatialBladeResult twisting = benchmarks::runSpatialBladeSpinUp(o);
+    EXPECT_NEAR(lowest.fastestBeamFrequency, 258, 5);
+    EXPECT_NEAR(lowestFour.fastestBeamFrequency, 454, 10);
+    EXPECT_NEAR(twisting.fastestBeamFrequency, 970, 50);
+    EXPECT_EQ(twisting.states, lowestFour.states);
+    EXPECT_NEAR(twisting.maxFlap / lowest.maxFlap, 1, 2e-3);
+    EXPECT_NEAR(twisting.maxLag / lowest.maxLag, 1, 2e-3);
+    EXPECT_NE(twisting.maxLag, lowest.maxLag);
+}
+
 TEST(SpatialBlade, RejectsBadOptions) {
     SpatialBladeOptions o;
     o.segments = -1;
     EXPECT_THROW(benchmarks::runSpatialBladeSpinUp(o), std::invalid_argument);
     o = SpatialBladeOptions();
     o.run.accuracy = 0;
+    EXPECT_THROW(benchmarks::runSpatialBladeSpinUp(o), std::invalid_argument);
+    o = SpatialBladeOptions();
+    o.modeSelection = ModeSelection::PerFamily, o.modesPerFamily = {0, 1, -1, 0};
     EXPECT_THROW(benchmarks::runSpatialBladeSpinUp(o), std::invalid_argument);
 }
 

@@ -628,6 +628,51 @@ void measurePriceOfFlexibility(const Settings& settings) {
                                  : "observe the integrator's steps instead (no reports)");
 }
 
+/** One run of measureEvaluations, in a function of its own: scripts/count-jacobians.sh has
+callgrind dump its counts after each call (--dump-after), one file per case. */
+[[gnu::noinline]] SpinUpResult runCountedCase(const std::function<SpinUpResult()>& run) {
+    return run();
+}
+
+/** How many derivative evaluations the bands' rows of the published headline take, each run
+once (observed at its steps): the steps and Simbody's realizations (Integrator::
+getNumRealizations). How many of those are CPodes's difference-quotient Jacobians (one
+evaluation per state each) Simbody does not say; scripts/count-jacobians.sh counts them. */
+void measureEvaluations(const Settings& settings) {
+    std::printf("\nDerivative evaluations of the bands' rows (each run once; the script "
+                "scripts/count-jacobians.sh adds CPodes's Jacobians):\n");
+    std::printf("%-12s %-56s %6s %7s %12s %9s\n", "model", "configuration", "states", "steps",
+                "realizations", "per_step");
+    const auto print = [](const char* model, const std::string& configuration,
+                          const SpinUpResult& r) {
+        std::printf("%-12s %-56s %6d %7d %12d %9.2f\n", model, configuration.c_str(), r.states,
+                    r.steps, r.realizations, double(r.realizations) / std::max(r.steps, 1));
+    };
+    for (double accuracy : {0.95 * 3e-5, 3e-5, 1.05 * 3e-5}) {  // the finer bands' FlexBeam row
+        SpinUpOptions o = recommendedOptions(3, 0);
+        o.run.accuracy = accuracy, o.run.duration = settings.duration, o.run.observeSteps = true;
+        print("FlexBeam", "3 beam(s) x 0 modes, cpodes, beta=0.001, acc=" + shortNumber(accuracy),
+              runCountedCase([&] { return flexbeam::examples::runSpinUp(o); }));
+    }
+    SpinUpOptions coarse = beamOptions(1, 0);  // the 0.5 % band's FlexBeam row: explicit
+    coarse.basis = flexbeam::ReductionBasis::CraigBampton;
+    coarse.run.duration = settings.duration, coarse.run.observeSteps = true;
+    print("FlexBeam", "1 beam(s) x 0 modes, rkmerson, Craig-Bampton",
+          runCountedCase([&] { return flexbeam::examples::runSpinUp(coarse); }));
+    // The chain's rows of the 0.5 %, 0.2 % and 0.05 % bands.
+    for (const auto& [segments, accuracy] : {std::make_pair(16, 1e-5), std::make_pair(32, 2e-5),
+                                              std::make_pair(64, 1e-6)}) {
+        flexbeam::benchmarks::RigidChainOptions o;
+        o.segments = settings.quick ? segments / 8 : segments;
+        o.run.integrator = "cpodes", o.stiffnessDamping = 1e-3, o.run.accuracy = accuracy;
+        o.run.duration = settings.duration, o.run.observeSteps = true;
+        std::string configuration = std::to_string(o.segments) + " segments, cpodes, beta=0.001";
+        if (accuracy != 1e-6) configuration += ", acc=" + shortNumber(accuracy);
+        print("rigid chain", configuration,
+              runCountedCase([&] { return flexbeam::benchmarks::runRigidChainSpinUp(o); }));
+    }
+}
+
 /** Explicit Runge-Kutta-Merson against implicit CPodes (BDF), undamped and damped. */
 void compareIntegrators(const Settings& settings, double reference) {
     std::printf("\nIntegrators (accuracy 1e-6):\n");
@@ -1028,6 +1073,7 @@ void run(const Settings& settings) {
     if (settings.section == "headline") return printHeadline(settings);
     if (settings.section == "spatial") return compareSpatialBlade(settings);
     if (settings.section == "loads") return compareRootMoments(settings);
+    if (settings.section == "evaluations") return measureEvaluations(settings);
     const bool all = settings.section == "all";
     double reference = std::nan("");
     if (all || settings.section == "accuracy") reference = compareAccuracyAndCost(settings);
@@ -1037,6 +1083,7 @@ void run(const Settings& settings) {
     if (all || settings.section == "integrators") compareIntegrators(settings, reference);
     if (all) compareSpatialBlade(settings);
     if (all) compareRootMoments(settings);
+    if (all) measureEvaluations(settings);
 }
 
 }  // namespace
@@ -1065,7 +1112,7 @@ int main(int argc, char** argv) {
                       "interpolated between them)");
     command.addChoice("--section", settings.section,
                       {"all", "accuracy", "linear", "series", "flexibility", "integrators",
-                       "spatial", "loads", "headline"},
+                       "spatial", "loads", "evaluations", "headline"},
                       "only one part (headline: the headline ratios in a few minutes, not part "
                       "of all)");
     return runExample(command, argc, argv, [&] {

@@ -177,6 +177,7 @@ SpinUpResult integrateSpinUp(MultibodySystem& system, const SpinUpRun& run,
         });
     }
     result.steps = integrator->getNumStepsTaken();
+    result.realizations = integrator->getNumRealizations();
     return result;
 }
 

@@ -99,6 +99,9 @@ struct SpinUpResult {
     double timeOfMax = 0;
     bool diverged = false;
     int steps = 0;  ///< integrator steps taken
+    /** The integrator's realizations of the system to Acceleration (Integrator::
+    getNumRealizations): the derivative evaluations, each a full Simbody realization. */
+    int realizations = 0;
     int states = 0; ///< continuous states (q, u and the beams' modal velocities z)
     /** runSpinUp: the fastest vibration of any one beam clamped at its root
     (ReducedBeam::calcClampedFrequencies), which holds an explicit integrator's step [rad/s]. */

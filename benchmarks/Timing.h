@@ -57,7 +57,7 @@ Timed timeMedian(Work&& work, int maxRuns, double budgetSeconds) {
 
 /** The median times of `first` and `second`, run `rounds` times alternately (first, second,
 first, ...): a drift of the machine's speed during the measurement then affects both alike, which
-separate medians taken minutes apart do not guarantee (on this VM the speed drifts by up to 1.6x
+separate medians taken minutes apart do not guarantee (on this VM the speed drifts by up to 1.8x
 within minutes). The speed ratios of the benchmark are taken this way. */
 struct Alternated {
     double firstSeconds = 0, secondSeconds = 0;

@@ -323,7 +323,7 @@ void printRows(const std::vector<Row>& rows, double reference) {
 integrator does per stage) of each system costs, at a deformed, spinning state. Independent of
 step-size control, so it isolates what one evaluation costs. The systems are timed in interleaved
 rounds, one batch of about 10 ms of each per round, and each ratio is the median over rounds of
-the two systems' times in the same round: a drift of the machine's speed (on this VM up to 1.6x
+the two systems' times in the same round: a drift of the machine's speed (on this VM up to 1.8x
 within minutes) then affects both sides of every ratio alike. */
 struct EvaluationCosts {
     std::vector<double> seconds;  ///< per system: the median over rounds [s]

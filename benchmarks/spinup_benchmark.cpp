@@ -211,24 +211,42 @@ void printSpeedRatios(const std::vector<Row>& beams, const std::vector<Row>& cha
     }
 }
 
+/** A planar FlexBeam row's configuration column, e.g. "3 beam(s) x 0 modes, cpodes, beta=0.001,
+acc=3e-05". */
+std::string describeBeam(const SpinUpOptions& options) {
+    std::string configuration = std::to_string(options.beams) + " beam(s) x " +
+                                std::to_string(options.modes) + " modes, " + options.run.integrator;
+    if (options.stiffnessDamping > 0)
+        configuration += ", beta=" + shortNumber(options.stiffnessDamping);
+    if (options.run.accuracy != 1e-6) configuration += ", acc=" + shortNumber(options.run.accuracy);
+    if (options.axial == flexbeam::AxialModel::Dynamic) configuration += ", dynamic axial";
+    if (options.basis == flexbeam::ReductionBasis::CraigBampton) configuration += ", Craig-Bampton";
+    if (options.basis == flexbeam::ReductionBasis::CantileverModes)
+        configuration += ", cantilever modes";
+    if (options.elementsPerBeam != SpinUpOptions().elementsPerBeam)
+        configuration += ", " + std::to_string(options.elementsPerBeam) + " elements";
+    return configuration;
+}
+
+/** A planar chain row's configuration column, e.g. "64 segments, cpodes, beta=0.001". */
+std::string describeChain(const flexbeam::benchmarks::RigidChainOptions& options) {
+    std::string configuration =
+        std::to_string(options.segments) + " segments, " + options.run.integrator;
+    if (options.stiffnessDamping > 0)
+        configuration += ", beta=" + shortNumber(options.stiffnessDamping);
+    if (options.run.accuracy != 1e-6) configuration += ", acc=" + shortNumber(options.run.accuracy);
+    return configuration;
+}
+
 Row measureBeam(const Settings& settings, SpinUpOptions options, const std::string& model) {
     options.run.duration = settings.duration;
     options.run.observeSteps = !settings.reports;
     SpinUpResult result;
     const Timed t = timeMedian([&] { result = flexbeam::examples::runSpinUp(options); },
                                settings.runs, settings.budget);
-    std::string configuration = std::to_string(options.beams) + " beam(s) x " +
-                                std::to_string(options.modes) + " modes, " + options.run.integrator;
-    if (options.stiffnessDamping > 0) configuration += ", beta=" + shortNumber(options.stiffnessDamping);
-    if (options.run.accuracy != 1e-6) configuration += ", acc=" + shortNumber(options.run.accuracy);
-    if (options.axial == flexbeam::AxialModel::Dynamic) configuration += ", dynamic axial";
     const bool craigBampton = options.basis == flexbeam::ReductionBasis::CraigBampton;
     const bool cantilever = options.basis == flexbeam::ReductionBasis::CantileverModes;
-    if (craigBampton) configuration += ", Craig-Bampton";
-    if (cantilever) configuration += ", cantilever modes";
-    if (options.elementsPerBeam != SpinUpOptions().elementsPerBeam)
-        configuration += ", " + std::to_string(options.elementsPerBeam) + " elements";
-    Row row{model, configuration,
+    Row row{model, describeBeam(options),
             result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
             result.timeOfMax, result.diverged};
     row.beams = options.beams, row.modes = options.modes, row.accuracy = options.run.accuracy;
@@ -257,10 +275,7 @@ Row measureChain(const Settings& settings, int segments, const std::string& inte
     const Timed t = timeMedian(
         [&] { result = flexbeam::benchmarks::runRigidChainSpinUp(options); }, settings.runs,
         settings.budget);
-    std::string configuration = std::to_string(segments) + " segments, " + integrator;
-    if (stiffnessDamping > 0) configuration += ", beta=" + shortNumber(stiffnessDamping);
-    if (accuracy != 1e-6) configuration += ", acc=" + shortNumber(accuracy);
-    Row row{"rigid chain", configuration,
+    Row row{"rigid chain", describeChain(options),
             result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
             result.timeOfMax, false};
     row.segments = segments, row.accuracy = accuracy, row.family = "rigid chain";
@@ -629,47 +644,59 @@ void measurePriceOfFlexibility(const Settings& settings) {
 }
 
 /** One run of measureEvaluations, in a function of its own: scripts/count-jacobians.sh has
-callgrind dump its counts after each call (--dump-after), one file per case. */
-[[gnu::noinline]] SpinUpResult runCountedCase(const std::function<SpinUpResult()>& run) {
+callgrind dump its counts after each call (--dump-after), one file per run. noipa: no clone or
+inlined copy hides it from that option. */
+[[gnu::noipa]] SpinUpResult runCountedCase(const std::function<SpinUpResult()>& run) {
     return run();
 }
 
-/** How many derivative evaluations the bands' rows of the published headline take, each run
-once (observed at its steps): the steps and Simbody's realizations (Integrator::
-getNumRealizations). How many of those are CPodes's difference-quotient Jacobians (one
-evaluation per state each) Simbody does not say; scripts/count-jacobians.sh counts them. */
+/** How many derivative evaluations the rows that decide the published headline's bands take
+(printHeadline, docs/benchmark-spinup.txt): each row run once at each of the accuracies a band
+judges it by (its own and kNearbyAccuracyFactors times it, in the order 0.95, 1, 1.05; a band
+takes the typical one), observed as the headline observes it, with its steps and Simbody's
+realizations (Integrator::getNumRealizations, every derivative evaluation). These are fixed
+copies of the published winners, so they must follow the bands when those change. How many of
+the evaluations are CPodes's difference-quotient Jacobians (one evaluation per state each)
+Simbody does not say; scripts/count-jacobians.sh counts them. */
 void measureEvaluations(const Settings& settings) {
-    std::printf("\nDerivative evaluations of the bands' rows (each run once; the script "
-                "scripts/count-jacobians.sh adds CPodes's Jacobians):\n");
-    std::printf("%-12s %-56s %6s %7s %12s %9s\n", "model", "configuration", "states", "steps",
+    std::printf("\nDerivative evaluations of the rows that decide the headline's bands, each run "
+                "once at 0.95, 1 and 1.05 times its accuracy (scripts/count-jacobians.sh counts "
+                "how many of them are CPodes's Jacobians):\n");
+    std::printf("%-12s %-60s %6s %7s %12s %9s\n", "model", "configuration", "states", "steps",
                 "realizations", "per_step");
     const auto print = [](const char* model, const std::string& configuration,
                           const SpinUpResult& r) {
-        std::printf("%-12s %-56s %6d %7d %12d %9.2f\n", model, configuration.c_str(), r.states,
+        std::printf("%-12s %-60s %6d %7d %12d %9.2f\n", model, configuration.c_str(), r.states,
                     r.steps, r.realizations, double(r.realizations) / std::max(r.steps, 1));
     };
-    for (double accuracy : {0.95 * 3e-5, 3e-5, 1.05 * 3e-5}) {  // the finer bands' FlexBeam row
-        SpinUpOptions o = recommendedOptions(3, 0);
-        o.run.accuracy = accuracy, o.run.duration = settings.duration, o.run.observeSteps = true;
-        print("FlexBeam", "3 beam(s) x 0 modes, cpodes, beta=0.001, acc=" + shortNumber(accuracy),
-              runCountedCase([&] { return flexbeam::examples::runSpinUp(o); }));
-    }
-    SpinUpOptions coarse = beamOptions(1, 0);  // the 0.5 % band's FlexBeam row: explicit
+    const std::vector<double> factors = {kNearbyAccuracyFactors.front(), 1.0,
+                                         kNearbyAccuracyFactors.back()};
+    // FlexBeam's: the 0.5 % band's (the static reduction, explicit) and the finer bands'.
+    SpinUpOptions coarse = beamOptions(1, 0);
     coarse.basis = flexbeam::ReductionBasis::CraigBampton;
-    coarse.run.duration = settings.duration, coarse.run.observeSteps = true;
-    print("FlexBeam", "1 beam(s) x 0 modes, rkmerson, Craig-Bampton",
-          runCountedCase([&] { return flexbeam::examples::runSpinUp(coarse); }));
-    // The chain's rows of the 0.5 %, 0.2 % and 0.05 % bands.
+    SpinUpOptions fine = recommendedOptions(3, 0);
+    fine.run.accuracy = 3e-5;
+    for (SpinUpOptions o : {coarse, fine}) {
+        o.run.duration = settings.duration, o.run.observeSteps = !settings.reports;
+        for (double factor : factors) {
+            const SpinUpOptions at = atAccuracyFactor(o, factor);
+            print("FlexBeam", describeBeam(at),
+                  runCountedCase([&] { return flexbeam::examples::runSpinUp(at); }));
+        }
+    }
+    // The chain's: 16, 32 and 64 segments for the 0.5 %, 0.2 % and 0.05 % bands (2 to 8 with
+    // --quick).
     for (const auto& [segments, accuracy] : {std::make_pair(16, 1e-5), std::make_pair(32, 2e-5),
                                               std::make_pair(64, 1e-6)}) {
         flexbeam::benchmarks::RigidChainOptions o;
         o.segments = settings.quick ? segments / 8 : segments;
         o.run.integrator = "cpodes", o.stiffnessDamping = 1e-3, o.run.accuracy = accuracy;
-        o.run.duration = settings.duration, o.run.observeSteps = true;
-        std::string configuration = std::to_string(o.segments) + " segments, cpodes, beta=0.001";
-        if (accuracy != 1e-6) configuration += ", acc=" + shortNumber(accuracy);
-        print("rigid chain", configuration,
-              runCountedCase([&] { return flexbeam::benchmarks::runRigidChainSpinUp(o); }));
+        o.run.duration = settings.duration, o.run.observeSteps = !settings.reports;
+        for (double factor : factors) {
+            const flexbeam::benchmarks::RigidChainOptions at = atAccuracyFactor(o, factor);
+            print("rigid chain", describeChain(at),
+                  runCountedCase([&] { return flexbeam::benchmarks::runRigidChainSpinUp(at); }));
+        }
     }
 }
 
@@ -931,9 +958,9 @@ void compareSpatialBlade(const Settings& given) {
     // The same with the blade's first torsion mode (940 rad/s, the fastest): m cantilever modes
     // chosen per family as 1 lag, m - 2 flap and 1 torsion mode; refined by one more flap mode
     // and by two beams.
-    const auto twisting = [&](int beams, int modes, double accuracy) {
+    const auto twisting = [&](int count, int modes, double accuracy) {
         SpatialBladeOptions o;
-        o.beams = beams, o.run.integrator = "rkmerson", o.run.accuracy = accuracy;
+        o.beams = count, o.run.integrator = "rkmerson", o.run.accuracy = accuracy;
         o.run.duration = duration, o.basis = modal;
         o.modeSelection = flexbeam::ModeSelection::PerFamily;
         o.modesPerFamily = {0, 1, modes - 2, 1};  // axial, lag (b2), flap (b3), torsion
@@ -1031,13 +1058,14 @@ void compareSpatialBlade(const Settings& given) {
     // The blade's three lowest cantilever modes, which win the bands, hold no torsion (a
     // cantilever-mode beam twists only through the torsion modes it keeps, docs/theory.md
     // §12.3): what keeping the first one costs, by the same rules.
-    const std::string withTorsion = "FlexBeam" + basisTag(modal) + kWithTorsion;
+    const std::string withTorsionTag = basisTag(modal) + kWithTorsion;  // ", cantilever+torsion"
+    const std::string withTorsion = "FlexBeam" + withTorsionTag;
     std::vector<Row> twistingRows;
     for (const Row& r : beamRows)
         if (r.family == withTorsion) twistingRows.push_back(r);
     std::printf("With the blade's first torsion mode kept (FlexBeam's '%s' rows only: 1 lag, "
                 "m - 2 flap and 1 torsion cantilever mode), by the same rules:\n",
-                withTorsion.substr(std::string("FlexBeam, ").size()).c_str());
+                withTorsionTag.substr(2).c_str());
     printSpeedRatios(twistingRows, chainRows, 0, {0.01, 0.005, 0.002}, 1, settings,
                      /*withoutCheckToo*/ false);
 }

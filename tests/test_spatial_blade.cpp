@@ -60,8 +60,8 @@ TEST(SpatialBlade, ObservingTheStepsFindsThePeaksOfTheReports) {
 TEST(SpatialBlade, CantileverModesPerFamilyKeepTheTorsionModeTheLowestLeaveOut) {
     // The benchmark's 'cantilever+torsion' rows: the lowest three cantilever modes (two flap,
     // one lag) hold no torsion; with 1 lag, 2 flap and 1 torsion mode chosen per family, the
-    // fastest is the blade's first torsion mode (about (pi / 2L) sqrt(GJ / rho I_p) = 970 rad/s
-    // for the 50 x 5 mm section; the Lowest selection's fourth is the third flap mode, 454),
+    // fastest is the blade's first torsion mode ((pi / 2L) sqrt(GJ / rho I_p) = 939 rad/s with
+    // the section's Saint-Venant J; the Lowest selection's fourth is the third flap mode, 454),
     // and the peaks stay with the three-mode beam's (the twist moves them little).
     SpatialBladeOptions o;
     o.basis = ReductionBasis::CantileverModes, o.run.duration = 0.3, o.modes = 3;
@@ -72,7 +72,7 @@ TEST(SpatialBlade, CantileverModesPerFamilyKeepTheTorsionModeTheLowestLeaveOut) 
     const SpatialBladeResult twisting = benchmarks::runSpatialBladeSpinUp(o);
     EXPECT_NEAR(lowest.fastestBeamFrequency, 258, 5);
     EXPECT_NEAR(lowestFour.fastestBeamFrequency, 454, 10);
-    EXPECT_NEAR(twisting.fastestBeamFrequency, 970, 50);
+    EXPECT_NEAR(twisting.fastestBeamFrequency, 939, 10);
     EXPECT_EQ(twisting.states, lowestFour.states);
     EXPECT_NEAR(twisting.maxFlap / lowest.maxFlap, 1, 2e-3);
     EXPECT_NEAR(twisting.maxLag / lowest.maxLag, 1, 2e-3);

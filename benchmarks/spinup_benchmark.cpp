@@ -660,8 +660,9 @@ the evaluations are CPodes's difference-quotient Jacobians (one evaluation per s
 Simbody does not say; scripts/count-jacobians.sh counts them. */
 void measureEvaluations(const Settings& settings) {
     std::printf("\nDerivative evaluations of the rows that decide the headline's bands, each run "
-                "once at 0.95, 1 and 1.05 times its accuracy (scripts/count-jacobians.sh counts "
-                "how many of them are CPodes's Jacobians):\n");
+                "once at %s times its accuracy (scripts/count-jacobians.sh counts how many of "
+                "them are CPodes's Jacobians):\n",
+                describeNearbyFactors().c_str());
     std::printf("%-12s %-60s %6s %7s %12s %9s\n", "model", "configuration", "states", "steps",
                 "realizations", "per_step");
     const auto print = [](const char* model, const std::string& configuration,

@@ -1,7 +1,8 @@
 # Benchmarks: run on demand (README, "Benchmarks"); a smoke run is part of the tests.
 
 add_library(flexbeam_rigid_chain STATIC RigidChainSpinUp.cpp SpatialBladeSpinUp.cpp
-                                        RootMomentConvergence.cpp AccuracyBands.cpp)
+                                        RootMomentConvergence.cpp AccuracyBands.cpp
+                                        ModalElastica.cpp FieldOrderStudy.cpp)
 target_include_directories(flexbeam_rigid_chain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexbeam_rigid_chain PUBLIC flexbeam_spinup)
 flexbeam_set_warnings(flexbeam_rigid_chain)
@@ -26,6 +27,10 @@ if(FLEXBEAM_BUILD_TESTS)
   target_link_libraries(test_accuracy_bands PRIVATE flexbeam_rigid_chain GTest::gtest_main)
   flexbeam_set_warnings(test_accuracy_bands)
   gtest_discover_tests(test_accuracy_bands DISCOVERY_TIMEOUT 60)
+  add_executable(test_modal_elastica ${PROJECT_SOURCE_DIR}/tests/test_modal_elastica.cpp)
+  target_link_libraries(test_modal_elastica PRIVATE flexbeam_rigid_chain GTest::gtest_main)
+  flexbeam_set_warnings(test_modal_elastica)
+  gtest_discover_tests(test_modal_elastica DISCOVERY_TIMEOUT 60)
 
   # A smoke run: every section of the benchmark runs on reduced cases and exits 0 (its numbers
   # are not checked; timing belongs to the benchmark, not to the tests).

@@ -33,6 +33,7 @@ rho Omega^2 L^2 / E = 4e-5 of the length's effect: far below the 0.5 % accuracy 
 
 #include "AccuracyBands.h"
 #include "CommandLine.h"
+#include "FieldOrderStudy.h"
 #include "RigidChainSpinUp.h"
 #include "RootMomentConvergence.h"
 #include "SpatialBladeSpinUp.h"
@@ -1098,11 +1099,51 @@ void compareRootMoments(const Settings& settings) {
                     100 * r.peakError, 100 * r.historyError);
 }
 
+/** How much of one beam's error is its field's order (FieldOrderStudy.h, docs/theory.md §13). */
+void compareFieldOrders(const Settings& settings) {
+    const int maxModes = settings.quick ? 2 : 5;
+    const flexbeam::benchmarks::FieldOrderStudy study = flexbeam::benchmarks::studyFieldOrders(
+        settings.duration, maxModes, settings.quick ? 4 : 16, 1e-10);
+    std::printf("\nOne beam's error and its field's order: the modal elastica (clamped-free "
+                "modes, the axis expanded in the section angle to the order given, Lagrange's "
+                "equations of that field; classical Runge-Kutta, step %g s, %d x %d Gauss "
+                "nodes), spin-up, %.0f s simulated.\n",
+                flexbeam::benchmarks::ModalElasticaOptions().timeStep,
+                flexbeam::benchmarks::ModalElasticaOptions().segments,
+                flexbeam::benchmarks::ModalElasticaOptions().nodesPerSegment, settings.duration);
+    std::printf("Reference (Richardson, rkmerson chains of %d and %d segments: %.6f, %.6f m): "
+                "%.6f m\n",
+                study.segments[0], study.segments[1], study.chainPeaks[0], study.chainPeaks[1],
+                study.reference);
+    std::printf("FlexBeam: 1 beam in as many cantilever modes, rkmerson, accuracy %g (its "
+                "second-order field, built from finite elements and invariants)\n\n",
+                study.flexBeamAccuracy);
+    std::printf("%-14s %5s %12s %8s %9s %10s %14s %18s\n", "field", "modes", "max_defl_m",
+                "at_t_s", "error_%", "fastest", "FlexBeam_m", "FlexBeam-elastica");
+    const auto print = [&](const flexbeam::benchmarks::FieldOrderRow& r, const char* note) {
+        std::printf("%-14s %5d %12.7f %8.4f %9.4f %10.1f", describeElasticaField(r.field),
+                    r.modes, r.result.maxDeflection, r.result.atTime,
+                    100 * (r.result.maxDeflection / study.reference - 1),
+                    r.result.fastestFrequency);
+        if (std::isnan(r.flexBeamPeak))
+            std::printf(" %14s %18s", "-", "-");
+        else
+            std::printf(" %14.7f %18.2e", r.flexBeamPeak, r.flexBeamPeak - r.result.maxDeflection);
+        std::printf("%s\n", note);
+    };
+    for (const flexbeam::benchmarks::FieldOrderRow& r : study.rows) print(r, "");
+    print(study.halfStep, "  (half the time step)");
+    print(study.doubleQuadrature, "  (twice the quadrature segments)");
+    std::printf("error_%%: against the reference, signed (+: the tip deflects more); fastest: the highest mode's clamped-free "
+                "frequency [rad/s]; FlexBeam-elastica [m].\n");
+}
+
 void run(const Settings& settings) {
     if (settings.section == "headline") return printHeadline(settings);
     if (settings.section == "spatial") return compareSpatialBlade(settings);
     if (settings.section == "loads") return compareRootMoments(settings);
     if (settings.section == "evaluations") return measureEvaluations(settings);
+    if (settings.section == "field-order") return compareFieldOrders(settings);
     const bool all = settings.section == "all";
     double reference = std::nan("");
     if (all || settings.section == "accuracy") reference = compareAccuracyAndCost(settings);
@@ -1113,6 +1154,7 @@ void run(const Settings& settings) {
     if (all) compareSpatialBlade(settings);
     if (all) compareRootMoments(settings);
     if (all) measureEvaluations(settings);
+    if (all) compareFieldOrders(settings);
 }
 
 }  // namespace
@@ -1141,7 +1183,7 @@ int main(int argc, char** argv) {
                       "interpolated between them)");
     command.addChoice("--section", settings.section,
                       {"all", "accuracy", "linear", "series", "flexibility", "integrators",
-                       "spatial", "loads", "evaluations", "headline"},
+                       "spatial", "loads", "evaluations", "field-order", "headline"},
                       "only one part (headline: the headline ratios in a few minutes, not part "
                       "of all)");
     return runExample(command, argc, argv, [&] {

@@ -7,7 +7,8 @@ machine and under the same load:
 and prints each model's peak tip deflection, its error against the converged reference, its
 states, integrator steps and median wall time; then the speed ratio at equal accuracy, the cost
 of the second-order terms, the cost of N beams in series, the price of flexibility against a
-rigid body on the same prescribed pin, and the integrators compared.
+rigid body on the same prescribed pin, and the integrators compared; and (--section
+field-order) how much of one beam's error is its field's order (FieldOrderStudy.h).
 
 Reference: the Richardson extrapolation of the two finest rigid chains. The chain is an
 independent discretization of the same continuum (inextensible Euler-Bernoulli beam, exact

@@ -93,7 +93,7 @@ TEST(ModalElastica, TipRateIsTheRateOfTheTipDeflection) {
 /** FlexBeam's inextensible beam in cantilever modes and the elastica's second-order field are
 the same Lagrangian (docs/theory.md §13), built independently: finite elements, invariants and
 Simbody against analytic modes and quadrature. Through the spin-up's peak (6.77 s) their tips
-agree within 5e-7 m (observed 0.6-0.9e-7 m: FlexBeam's 12 elements, both integrators). */
+agree within 5e-7 m (observed 0.55-0.87e-7 m over 20 s: FlexBeam's 12 elements, both integrators). */
 TEST(ModalElastica, SecondOrderFieldIsFlexBeamsCantileverBeam) {
     for (int modes : {2, 3}) {
         ModalElasticaOptions o = elastica(ElasticaField::SecondOrder, modes);

@@ -476,32 +476,63 @@ void expectInvariantsMatchBruteForce(const BeamDefinition& definition,
 
 // ---------------------------------------------------------------------------------------------
 
+/** The derivatives of s(q) along a line q + t d at t = 0, by the five-point central formulas,
+which are exact for polynomials of degree <= 4 in t (first derivative) and <= 5 (second): s
+along a line is a polynomial of the basis's degree. */
+Eigen::VectorXd lineDerivative(const model::MonomialBasis& basis, const Eigen::VectorXd& q,
+                               const Eigen::VectorXd& d, int order) {
+    const double h = 0.5;
+    const auto s = [&](double t) { return Eigen::VectorXd(basis.value(q + t * d)); };
+    if (order == 1) return (-s(2 * h) + 8 * s(h) - 8 * s(-h) + s(-2 * h)) / (12 * h);
+    return (-s(2 * h) + 16 * s(h) - 30 * s(0) + 16 * s(-h) - s(-2 * h)) / (12 * h * h);
+}
+
 TEST(MonomialBasis, StructuredProductsEqualDenseJacobian) {
-    for (const bool quadratic : {true, false}) {
-        const int n = 5;
-        const model::MonomialBasis basis(n, quadratic);
+    for (const int degree : {1, 2, 3, 4}) {
+        const int n = degree > 2 ? 3 : 5;
+        const model::MonomialBasis basis(n, degree);
         const int Ns = basis.size();
+        int expected = 0;  // C(n + degree, degree) monomials of degree <= `degree`
+        for (int k = 0, c = 1; k <= degree; ++k) {
+            expected += c;
+            c = c * (n + k) / (k + 1);
+        }
+        EXPECT_EQ(Ns, expected) << "degree " << degree;
         const Eigen::VectorXd q = test::randomVector(n, 0.7, 3), qdot = test::randomVector(n, 1.3, 4);
         const Eigen::VectorXd y = test::randomVector(Ns, 1.1, 5);
         Eigen::MatrixXd X(4, Ns);
         for (int r = 0; r < 4; ++r) X.row(r) = test::randomVector(Ns, 0.9, 6 + r).transpose();
         const Eigen::MatrixXd S = basis.jacobian(q);
-        // S itself, against a central difference of s (exact: s is quadratic in q).
+        // S itself, against the exact difference formula along each coordinate.
         for (int c = 0; c < n; ++c) {
-            const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, c);
-            const Eigen::VectorXd column = (basis.value(q + e) - basis.value(q - e)) / 2;
-            EXPECT_LT((S.col(c) - column).norm(), 1e-14) << "column " << c;
+            const Eigen::VectorXd column = lineDerivative(basis, q, Eigen::VectorXd::Unit(n, c), 1);
+            EXPECT_LT((S.col(c) - column).norm(), 1e-13) << "degree " << degree << ", column " << c;
+        }
+        // The velocity part of sddot along q + t qdot (no qddot), and the value's entries.
+        EXPECT_LT((basis.velocityProduct(q, qdot) - lineDerivative(basis, q, qdot, 2)).norm(), 1e-12)
+            << "degree " << degree;
+        const Eigen::VectorXd s = basis.value(q);
+        for (int a = 0; a < Ns; ++a) {
+            double monomial = 1;
+            for (int k = 0; k < n; ++k) monomial *= std::pow(q(k), basis.exponents()[a][k]);
+            EXPECT_NEAR(s(a), monomial, 1e-15) << "degree " << degree << ", entry " << a;
+            EXPECT_EQ(basis.indexOf(basis.exponents()[a]), a);
+        }
+        if (degree >= 2) {  // the quadratic entries keep quadraticIndex's place at any degree
+            std::vector<int> q1q2(n, 0);
+            q1q2[1] = q1q2[2] = 1;
+            EXPECT_EQ(basis.indexOf(q1q2), basis.quadraticIndex(2, 1)) << "degree " << degree;
         }
         EXPECT_LT((basis.jacobianTimes(q, qdot) - S * qdot).norm(), 1e-14);
-        EXPECT_LT((basis.jacobianTransposeTimes(q, y) - S.transpose() * y).norm(), 1e-14);
-        EXPECT_LT((basis.timesJacobian(X, q) - X * S).norm(), 1e-14);
+        EXPECT_LT((basis.jacobianTransposeTimes(q, y) - S.transpose() * y).norm(), 1e-13);
+        EXPECT_LT((basis.timesJacobian(X, q) - X * S).norm(), 1e-13);
         const Eigen::MatrixXd Y = X.transpose();
         // The forms that write into a block of a larger matrix.
         Eigen::MatrixXd big = Eigen::MatrixXd::Constant(n + 7, n + 9, 3.0);
         basis.timesJacobian(X, q, big.block(2, 3, 4, n));
-        EXPECT_LT((big.block(2, 3, 4, n) - X * S).norm(), 1e-14);
+        EXPECT_LT((big.block(2, 3, 4, n) - X * S).norm(), 1e-13);
         basis.jacobianTransposeTimes(q, Y, big.block(1, 2, n, 4));
-        EXPECT_LT((big.block(1, 2, n, 4) - S.transpose() * Y).norm(), 1e-14);
+        EXPECT_LT((big.block(1, 2, n, 4) - S.transpose() * Y).norm(), 1e-13);
         EXPECT_EQ(big(0, 0), 3.0);  // nothing outside the block
         EXPECT_EQ(big(n + 6, n + 8), 3.0);
     }

@@ -11,7 +11,7 @@ InertiaEvaluation::InertiaEvaluation(const InertiaInvariants& invariants,
     : inv_(invariants), basis_(basis), n_(int(q.size())), q_(q) {
     s_ = basis.value(q);
     sdot_ = basis.jacobianTimes(q, qdot);
-    sddotVelocity_ = basis.velocityProduct(qdot);
+    sddotVelocity_ = basis.velocityProduct(q, qdot);
     const Eigen::Index stacked = inv_.stackedSecondMoments.rows();
     stackedS_.resize(stacked + s_.size());
     stackedS_.head(stacked).noalias() = inv_.stackedSecondMoments * s_;
@@ -62,9 +62,9 @@ Eigen::VectorXd InertiaEvaluation::velocityForces(const Eigen::Vector3d& omega) 
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) PiRate(i, j) = Ps(j, i).dot(sdot_);
     const Eigen::Matrix3d J = Pi.trace() * Eigen::Matrix3d::Identity() - Pi;
-    // sddot_v is zero but in its quadratic entries (MonomialBasis::velocityProduct): products
-    // with it take those columns only.
-    const Eigen::Index quadratic = s_.size() - 1 - n;
+    // sddot_v is zero but in its entries of degree 2 and more (MonomialBasis::velocityProduct):
+    // products with it take those columns only.
+    const Eigen::Index quadratic = s_.size() - 1 - n;  // the entries of degree >= 2
     const auto sddotQuadratic = sddotVelocity_.tail(quadratic);
     // ∫rho r x rddot_v, with rddot_v = Phi sddot_v: component i = ((P_lj - P_jl) s) . sddot_v.
     Eigen::Vector3d rCrossAccel;

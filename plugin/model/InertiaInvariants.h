@@ -24,55 +24,13 @@ all but the mass and the squares vanish for an untwisted section centred on the 
 
 #include <Eigen/Dense>
 #include <array>
-#include <utility>
 
 #include "FiniteElementMesh.h"
+#include "MonomialBasis.h"
 #include "SecondOrderField.h"
 
 namespace flexbeam {
 namespace model {
-
-/** The monomial vector s(q) and its time derivatives (theory §5.2). */
-class MonomialBasis {
-public:
-    MonomialBasis(int n, bool quadratic);
-    int size() const { return size_; }
-    int numCoordinates() const { return n_; }
-    bool isQuadratic() const { return quadratic_; }
-    /** Index in s of q_k q_l (k, l in any order). Inline: the products below call it in
-    their innermost loops. */
-    int quadraticIndex(int k, int l) const {
-        if (k > l) std::swap(k, l);
-        return 1 + n_ + k * n_ - k * (k - 1) / 2 + (l - k);
-    }
-
-    Eigen::VectorXd value(const Eigen::VectorXd& q) const;
-    /** S = ds/dq (N_s x n): ds/dt = S qdot. Dense; the products below use its structure. */
-    Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const;
-    /** S qdot, i.e. ds/dt. */
-    Eigen::VectorXd jacobianTimes(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
-    /** S^T y for y of N_s entries. */
-    Eigen::VectorXd jacobianTransposeTimes(const Eigen::VectorXd& q,
-                                           const Eigen::VectorXd& y) const;
-    /** X S for X with N_s columns (theory §5.2: S = (0 | I | dqq/dq) has two entries per
-    quadratic row, so this costs rows(X) n^2 instead of rows(X) N_s n). */
-    Eigen::MatrixXd timesJacobian(const Eigen::MatrixXd& X, const Eigen::VectorXd& q) const;
-    /** S^T Y for Y with N_s rows, and X S again, into `out` (n x cols(Y), rows(X) x n; a block
-    of a larger matrix, say), from S's structure and with no temporaries: the run-time
-    evaluation's form. */
-    void jacobianTransposeTimes(const Eigen::VectorXd& q, const Eigen::Ref<const Eigen::MatrixXd>& Y,
-                                Eigen::Ref<Eigen::MatrixXd> out) const;
-    void timesJacobian(const Eigen::Ref<const Eigen::MatrixXd>& X, const Eigen::VectorXd& q,
-                       Eigen::Ref<Eigen::MatrixXd> out) const;
-    /** The velocity part of d^2 s/dt^2 = (ds/dq) qddot + this: entries 2 qdot_k qdot_l. */
-    Eigen::VectorXd velocityProduct(const Eigen::VectorXd& qdot) const;
-    /** Column of Phi that a polynomial's coefficients map to: Phi s = p(q). */
-    Eigen::Matrix<double, 3, Eigen::Dynamic> coefficients(const QuadraticVector3& p) const;
-
-private:
-    int n_, size_;
-    bool quadratic_;
-};
 
 struct InertiaInvariants {
     double mass = 0;

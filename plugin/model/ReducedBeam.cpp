@@ -122,7 +122,7 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
       mesh(beam, opts.elements, opts.variant),
       basis(reduce(mesh, opts)),
       field(mesh, basis.transformation, opts.secondOrder),
-      monomials(int(basis.mass.rows()), opts.secondOrder),
+      monomials(int(basis.mass.rows()), opts.secondOrder ? 2 : 1),
       invariants(model::computeInertiaInvariants(mesh, field, monomials)),
       tipPose(field, mesh.getLength(), opts.variant),
       mobilizerTipPose(tipPose.inMobilizerCoordinates(opts.variant)) {

@@ -47,6 +47,7 @@ add_library(flexbeam_model
   plugin/model/CantileverModes.cpp
   plugin/model/FreeTipModes.cpp
   plugin/model/SecondOrderField.cpp
+  plugin/model/PlanarHigherOrderField.cpp
   plugin/model/MonomialBasis.cpp
   plugin/model/InertiaInvariants.cpp
   plugin/model/InertiaEvaluation.cpp

@@ -39,6 +39,18 @@ TEST(CantileverBeam, UndampedPendulumConservesEnergy) {
         }
 }
 
+/** With the field beyond second order (ReductionOptions::fieldOrder, docs/theory.md §14) the
+element's equations are still Lagrange's, of that field: the pendulum's energy is conserved
+(to 1e-7 over 1 s) and the coupling residual stays at round-off, while the beam deforms. */
+TEST(CantileverBeam, HigherOrderFieldConservesEnergy) {
+    for (int order : {3, 5}) {
+        ReductionOptions o = cantilever(BeamVariant::Planar, AxialModel::Inextensible, 3);
+        o.fieldOrder = order;
+        test::FlexiblePendulum p(test::softSection(1), o);
+        test::expectPendulumConservesEnergy(p);
+    }
+}
+
 TEST(CantileverBeam, HasNoTipBodyAndSaysSo) {
     test::FlexiblePendulum modal(test::softSection(1),
                                  cantilever(BeamVariant::Spatial, AxialModel::Inextensible));
@@ -134,6 +146,19 @@ TEST(CantileverBeam, SeriesEndsInIt) {
     t.system.realize(s, Stage::Position);
     const Vec3 tip = series.calcTipTransformInRootFrame(s).p();
     EXPECT_NEAR((tip - Vec3(1, 0, 0)).norm(), 0, 1e-14);  // undeformed
+    // A field beyond second order is for one beam: the inner beams' tip maps are quadratic.
+    ReductionOptions higher = cantilever(BeamVariant::Planar, AxialModel::Inextensible, 2);
+    higher.fieldOrder = 4;
+    try {
+        FlexibleBeamSeries(t.beams, hub, Transform(), BeamDefinition::uniform(1.0, test::softSection(1)),
+                           2, higher);
+        ADD_FAILURE() << "no exception";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("fieldOrder"), std::string::npos) << e.what();
+    }
+    const FlexibleBeamSeries one(t.beams, hub, Transform(),
+                                 BeamDefinition::uniform(1.0, test::softSection(1)), 1, higher);
+    EXPECT_EQ(one.getBeam(0).getModel().getOptions().fieldOrder, 4);
 }
 
 TEST(CantileverBeam, ClampedAtRestHasTheModelsFrequencies) {

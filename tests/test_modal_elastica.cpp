@@ -1,13 +1,14 @@
 // The field-order study's independent model (benchmarks/ModalElastica.h, docs/theory.md §13),
 // checked before it is trusted: its modes are the clamped-free beam's, its equations are
-// Lagrange's for each field (the Jacobi integral of a steady spin is conserved), and its
-// second-order field is FlexBeam's (the cantilever-mode spin-up agrees).
+// Lagrange's for each field (the Jacobi integral of a steady spin is conserved), and its fields
+// of order 2, 3 and 4 are FlexBeam's (the cantilever-mode spin-ups agree).
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "ModalElastica.h"
 #include "SpinUp.h"
@@ -90,26 +91,34 @@ TEST(ModalElastica, TipRateIsTheRateOfTheTipDeflection) {
     EXPECT_NEAR(beam.calcTipDeflectionRate(q, qdot), difference, 1e-8);
 }
 
-/** FlexBeam's inextensible beam in cantilever modes and the elastica's second-order field are
-the same Lagrangian (docs/theory.md §13), built independently: finite elements, invariants and
-Simbody against analytic modes and quadrature. Through the spin-up's peak (6.77 s) their tips
-agree within 5e-7 m (observed 0.55-0.87e-7 m over 20 s: FlexBeam's 12 elements, both integrators). */
-TEST(ModalElastica, SecondOrderFieldIsFlexBeamsCantileverBeam) {
-    for (int modes : {2, 3}) {
-        ModalElasticaOptions o = elastica(ElasticaField::SecondOrder, modes);
-        o.duration = 8;
-        const benchmarks::ModalElasticaResult ours = benchmarks::runModalElasticaSpinUp(o);
-        examples::SpinUpOptions spinup;
-        spinup.modes = modes;
-        spinup.basis = ReductionBasis::CantileverModes;
-        spinup.run.duration = 8;
-        spinup.run.accuracy = 1e-10;
-        spinup.run.observeSteps = true;
-        const examples::SpinUpResult theirs = examples::runSpinUp(spinup);
-        EXPECT_NEAR(ours.maxDeflection, theirs.maxDeflection, 5e-7) << modes << " modes";
-        EXPECT_NEAR(ours.atTime, theirs.timeOfMax, 2e-3) << modes << " modes";
-        EXPECT_LT(ours.maxDeflection, -0.5) << "the spin-up's peak is in the run";
-    }
+/** FlexBeam's inextensible beam in cantilever modes and the elastica's field of the same order
+(ReductionOptions::fieldOrder 2, the paper's, and 3 and 4, docs/theory.md §14) are the same
+Lagrangian (docs/theory.md §13), built independently: finite elements, invariants and Simbody
+against analytic modes and quadrature. Through the spin-up's peak (6.77 s) their tips agree
+within 5e-7 m (observed 0.55-0.87e-7 m over 20 s at order 2 and 0.85e-7 m at orders 3 and 4 with
+3 modes: FlexBeam's 12 elements, both integrators). */
+TEST(ModalElastica, FieldOfEachOrderIsFlexBeamsCantileverBeam) {
+    const std::pair<ElasticaField, int> fields[] = {
+        {ElasticaField::SecondOrder, 2}, {ElasticaField::ThirdOrder, 3}, {ElasticaField::FourthOrder, 4}};
+    for (const auto& field : fields)
+        for (int modes : {2, 3}) {
+            ModalElasticaOptions o = elastica(field.first, modes);
+            o.duration = 8;
+            const benchmarks::ModalElasticaResult ours = benchmarks::runModalElasticaSpinUp(o);
+            examples::SpinUpOptions spinup;
+            spinup.modes = modes;
+            spinup.basis = ReductionBasis::CantileverModes;
+            spinup.fieldOrder = field.second;
+            spinup.run.duration = 8;
+            spinup.run.accuracy = 1e-10;
+            spinup.run.observeSteps = true;
+            const examples::SpinUpResult theirs = examples::runSpinUp(spinup);
+            const std::string name = std::string(describeElasticaField(field.first)) + ", " +
+                                     std::to_string(modes) + " modes";
+            EXPECT_NEAR(ours.maxDeflection, theirs.maxDeflection, 5e-7) << name;
+            EXPECT_NEAR(ours.atTime, theirs.timeOfMax, 2e-3) << name;
+            EXPECT_LT(ours.maxDeflection, -0.5) << "the spin-up's peak is in the run";
+        }
 }
 
 TEST(ModalElastica, ClearErrors) {

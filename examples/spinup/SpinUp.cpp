@@ -78,6 +78,7 @@ SpinUpModel::SpinUpModel(const SpinUpOptions& o)
     reduction.normalModes = o.modes;
     reduction.variant = BeamVariant::Planar;
     reduction.secondOrder = !o.linear;
+    reduction.fieldOrder = o.fieldOrder;
     reduction.axial = o.axial;
     reduction.basis = o.basis;
     series_.reset(new FlexibleBeamSeries(

@@ -54,6 +54,9 @@ struct SpinUpOptions {
     beam's only coordinates (the others, Craig-Bampton, get as many beyond their tips'). */
     int modes = 2;
     bool linear = false;      ///< classical linear FFR model instead of the second-order one
+    /** ReductionOptions::fieldOrder: 2 (the paper's), or 3 and 4 for one beam in cantilever
+    modes (docs/theory.md §14). */
+    int fieldOrder = 2;
     /** Axial treatment: Inextensible (the default, the fastest within 0.5 % of the converged
     spin-up peak) or Dynamic (the paper's model with its axial vibration). */
     AxialModel axial = AxialModel::Inextensible;

@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
                      "coordinates, at least 1)");
     command.addSwitch("--linear", options.linear,
                       "classical linear floating-frame model (no second-order terms)");
+    command.addCount("--field-order", options.fieldOrder, 2, flexbeam::ReductionOptions::kMaxFieldOrder,
+                     "order of the field in the section angle (2: the paper's; 3 and 4: one "
+                     "beam with --basis cantilever, docs/theory.md §14)");
     command.addChoice("--axial", axial, {"inextensible", "dynamic"},
                       "axial model (inextensible: no axial vibration; dynamic: the paper's)");
     command.addChoice("--basis", basis, {"free-tip", "craig-bampton", "cantilever"},
@@ -54,15 +57,23 @@ int main(int argc, char** argv) {
                         : basis == "cantilever"  ? flexbeam::ReductionBasis::CantileverModes
                                                  : flexbeam::ReductionBasis::FreeTipModes;
         if (basis == "cantilever" && options.modes < 1)
-            throw std::invalid_argument("--modes must be at least 1 with --basis cantilever (the "
-                                        "modes are the last beam's only coordinates); got " +
-                                        std::to_string(options.modes));
+            throw UsageError("--modes must be at least 1 with --basis cantilever (the modes are "
+                             "the last beam's only coordinates); got " +
+                             std::to_string(options.modes));
+        if (options.fieldOrder > 2 &&
+            (basis != "cantilever" || options.beams != 1 || options.linear || axial == "dynamic"))
+            throw UsageError("--field-order " + std::to_string(options.fieldOrder) +
+                             " needs --basis cantilever, --beams 1 and the inextensible axis "
+                             "(without --linear): the field beyond second order is derived for "
+                             "one planar inextensible beam without tip body (docs/theory.md §14)");
         AtomicOutputFile csv(out, "--out");  // fails here, before simulating, if unwritable
         csv.stream() << "t,tip_transverse_m,tip_axial_m,theta_rad,root_moment_Nm\n";
         csv.stream().precision(10);
         std::cout << "FlexBeam planar spin-up: " << options.beams << " beam(s) x "
                   << options.modes << " mode(s), "
-                  << (options.linear ? "linear FFR" : "second order")
+                  << (options.linear            ? std::string("linear FFR")
+                      : options.fieldOrder == 2 ? std::string("second order")
+                                                : "field order " + std::to_string(options.fieldOrder))
                   << (axial == "dynamic" ? ", dynamic axial" : ", inextensible axis")
                   << (basis == "craig-bampton" ? ", Craig-Bampton"
                       : basis == "cantilever"  ? ", cantilever modes"

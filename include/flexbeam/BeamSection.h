@@ -178,6 +178,17 @@ struct ReductionOptions {
     /** true: the paper's second-order field (eq. 14); false: the classical linear FFR model,
     the same equations with every second-order term of the field set to zero. */
     bool secondOrder = true;
+    /** The largest fieldOrder. */
+    static constexpr int kMaxFieldOrder = 5;
+    /** The field's order in the section angle, in [2, kMaxFieldOrder]: 2 is the paper's
+    second-order field. Orders 3 to 5 carry the planar inextensible beam's exact kinematics
+    (r_a' = (cos theta, sin theta), theta = v') to that order (docs/theory.md §14), so that
+    one beam stays accurate at larger rotations: on the spin-up benchmark one beam's error
+    falls from 0.49 % to about 0.03 % (order 3) and 0.005 % (order 4). Above 2 it needs
+    BeamVariant::Planar, AxialModel::Inextensible, ReductionBasis::CantileverModes and
+    secondOrder, and a FlexibleBeamSeries of one beam. The evaluation's inertia products grow
+    with the monomials of that degree (for 3 modes 10, 20, 35 and 56 at orders 2 to 5). */
+    int fieldOrder = 2;
     AxialModel axial = AxialModel::Dynamic;
     ModeSelection modeSelection = ModeSelection::Lowest;
     ReductionBasis basis = ReductionBasis::CraigBampton;

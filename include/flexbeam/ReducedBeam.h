@@ -56,7 +56,9 @@ struct BeamDynamics {
 struct SectionPose {
     Eigen::Vector3d position;        ///< deformed axis point, from the frame origin
     Eigen::Vector3d rotationVector;  ///< vartheta of the section (exact rotation exp(vartheta~))
-    Eigen::Matrix3d directionCosines;  ///< second-order R = I + vartheta~ + theta~theta~/2
+    /** The field's R: second order, I + vartheta~ + theta~theta~/2; with
+    ReductionOptions::fieldOrder p > 2 (planar), cos and sin of the angle to order p. */
+    Eigen::Matrix3d directionCosines;
 };
 
 /** Every number passed to a ReducedBeam call (coordinates, rates, tip poses, frame motion,
@@ -119,7 +121,7 @@ public:
     /** Deformed section at x in [0, L]. */
     SectionPose calcSectionPose(double x, const Eigen::VectorXd& q) const;
     /** d(rotationVector, position)/dq of calcSectionPose (6 x n): how the section moves for a
-    small change of q (exact: the pose is quadratic in q). */
+    small change of q (exact: the pose is a polynomial in q, of degree fieldOrder). */
     Eigen::Matrix<double, 6, Eigen::Dynamic> calcSectionPoseJacobian(double x,
                                                                      const Eigen::VectorXd& q) const;
     /** Internal loads at station x from the generalized strains (theory §10.4): what the part
@@ -137,7 +139,9 @@ public:
     Eigen::VectorXd calcTipPose(const Eigen::VectorXd& q) const;
     /** dP/dqbar (6 or 3 x n). */
     Eigen::MatrixXd calcTipPoseJacobian(const Eigen::VectorXd& q) const;
-    /** d^2 P_j / dqbar^2 (n x n, constant: P is quadratic). */
+    /** d^2 P_j / dqbar^2 (n x n, constant: P is quadratic). With fieldOrder > 2 P is not
+    quadratic, and this and the mobilizer calls below throw std::invalid_argument (such a beam
+    has no tip body to carry). */
     Eigen::MatrixXd getTipPoseHessian(int j) const;
     /** Solves P(qbar_b, qbar_n) = tipPose for qbar_b by Newton's method to round-off. Throws
     std::runtime_error if the deformation is too large for the map to be inverted, and

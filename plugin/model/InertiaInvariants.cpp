@@ -8,10 +8,18 @@
 namespace flexbeam {
 namespace model {
 
-InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
-                                           const SecondOrderField& field,
-                                           const MonomialBasis& basis) {
-    const int Ns = basis.size();
+namespace {
+
+/** A section's field r = a + y b + z c as coefficient matrices: axis a, b = R b2, c = R b3. */
+struct SectionCoefficients {
+    Eigen::Matrix<double, 3, Eigen::Dynamic> a, b, c;
+};
+
+/** The invariants by the Gauss rule `rule` on every element, the field's coefficients at x
+from `sample` (theory §5.3), then the combinations the evaluation contracts. */
+template <class Rule, class Sample>
+InertiaInvariants integrateInvariants(const FiniteElementMesh& mesh, int Ns, const Rule& rule,
+                                      const Sample& sample) {
     InertiaInvariants inv;
     inv.firstMoment.setZero(3, Ns);
     for (auto& row : inv.secondMoment)
@@ -34,15 +42,15 @@ InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
     };
     for (int e = 0; e < mesh.getNumElements(); ++e) {
         const double h = mesh.getElementLength(e);
-        for (const GaussPoint& g : gaussLegendre6()) {  // degree 10 integrands
+        for (const GaussPoint& g : rule) {
             const double dx = g.weight * h, x = mesh.getElementStart(e) + g.xi * h;
             const ReferenceSection s = toReferenceAxes(mesh.sectionAt(x));
-            const SectionKinematics k = field.evaluate(x);
             // r = a + y b + z c: axis a, b = R b2, c = R b3 (theory §5.1), integrated over the
             // section with its moments about the axis (theory §10.3).
-            const auto a = basis.coefficients(k.axis);
-            const auto b = basis.coefficients(k.sectionAxis(1));
-            const auto c = basis.coefficients(k.sectionAxis(2));
+            const SectionCoefficients k = sample(x);
+            const auto& a = k.a;
+            const auto& b = k.b;
+            const auto& c = k.c;
             inv.mass += dx * s.massPerLength;
             inv.firstMoment += dx * (s.massPerLength * a + s.firstMomentY * b + s.firstMomentZ * c);
             // ∫rho r r^T dA = m a a^T + S_y (a b^T + b a^T) + S_z (a c^T + c a^T)
@@ -88,6 +96,32 @@ InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
     for (int i = 0; i < 3; ++i)
         inv.stackedCross[i] = inv.secondMomentCrossIsZero[i] ? int(crosses.size()) : next++;
     return inv;
+}
+
+}  // namespace
+
+InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
+                                           const SecondOrderField& field,
+                                           const MonomialBasis& basis) {
+    // Degree 10 integrands: the square of the field's quadratic part.
+    return integrateInvariants(mesh, basis.size(), gaussLegendre6(), [&](double x) {
+        const SectionKinematics k = field.evaluate(x);
+        return SectionCoefficients{basis.coefficients(k.axis),
+                                   basis.coefficients(k.sectionAxis(1)),
+                                   basis.coefficients(k.sectionAxis(2))};
+    });
+}
+
+InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
+                                           const PlanarHigherOrderField& field,
+                                           const MonomialBasis& basis) {
+    Eigen::Matrix<double, 3, Eigen::Dynamic> outOfPlane = Eigen::MatrixXd::Zero(3, basis.size());
+    outOfPlane(2, 0) = 1;  // R b3 = b3
+    return integrateInvariants(mesh, basis.size(), gaussLegendre(field.invariantGaussPoints()),
+                               [&](double x) {
+                                   const PlanarHigherOrderField::Section k = field.evaluate(x);
+                                   return SectionCoefficients{k.axis, k.normal, outOfPlane};
+                               });
 }
 
 }  // namespace model

@@ -27,6 +27,7 @@ all but the mass and the squares vanish for an untwisted section centred on the 
 
 #include "FiniteElementMesh.h"
 #include "MonomialBasis.h"
+#include "PlanarHigherOrderField.h"
 #include "SecondOrderField.h"
 
 namespace flexbeam {
@@ -54,6 +55,10 @@ struct InertiaInvariants {
 
 InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
                                            const SecondOrderField& field,
+                                           const MonomialBasis& basis);
+/** The same for the higher-order planar field (theory §14), `basis` of its order. */
+InertiaInvariants computeInertiaInvariants(const FiniteElementMesh& mesh,
+                                           const PlanarHigherOrderField& field,
                                            const MonomialBasis& basis);
 
 }  // namespace model

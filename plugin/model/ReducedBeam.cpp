@@ -52,6 +52,27 @@ const ReductionOptions& validated(const ReductionOptions& options) {
         options.basis != ReductionBasis::CantileverModes)
         throw std::invalid_argument(
             "ReductionOptions.basis must be CraigBampton, FreeTipModes or CantileverModes");
+    if (options.fieldOrder < 2 || options.fieldOrder > ReductionOptions::kMaxFieldOrder)
+        throw std::invalid_argument("ReductionOptions.fieldOrder must be in [2, " +
+                                    std::to_string(ReductionOptions::kMaxFieldOrder) + "]; got " +
+                                    std::to_string(options.fieldOrder));
+    if (options.fieldOrder > 2) {
+        // The orders beyond the paper's are derived for the planar inextensible beam without
+        // tip coordinates (docs/theory.md §14): say which requirement is missing.
+        const char* missing =
+            options.variant != BeamVariant::Planar ? "variant = BeamVariant::Planar"
+            : options.axial != AxialModel::Inextensible ? "axial = AxialModel::Inextensible"
+            : options.basis != ReductionBasis::CantileverModes
+                ? "basis = ReductionBasis::CantileverModes (a beam with a tip body has a "
+                  "second-order tip map)"
+            : !options.secondOrder ? "secondOrder = true (the linear FFR model has no higher "
+                                     "terms)"
+                                   : nullptr;
+        if (missing)
+            throw std::invalid_argument("ReductionOptions.fieldOrder = " +
+                                        std::to_string(options.fieldOrder) + " needs " + missing +
+                                        "; use fieldOrder = 2 otherwise (docs/theory.md §14)");
+    }
     return options;
 }
 
@@ -72,6 +93,18 @@ void requireBoundary(const ReducedBeam& beam, const char* call) {
                                     ": the beam has no boundary coordinates (it is reduced with "
                                     "ReductionBasis::CantileverModes); its tip pose follows "
                                     "from its modes alone (calcTipPose)");
+}
+
+/** The tip map's Hessians and its mobilizer form exist for the second-order field only (and are
+used by beams with a tip body, which a higher-order field never has). */
+void requireSecondOrderTip(const ReducedBeam& beam, const char* call) {
+    if (beam.getOptions().fieldOrder > 2)
+        throw std::invalid_argument(std::string(call) +
+                                    ": the beam's field is of order " +
+                                    std::to_string(beam.getOptions().fieldOrder) +
+                                    " (ReductionOptions::fieldOrder), whose tip pose is not "
+                                    "quadratic and which has no tip coordinates; use calcTipPose "
+                                    "and calcTipPoseJacobian");
 }
 
 /** Every number given to a ReducedBeam call: finite and within +-kMaxMagnitude. */
@@ -122,15 +155,20 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
       mesh(beam, opts.elements, opts.variant),
       basis(reduce(mesh, opts)),
       field(mesh, basis.transformation, opts.secondOrder),
-      monomials(int(basis.mass.rows()), opts.secondOrder ? 2 : 1),
-      invariants(model::computeInertiaInvariants(mesh, field, monomials)),
+      monomials(int(basis.mass.rows()), opts.secondOrder ? opts.fieldOrder : 1),
+      higherOrderField(opts.fieldOrder > 2 ? std::make_unique<model::PlanarHigherOrderField>(
+                                                 mesh, field, monomials)
+                                           : nullptr),
+      invariants(higherOrderField
+                     ? model::computeInertiaInvariants(mesh, *higherOrderField, monomials)
+                     : model::computeInertiaInvariants(mesh, field, monomials)),
       tipPose(field, mesh.getLength(), opts.variant),
       mobilizerTipPose(tipPose.inMobilizerCoordinates(opts.variant)) {
     axisIntegral.setZero(3, monomials.size());
     for (int e = 0; e < mesh.getNumElements(); ++e)
         for (const model::GaussPoint& g : model::gaussLegendre5()) {
             const double h = mesh.getElementLength(e), x = mesh.getElementStart(e) + g.xi * h;
-            axisSamples.push_back({x, g.weight * h, monomials.coefficients(field.evaluate(x).axis)});
+            axisSamples.push_back({x, g.weight * h, axisCoefficients(x)});
             axisIntegral += axisSamples.back().weight * axisSamples.back().Phi;
         }
     const int n = int(basis.mass.rows());
@@ -144,6 +182,11 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
         damping(basis.numBoundary + i, basis.numBoundary + i) +=
             2 * beam.damping.modalDampingRatio * basis.normalModeFrequencies(i);
     undamped = damping.isZero(0);
+}
+
+Eigen::Matrix<double, 3, Eigen::Dynamic> ReducedBeam::Impl::axisCoefficients(double x) const {
+    if (higherOrderField) return higherOrderField->evaluate(x).axis;
+    return monomials.coefficients(field.evaluate(x).axis);
 }
 
 ReducedBeam::ReducedBeam(const BeamDefinition& beam, const ReductionOptions& options)
@@ -203,6 +246,14 @@ SectionPose ReducedBeam::calcSectionPose(double x, const Eigen::VectorXd& q) con
         throw std::invalid_argument("calcSectionPose: x must be in [0, " + toText(getLength()) +
                                     "]; got " + toText(x));
     requireSize(q, getNumCoordinates(), "calcSectionPose: q");
+    if (const auto& higher = impl_->higherOrderField) {
+        const model::PlanarHigherOrderField::Section k = higher->evaluate(x);
+        const double theta = k.angle.dot(q);
+        const double c = higher->truncatedCosine(theta), s = higher->truncatedSine(theta);
+        Eigen::Matrix3d R;
+        R << c, -s, 0, s, c, 0, 0, 0, 1;
+        return {k.axis * impl_->monomials.value(q), Eigen::Vector3d(0, 0, theta), R};
+    }
     const model::SectionKinematics k = impl_->field.evaluate(x);
     return {k.axis.evaluate(q), k.rotation.evaluate(q), k.directionCosines(q)};
 }
@@ -213,8 +264,15 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> ReducedBeam::calcSectionPoseJacobian(
         throw std::invalid_argument("calcSectionPoseJacobian: x must be in [0, " +
                                     toText(getLength()) + "]; got " + toText(x));
     requireSize(q, getNumCoordinates(), "calcSectionPoseJacobian: q");
-    const model::SectionKinematics k = impl_->field.evaluate(x);
     Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, getNumCoordinates());
+    if (const auto& higher = impl_->higherOrderField) {
+        const model::PlanarHigherOrderField::Section k = higher->evaluate(x);
+        J.topRows<2>().setZero();
+        J.row(2) = k.angle;
+        J.bottomRows<3>() = impl_->monomials.timesJacobian(k.axis, q);
+        return J;
+    }
+    const model::SectionKinematics k = impl_->field.evaluate(x);
     J.topRows<3>() = k.rotation.jacobian(q);
     J.bottomRows<3>() = k.axis.jacobian(q);
     return J;
@@ -250,20 +308,37 @@ Eigen::Vector3d ReducedBeam::calcMaterialPoint(double x, double y, double z,
     requireBounded(y, "calcMaterialPoint: y");
     requireBounded(z, "calcMaterialPoint: z");
     requireSize(q, getNumCoordinates(), "calcMaterialPoint: q");
+    if (const auto& higher = impl_->higherOrderField) {
+        const model::PlanarHigherOrderField::Section k = higher->evaluate(x);
+        return (k.axis + y * k.normal) * impl_->monomials.value(q) + Eigen::Vector3d(0, 0, z);
+    }
     return impl_->field.evaluate(x).materialPoint(y, z).evaluate(q);
 }
 
 Eigen::VectorXd ReducedBeam::calcTipPose(const Eigen::VectorXd& q) const {
     requireSize(q, getNumCoordinates(), "calcTipPose: q");
+    if (const auto& higher = impl_->higherOrderField) {  // planar: (t1, t2, vartheta3)
+        const model::PlanarHigherOrderField::Section k = higher->evaluate(getLength());
+        const Eigen::Vector3d t = k.axis * impl_->monomials.value(q);
+        return Eigen::Vector3d(t(0), t(1), k.angle.dot(q));
+    }
     return impl_->tipPose.evaluate(q);
 }
 
 Eigen::MatrixXd ReducedBeam::calcTipPoseJacobian(const Eigen::VectorXd& q) const {
     requireSize(q, getNumCoordinates(), "calcTipPoseJacobian: q");
+    if (const auto& higher = impl_->higherOrderField) {
+        const model::PlanarHigherOrderField::Section k = higher->evaluate(getLength());
+        Eigen::MatrixXd J(3, getNumCoordinates());
+        J.topRows(2) = impl_->monomials.timesJacobian(k.axis, q).topRows(2);
+        J.row(2) = k.angle;
+        return J;
+    }
     return impl_->tipPose.jacobian(q);
 }
 
 Eigen::MatrixXd ReducedBeam::getTipPoseHessian(int j) const {
+    requireSecondOrderTip(*this, "getTipPoseHessian");
     const int components = impl_->tipPose.getNumBoundary();
     if (j < 0 || j >= components)
         throw std::invalid_argument("getTipPoseHessian: j must be in [0, " +
@@ -280,16 +355,19 @@ Eigen::VectorXd ReducedBeam::solveBoundaryCoordinates(const Eigen::VectorXd& tip
 }
 
 Eigen::VectorXd ReducedBeam::calcMobilizerTipPose(const Eigen::VectorXd& q) const {
+    requireSecondOrderTip(*this, "calcMobilizerTipPose");
     requireSize(q, getNumCoordinates(), "calcMobilizerTipPose: q");
     return impl_->mobilizerTipPose.evaluate(q);
 }
 
 Eigen::MatrixXd ReducedBeam::calcMobilizerTipPoseJacobian(const Eigen::VectorXd& q) const {
+    requireSecondOrderTip(*this, "calcMobilizerTipPoseJacobian");
     requireSize(q, getNumCoordinates(), "calcMobilizerTipPoseJacobian: q");
     return impl_->mobilizerTipPose.jacobian(q);
 }
 
 Eigen::MatrixXd ReducedBeam::getMobilizerTipPoseHessian(int j) const {
+    requireSecondOrderTip(*this, "getMobilizerTipPoseHessian");
     const int components = impl_->tipPose.getNumBoundary();
     if (j < 0 || j >= components)
         throw std::invalid_argument("getMobilizerTipPoseHessian: j must be in [0, " +
@@ -298,6 +376,7 @@ Eigen::MatrixXd ReducedBeam::getMobilizerTipPoseHessian(int j) const {
 }
 
 Eigen::VectorXd ReducedBeam::calcMobilizerTipPoseCurvature(const Eigen::VectorXd& qdot) const {
+    requireSecondOrderTip(*this, "calcMobilizerTipPoseCurvature");
     requireSize(qdot, getNumCoordinates(), "calcMobilizerTipPoseCurvature: qdot");
     return impl_->mobilizerTipPose.curvature(qdot);
 }

@@ -13,6 +13,11 @@ namespace {
 which a free-tip basis cannot bend (ReductionBasis::FreeTipModes) and a cantilever-mode one
 cannot carry (CantileverModes has no tip body), so those use Craig-Bampton. */
 ReductionOptions pieceOptions(const ReductionOptions& options, std::size_t i, std::size_t count) {
+    if (options.fieldOrder > 2 && count > 1)
+        throw std::invalid_argument(
+            "FlexibleBeamSeries: ReductionOptions.fieldOrder > 2 is for a single beam (count = "
+            "1, in cantilever modes): the inner beams of a series carry the next beam on a tip "
+            "body, whose map is second order; use fieldOrder = 2 for a series");
     ReductionOptions piece = options;
     if (i + 1 < count) piece.basis = ReductionBasis::CraigBampton;
     return piece;

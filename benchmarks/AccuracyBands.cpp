@@ -72,11 +72,11 @@ std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows
     const auto failsEveryBand = [&](const Row& c) {
         return c.diverged || std::isnan(worstError(c, reference));
     };
-    const auto worst = [&](int beams, int modes, int segments) {
+    const auto worst = [&](int beams, int modes, int segments, int fieldOrder) {
         const Row* found = nullptr;
         for (const Row& c : rows) {
             if (c.accuracy != 1e-6 || c.beams != beams || c.modes != modes ||
-                c.segments != segments || c.family != r.family)
+                c.segments != segments || c.fieldOrder != fieldOrder || c.family != r.family)
                 continue;
             if (!found || (!failsEveryBand(*found) &&
                            (failsEveryBand(c) ||
@@ -85,10 +85,12 @@ std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows
         }
         return found;
     };
+    const int p = r.fieldOrder;
     std::vector<const Row*> refined;
-    if (r.segments > 0) refined = {worst(0, 0, 2 * r.segments)};
-    else refined = {worst(r.beams, r.modes + 1, 0), worst(2 * r.beams, r.modes, 0)};
-    if (r.accuracy != 1e-6) refined.push_back(worst(r.beams, r.modes, r.segments));
+    if (r.segments > 0) refined = {worst(0, 0, 2 * r.segments, p)};
+    else if (p > 2) refined = {worst(r.beams, r.modes + 1, 0, p), worst(r.beams, r.modes, 0, p + 1)};
+    else refined = {worst(r.beams, r.modes + 1, 0, p), worst(2 * r.beams, r.modes, 0, p)};
+    if (r.accuracy != 1e-6) refined.push_back(worst(r.beams, r.modes, r.segments, p));
     return refined;
 }
 
@@ -121,6 +123,10 @@ std::string describeRefinements(const Row& r, const std::vector<Row>& rows, doub
         const char* accuracy = refined->accuracy != r.accuracy ? " at acc 1e-6" : "";
         if (refined->segments > 0)
             std::snprintf(part, sizeof part, "%d segments%s %.3f %%", refined->segments, accuracy,
+                          100 * worstError(*refined, reference));
+        else if (refined->fieldOrder != r.fieldOrder)
+            std::snprintf(part, sizeof part, "%d x %d at field order %d%s %.3f %%", refined->beams,
+                          refined->modes, refined->fieldOrder, accuracy,
                           100 * worstError(*refined, reference));
         else
             std::snprintf(part, sizeof part, "%d x %d%s %.3f %%", refined->beams, refined->modes,

@@ -39,6 +39,10 @@ struct Row {
     /** The discretization, for finding a row's refinements (refinementsOf): FlexBeam's
     beams and modes per beam (segments 0), or the chain's segments (beams 0). */
     int beams = 0, modes = 0, segments = 0;
+    /** FlexBeam's ReductionOptions::fieldOrder. A row beyond second order is one beam (its
+    field is built for one beam, not a series), so its field's next order stands for twice the
+    beams among its refinements (refinementsOf). */
+    int fieldOrder = 2;
     double accuracy = 1e-6;
     /** What is refined: rows refine each other only within one family (e.g. FlexBeam's
     second-order inextensible beam built from 12 elements, or the rigid chain). */
@@ -78,9 +82,12 @@ std::string describeNearbySteps(const Row& row);
 /** The rows that refine `r`'s discretization once, each as a user without a reference would
 check convergence: for FlexBeam the same beams with one more mode and twice the beams with the
 same modes; for the chain twice the segments; and for a row at a looser integrator accuracy the
-same model at the default 1e-6. Each is, among the rows of `r`'s family measured at accuracy
-1e-6 in any integrator setting, the worst against the reference (a diverged row, else the
-largest error: the strictest check), or nullptr when none was measured. */
+same model at the default 1e-6. A FlexBeam row whose field is beyond second order (one beam)
+is refined by the field's next order in place of twice the beams: both refine the geometric
+truncation, which is what one beam's error is (docs/theory.md §13). Each is, among the rows of
+`r`'s family measured at accuracy 1e-6 in any integrator setting, the worst against the
+reference (a diverged row, else the largest error: the strictest check), or nullptr when none
+was measured. */
 std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows,
                                       double reference);
 

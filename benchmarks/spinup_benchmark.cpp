@@ -225,6 +225,7 @@ std::string describeBeam(const SpinUpOptions& options) {
     if (options.basis == flexbeam::ReductionBasis::CraigBampton) configuration += ", Craig-Bampton";
     if (options.basis == flexbeam::ReductionBasis::CantileverModes)
         configuration += ", cantilever modes";
+    if (options.fieldOrder != 2) configuration += ", field order " + std::to_string(options.fieldOrder);
     if (options.elementsPerBeam != SpinUpOptions().elementsPerBeam)
         configuration += ", " + std::to_string(options.elementsPerBeam) + " elements";
     return configuration;
@@ -252,7 +253,11 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
             result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
             result.timeOfMax, result.diverged};
     row.beams = options.beams, row.modes = options.modes, row.accuracy = options.run.accuracy;
-    row.family = std::string(options.linear ? "linear" : "second-order") +
+    row.fieldOrder = options.fieldOrder;
+    // The fields beyond second order are one family: each refines the one below (AccuracyBands.h).
+    row.family = std::string(options.linear              ? "linear"
+                             : options.fieldOrder == 2 ? "second-order"
+                                                       : "higher-order") +
                  (options.axial == flexbeam::AxialModel::Dynamic ? ", dynamic axial" : "") +
                  (craigBampton ? ", Craig-Bampton" : "") + (cantilever ? ", cantilever modes" : "") +
                  ", " + std::to_string(options.elementsPerBeam) + " elements";
@@ -792,9 +797,21 @@ void printHeadline(const Settings& given) {
             beams.push_back(measureBeam(settings, o, "FlexBeam"));
         }
     }
+    // One beam in cantilever modes with its field beyond second order (docs/theory.md §14):
+    // orders 3 and 4, and 5 as order 4's refinement (its next order, AccuracyBands.h), each
+    // with the modes that refine the one before.
+    const std::size_t secondOrderRows = beams.size();
+    for (int order : {3, 4, 5})
+        for (int modes = 2; modes <= (order == 5 ? 4 : 5); ++modes) {
+            SpinUpOptions o = beamOptions(1, modes);
+            o.basis = flexbeam::ReductionBasis::CantileverModes;
+            o.fieldOrder = order;
+            beams.push_back(measureBeam(settings, o, "FlexBeam"));
+        }
     std::printf("Headline: spin-up, %.0f s simulated; accuracy 1e-6 unless acc; inextensible axis "
                 "unless 'dynamic axial'; free-tip modes (on the last beam of a series) unless "
-                "'Craig-Bampton' or 'cantilever modes' (the last beam's modes alone); undamped unless beta (D = beta K, joints c = beta k); %s.\n",
+                "'Craig-Bampton' or 'cantilever modes' (the last beam's modes alone); the paper's "
+                "second-order field unless 'field order'; undamped unless beta (D = beta K, joints c = beta k); %s.\n",
                 settings.duration,
                 settings.reports ? "100 Hz interpolated reports, as the spinup example"
                                  : "the tip observed at the integrator's steps (no reports)");
@@ -806,10 +823,13 @@ void printHeadline(const Settings& given) {
     SpinUpOptions coarse = beamOptions(1, 2), fine = beamOptions(1, 2), modal = beamOptions(1, 4);
     coarse.elementsPerBeam = 8, fine.elementsPerBeam = 64, dynamic.elementsPerBeam = 8;
     modal.elementsPerBeam = 8, modal.basis = flexbeam::ReductionBasis::CantileverModes;
-    SpinUpModel coarseModel(coarse), fineModel(fine), dynamicModel(dynamic), modalModel(modal);
+    SpinUpOptions quartic = modal;
+    quartic.modes = 3, quartic.fieldOrder = 4;
+    SpinUpModel coarseModel(coarse), fineModel(fine), dynamicModel(dynamic), modalModel(modal),
+        quarticModel(quartic);
     const EvaluationCosts e = secondsPerEvaluation(
         {&rigidModel.system, &coarseModel.updSystem(), &fineModel.updSystem(),
-         &dynamicModel.updSystem(), &modalModel.updSystem()},
+         &dynamicModel.updSystem(), &modalModel.updSystem(), &quarticModel.updSystem()},
         settings);
     std::printf("\nOne derivative evaluation against one rigid body on the same prescribed pin:\n");
     for (int i : {1, 2})
@@ -819,6 +839,8 @@ void printHeadline(const Settings& given) {
                 1e6 * e.seconds[3], e.ratio[3]);
     std::printf("  1 beam x 4 cantilever modes (the same subspace, no tip body), 8 elements: "
                 "%.1f us: ratio %.2f\n", 1e6 * e.seconds[4], e.ratio[4]);
+    std::printf("  1 beam x 3 cantilever modes, field order 4, 8 elements: %.1f us: ratio %.2f\n",
+                1e6 * e.seconds[5], e.ratio[5]);
 
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
                 "model's row of least typical time (the median of its runs at %s "
@@ -827,6 +849,10 @@ void printHeadline(const Settings& given) {
                 "segments; either: accuracy 1e-6):\n",
                 describeNearbyFactors().c_str());
     printSpeedRatios(beams, chains, reference, {0.005, 0.002, 0.0005}, 2, settings);
+    std::printf("\nThe same with FlexBeam's second-order rows only (the paper's field; the "
+                "previous headline's rows):\n");
+    printSpeedRatios(std::vector<Row>(beams.begin(), beams.begin() + secondOrderRows), chains,
+                     reference, {0.005, 0.002, 0.0005}, 2, settings, false);
 }
 
 /** The spatial table's name of a basis: "" for Craig-Bampton's. */

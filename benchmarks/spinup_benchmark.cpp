@@ -670,21 +670,26 @@ void measureEvaluations(const Settings& settings) {
                 "once at %s times its accuracy (scripts/count-jacobians.sh counts how many of "
                 "them are CPodes's Jacobians):\n",
                 describeNearbyFactors().c_str());
-    std::printf("%-12s %-60s %6s %7s %12s %9s\n", "model", "configuration", "states", "steps",
+    std::printf("%-12s %-72s %6s %7s %12s %9s\n", "model", "configuration", "states", "steps",
                 "realizations", "per_step");
     const auto print = [](const char* model, const std::string& configuration,
                           const SpinUpResult& r) {
-        std::printf("%-12s %-60s %6d %7d %12d %9.2f\n", model, configuration.c_str(), r.states,
+        std::printf("%-12s %-72s %6d %7d %12d %9.2f\n", model, configuration.c_str(), r.states,
                     r.steps, r.realizations, double(r.realizations) / std::max(r.steps, 1));
     };
     const std::vector<double> factors = {kNearbyAccuracyFactors.front(), 1.0,
                                          kNearbyAccuracyFactors.back()};
-    // FlexBeam's: the 0.5 % band's (the static reduction, explicit) and the finer bands'.
+    // FlexBeam's: one beam in cantilever modes with the third-order field (2 modes for the
+    // 0.5 % and 0.2 % bands, 3 for 0.05 %); then, with the second-order field alone, the 0.5 %
+    // band's (the static reduction, explicit) and the finer bands' (three beams, CPodes).
+    SpinUpOptions cubic2 = beamOptions(1, 2), cubic3 = beamOptions(1, 3);
+    for (SpinUpOptions* o : {&cubic2, &cubic3})
+        o->basis = flexbeam::ReductionBasis::CantileverModes, o->fieldOrder = 3;
     SpinUpOptions coarse = beamOptions(1, 0);
     coarse.basis = flexbeam::ReductionBasis::CraigBampton;
     SpinUpOptions fine = recommendedOptions(3, 0);
     fine.run.accuracy = 3e-5;
-    for (SpinUpOptions o : {coarse, fine}) {
+    for (SpinUpOptions o : {cubic2, cubic3, coarse, fine}) {
         o.run.duration = settings.duration, o.run.observeSteps = !settings.reports;
         for (double factor : factors) {
             const SpinUpOptions at = atAccuracyFactor(o, factor);

@@ -670,11 +670,11 @@ void measureEvaluations(const Settings& settings) {
                 "once at %s times its accuracy (scripts/count-jacobians.sh counts how many of "
                 "them are CPodes's Jacobians):\n",
                 describeNearbyFactors().c_str());
-    std::printf("%-12s %-72s %6s %7s %12s %9s\n", "model", "configuration", "states", "steps",
+    std::printf("%-12s %-80s %6s %7s %12s %9s\n", "model", "configuration", "states", "steps",
                 "realizations", "per_step");
     const auto print = [](const char* model, const std::string& configuration,
                           const SpinUpResult& r) {
-        std::printf("%-12s %-72s %6d %7d %12d %9.2f\n", model, configuration.c_str(), r.states,
+        std::printf("%-12s %-80s %6d %7d %12d %9.2f\n", model, configuration.c_str(), r.states,
                     r.steps, r.realizations, double(r.realizations) / std::max(r.steps, 1));
     };
     const std::vector<double> factors = {kNearbyAccuracyFactors.front(), 1.0,

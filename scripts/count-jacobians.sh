@@ -58,7 +58,7 @@ def calls_and_cost(tree, name):
 dumps = sorted(glob.glob(os.path.join(work, 'out.*[0-9]')), key=lambda p: int(p.rsplit('.', 1)[1]))
 if len(dumps) != len(rows):
     sys.exit(f"count-jacobians: {len(dumps)} callgrind dumps for {len(rows)} runs")
-print(f"{'run':73s} {'states':>6s} {'steps':>6s} {'evaluations':>11s} {'jacobians':>9s} "
+print(f"{'run':93s} {'states':>6s} {'steps':>6s} {'evaluations':>11s} {'jacobians':>9s} "
       f"{'in_jacobians':>12s} {'instr_in_jac_%':>14s}")
 for row, dump in zip(rows, dumps):
     tree = open(dump + '.tree').read().split('\n')
@@ -72,7 +72,7 @@ for row, dump in zip(rows, dumps):
     if ('cpodes' in name and jacobians == 0) or in_jacobians > evaluations:
         sys.exit(f"count-jacobians: {jacobians} Jacobians counted for '{name}' "
                  f"({evaluations} evaluations): is cpDlsDenseDQJacExpl still CPodes's name?")
-    print(f"{name:73s} {states:6d} {steps:6d} {evaluations:11d} {jacobians:9d} "
+    print(f"{name:93s} {states:6d} {steps:6d} {evaluations:11d} {jacobians:9d} "
           f"{in_jacobians:12d} {100 * jacobian_cost / total:14.1f}")
 print("evaluations: Simbody's realizations, Jacobians included; in_jacobians: jacobians x "
       "states, the evaluations CPodes spent on them; instr_in_jac_%: the share of the run's "

@@ -35,4 +35,6 @@ if(FLEXBEAM_BUILD_TESTS)
   # A smoke run: every section of the benchmark runs on reduced cases and exits 0 (its numbers
   # are not checked; timing belongs to the benchmark, not to the tests).
   add_test(NAME benchmark_smoke COMMAND spinup_benchmark --quick)
+  # The headline is not part of `all`; its rows and band choices run reduced too (about 10 s).
+  add_test(NAME benchmark_headline_smoke COMMAND spinup_benchmark --section headline --quick)
 endif()

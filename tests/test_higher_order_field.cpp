@@ -13,9 +13,9 @@
 
 #include "CantileverModes.h"
 #include "FiniteElementMesh.h"
-#include "GaussQuadrature.h"
 #include "InertiaInvariants.h"
 #include "PlanarHigherOrderField.h"
+#include "TestQuadrature.h"
 #include "flexbeam/ReducedBeam.h"
 
 namespace flexbeam {
@@ -72,15 +72,15 @@ TEST(HigherOrderField, OrderTwoIsTheSecondOrderFieldWithoutAxialContent) {
 }
 
 /** The exact inextensible axis at L from the field's own angle theta(x) (exact: linear in q),
-by a 20-point rule per element: (int cos theta, int sin theta). */
+by the tests' own 20-point rule on 24 pieces (TestQuadrature.h): (int cos theta, int sin theta). */
 Eigen::Vector2d exactTip(const ReducedBeam& beam, const Eigen::VectorXd& q) {
     Eigen::Vector2d tip(0, 0);
     const int pieces = 24;
     const double h = beam.getLength() / pieces;
     for (int e = 0; e < pieces; ++e)
-        for (const model::GaussPoint& g : model::gaussLegendre(20)) {
-            const double theta = beam.calcSectionPose((e + g.xi) * h, q).rotationVector(2);
-            tip += g.weight * h * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+        for (const test::QuadraturePoint& g : test::gaussLegendre(20, e * h, (e + 1) * h)) {
+            const double theta = beam.calcSectionPose(g.x, q).rotationVector(2);
+            tip += g.weight * Eigen::Vector2d(std::cos(theta), std::sin(theta));
         }
     return tip;
 }
@@ -147,7 +147,7 @@ TEST(HigherOrderField, PoseDerivativesAndTipAreThoseOfTheSectionPose) {
 
 TEST(HigherOrderField, InvariantsGiveTheFieldsGramMatrix) {
     // M(q)'s elastic block is int mu (dr_a/dq)^T (dr_a/dq) dx (no rotary inertia here) and its
-    // translation block int mu dr_a/dq, each by an independent 12-point rule per element on
+    // translation block int mu dr_a/dq, each by the tests' own 12-point rule per element on
     // the field's own Jacobian, and m c(q) is int mu r_a.
     for (int order : {3, 4, 5}) {
         const ReducedBeam beam(1.3, section(), higherOrder(order));
@@ -156,8 +156,8 @@ TEST(HigherOrderField, InvariantsGiveTheFieldsGramMatrix) {
         Eigen::Vector3d moment = Eigen::Vector3d::Zero();
         const double mu = section().massPerLength, h = beam.getLength() / 6;
         for (int e = 0; e < 6; ++e)
-            for (const model::GaussPoint& g : model::gaussLegendre(12)) {
-                const double x = (e + g.xi) * h, w = g.weight * h * mu;
+            for (const test::QuadraturePoint& g : test::gaussLegendre(12, e * h, (e + 1) * h)) {
+                const double x = g.x, w = g.weight * mu;
                 const Eigen::MatrixXd J = beam.calcSectionPoseJacobian(x, q).bottomRows(3);
                 gram += w * J.transpose() * J;
                 translation += w * J;

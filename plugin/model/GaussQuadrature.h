@@ -45,7 +45,9 @@ inline const std::array<GaussPoint, 6>& gaussLegendre6() {
 /** The `points`-point rule (points >= 1), exact for degree <= 2 points - 1: for integrands of
 a degree the fixed rules above do not reach (the higher-order planar field, docs/theory.md
 §14). The nodes are the roots of the Legendre polynomial, by Newton's method from Chebyshev
-guesses (the recurrence gives P_n and P_n'), to round-off. */
+guesses (the recurrence gives P_n and P_n'), to round-off. The tests compute their own rule
+(tests/TestQuadrature.h, the same textbook method written separately) so that their brute-force
+integrals do not rest on this one. */
 inline std::vector<GaussPoint> gaussLegendre(int points) {
     std::vector<GaussPoint> rule(points);
     const double pi = 3.14159265358979323846;

@@ -72,11 +72,12 @@ std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows
     const auto failsEveryBand = [&](const Row& c) {
         return c.diverged || std::isnan(worstError(c, reference));
     };
-    const auto worst = [&](int beams, int modes, int segments, int fieldOrder) {
+    const auto worst = [&](int beams, int modes, int segments, int fieldOrder, int elements) {
         const Row* found = nullptr;
         for (const Row& c : rows) {
             if (c.accuracy != 1e-6 || c.beams != beams || c.modes != modes ||
-                c.segments != segments || c.fieldOrder != fieldOrder || c.family != r.family)
+                c.segments != segments || c.fieldOrder != fieldOrder ||
+                c.elements != elements || c.family != r.family)
                 continue;
             if (!found || (!failsEveryBand(*found) &&
                            (failsEveryBand(c) ||
@@ -85,12 +86,13 @@ std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows
         }
         return found;
     };
-    const int p = r.fieldOrder;
+    const int p = r.fieldOrder, e = r.elements, b = r.beams, m = r.modes;
     std::vector<const Row*> refined;
-    if (r.segments > 0) refined = {worst(0, 0, 2 * r.segments, p)};
-    else if (p > 2) refined = {worst(r.beams, r.modes + 1, 0, p), worst(r.beams, r.modes, 0, p + 1)};
-    else refined = {worst(r.beams, r.modes + 1, 0, p), worst(2 * r.beams, r.modes, 0, p)};
-    if (r.accuracy != 1e-6) refined.push_back(worst(r.beams, r.modes, r.segments, p));
+    if (r.segments > 0) refined = {worst(0, 0, 2 * r.segments, p, e)};
+    else if (p > 2)
+        refined = {worst(b, m + 1, 0, p, e), worst(b, m, 0, p + 1, e), worst(b, m, 0, p, 2 * e)};
+    else refined = {worst(b, m + 1, 0, p, e), worst(2 * b, m, 0, p, e)};
+    if (r.accuracy != 1e-6) refined.push_back(worst(b, m, r.segments, p, e));
     return refined;
 }
 
@@ -127,6 +129,10 @@ std::string describeRefinements(const Row& r, const std::vector<Row>& rows, doub
         else if (refined->fieldOrder != r.fieldOrder)
             std::snprintf(part, sizeof part, "%d x %d at field order %d%s %.3f %%", refined->beams,
                           refined->modes, refined->fieldOrder, accuracy,
+                          100 * worstError(*refined, reference));
+        else if (refined->elements != r.elements)
+            std::snprintf(part, sizeof part, "%d x %d with %d elements%s %.3f %%", refined->beams,
+                          refined->modes, refined->elements, accuracy,
                           100 * worstError(*refined, reference));
         else
             std::snprintf(part, sizeof part, "%d x %d%s %.3f %%", refined->beams, refined->modes,

@@ -40,9 +40,10 @@ struct Row {
     beams and modes per beam (segments 0), or the chain's segments (beams 0). */
     int beams = 0, modes = 0, segments = 0;
     /** FlexBeam's ReductionOptions::fieldOrder. A row beyond second order is one beam (its
-    field is built for one beam, not a series), so its field's next order stands for twice the
-    beams among its refinements (refinementsOf). */
+    field is built for one beam, not a series), so its field's next order and twice its
+    elements stand for twice the beams among its refinements (refinementsOf). */
     int fieldOrder = 2;
+    int elements = 0;  ///< FlexBeam's finite elements per beam (0 for the chain)
     double accuracy = 1e-6;
     /** What is refined: rows refine each other only within one family (e.g. FlexBeam's
     second-order inextensible beam built from 12 elements, or the rigid chain). */
@@ -83,8 +84,10 @@ std::string describeNearbySteps(const Row& row);
 check convergence: for FlexBeam the same beams with one more mode and twice the beams with the
 same modes; for the chain twice the segments; and for a row at a looser integrator accuracy the
 same model at the default 1e-6. A FlexBeam row whose field is beyond second order (one beam)
-is refined by the field's next order in place of twice the beams: both refine the geometric
-truncation, which is what one beam's error is (docs/theory.md §13). Each is, among the rows of
+is refined by the field's next order and by twice its finite elements in place of twice the
+beams, which refines both the field's geometric truncation and the mesh; the next order
+refines the truncation, which is what one beam's error is (docs/theory.md §13), and the
+elements the mesh. Each is, among the rows of
 `r`'s family measured at accuracy 1e-6 in any integrator setting, the worst against the
 reference (a diverged row, else the largest error: the strictest check), or nullptr when none
 was measured. */

@@ -18,10 +18,11 @@ double runChainPeak(int segments, double duration) {
     return runRigidChainSpinUp(o).maxDeflection;
 }
 
-double runCantileverPeak(int modes, double duration, double accuracy) {
+double runCantileverPeak(int modes, int fieldOrder, double duration, double accuracy) {
     examples::SpinUpOptions o;
     o.modes = modes;
     o.basis = ReductionBasis::CantileverModes;
+    o.fieldOrder = fieldOrder;
     o.run.duration = duration;
     o.run.accuracy = accuracy;
     o.run.observeSteps = true;
@@ -62,8 +63,13 @@ FieldOrderStudy studyFieldOrders(double duration, int maxModes, int coarseSegmen
                                 ElasticaField::FourthOrder, ElasticaField::Exact})
         for (int m = 1; m <= maxModes; ++m) {
             FieldOrderRow row = runElastica(field, m, duration);
-            if (field == ElasticaField::SecondOrder)
-                row.flexBeamPeak = runCantileverPeak(m, duration, flexBeamAccuracy);
+            // FlexBeam's field of the same order (ReductionOptions::fieldOrder); none is exact.
+            const int order = field == ElasticaField::SecondOrder  ? 2
+                              : field == ElasticaField::ThirdOrder ? 3
+                              : field == ElasticaField::FourthOrder ? 4
+                                                                    : 0;
+            if (order > 0)
+                row.flexBeamPeak = runCantileverPeak(m, order, duration, flexBeamAccuracy);
             study.rows.push_back(row);
         }
     ModalElasticaOptions finer;

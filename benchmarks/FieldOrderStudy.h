@@ -5,9 +5,10 @@
 How much of one beam's spin-up error is the order of its field (docs/theory.md §13): the modal
 elastica (ModalElastica.h) with 1-5 clamped-free modes and its axis expanded to second, third
 and fourth order and exactly, against the rigid chains' Richardson reference (the headline's);
-FlexBeam's one beam in cantilever modes beside the second-order rows (the same model, built
-independently); and the exact field again at half the time step and twice the quadrature
-nodes, which shows that the elastica's own discretization is converged. */
+FlexBeam's one beam in cantilever modes with the field of the same order beside each truncated
+row (ReductionOptions::fieldOrder 2-4: the same model, built independently); and the exact
+field again at half the time step and twice the quadrature nodes, which shows that the
+elastica's own discretization is converged. */
 
 #include <vector>
 
@@ -20,8 +21,8 @@ struct FieldOrderRow {
     ElasticaField field = ElasticaField::Exact;
     int modes = 0;
     ModalElasticaResult result;
-    /** For SecondOrder: FlexBeam's 1 beam in `modes` cantilever modes (RK Merson, accuracy
-    flexBeamAccuracy), the same model; NaN for the other fields. */
+    /** For the truncated fields: FlexBeam's 1 beam in `modes` cantilever modes with the field
+    of the same order (RK Merson, accuracy flexBeamAccuracy), the same model; NaN for Exact. */
     double flexBeamPeak = 0;
 };
 

@@ -20,7 +20,8 @@ void require(bool ok, const std::string& member, const std::string& range) {
 matrix of the Legendre recurrence, the weights from the eigenvectors' first components). */
 void gaussLegendre(int n, Eigen::VectorXd& nodes, Eigen::VectorXd& weights) {
     Eigen::MatrixXd jacobi = Eigen::MatrixXd::Zero(n, n);
-    for (int k = 1; k < n; ++k) jacobi(k, k - 1) = jacobi(k - 1, k) = k / std::sqrt(4.0 * k * k - 1);
+    for (int k = 1; k < n; ++k)
+        jacobi(k, k - 1) = jacobi(k - 1, k) = k / std::sqrt(4.0 * k * k - 1);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(jacobi);
     nodes = solver.eigenvalues();
     weights = 2 * solver.eigenvectors().row(0).transpose().array().square();
@@ -42,7 +43,8 @@ Eigen::MatrixXd runningIntegralMatrix(const Eigen::VectorXd& t) {
 
 /** beta_i L, the i-th root (i >= 1) of cos x cosh x = -1, by Newton on cos x + 1 / cosh x. */
 double clampedFreeRoot(int i) {
-    double x = i == 1 ? 1.8751 : (2 * i - 1) * M_PI / 2;
+    const double pi = std::acos(-1.0);
+    double x = i == 1 ? 1.8751 : (2 * i - 1) * pi / 2;
     for (int k = 0; k < 50; ++k) {
         const double g = std::cos(x) + 1 / std::cosh(x);
         const double dg = -std::sin(x) - std::tanh(x) / std::cosh(x);

@@ -50,8 +50,8 @@ struct ModalElasticaOptions {
     int modes = 2;                             ///< clamped-free modes kept, in [1, 8]
     ElasticaField field = ElasticaField::Exact;
     double youngsModulus = 6.8952e10;          ///< E [Pa], the benchmark beam's section otherwise
-    int segments = 8;                          ///< quadrature segments along the span, >= 1
-    int nodesPerSegment = 8;                   ///< Gauss-Legendre nodes per segment, in [2, 16]
+    int segments = 8;                          ///< quadrature segments along the span, [1, 1000]
+    int nodesPerSegment = 8;                   ///< Gauss-Legendre nodes per segment, in [2, 12]
     double timeStep = 1e-3;                    ///< fixed Runge-Kutta step [s], > 0
     double duration = 20.0;                    ///< simulated time [s], > 0
     examples::SpinUpManoeuvre manoeuvre;

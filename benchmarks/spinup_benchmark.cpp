@@ -225,7 +225,8 @@ std::string describeBeam(const SpinUpOptions& options) {
     if (options.basis == flexbeam::ReductionBasis::CraigBampton) configuration += ", Craig-Bampton";
     if (options.basis == flexbeam::ReductionBasis::CantileverModes)
         configuration += ", cantilever modes";
-    if (options.fieldOrder != 2) configuration += ", field order " + std::to_string(options.fieldOrder);
+    if (options.fieldOrder != 2)
+        configuration += ", field order " + std::to_string(options.fieldOrder);
     if (options.elementsPerBeam != SpinUpOptions().elementsPerBeam)
         configuration += ", " + std::to_string(options.elementsPerBeam) + " elements";
     return configuration;
@@ -253,14 +254,14 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
             result.states, result.steps, t.runs, t.medianSeconds, result.maxDeflection,
             result.timeOfMax, result.diverged};
     row.beams = options.beams, row.modes = options.modes, row.accuracy = options.run.accuracy;
-    row.fieldOrder = options.fieldOrder;
-    // The fields beyond second order are one family: each refines the one below (AccuracyBands.h).
-    row.family = std::string(options.linear              ? "linear"
-                             : options.fieldOrder == 2 ? "second-order"
-                                                       : "higher-order") +
+    row.fieldOrder = options.fieldOrder, row.elements = options.elementsPerBeam;
+    // The fields beyond second order, at any number of elements, are one family: their next
+    // order and twice their elements refine them (AccuracyBands.h).
+    const bool higher = options.fieldOrder > 2;
+    row.family = std::string(options.linear ? "linear" : higher ? "higher-order" : "second-order") +
                  (options.axial == flexbeam::AxialModel::Dynamic ? ", dynamic axial" : "") +
                  (craigBampton ? ", Craig-Bampton" : "") + (cantilever ? ", cantilever modes" : "") +
-                 ", " + std::to_string(options.elementsPerBeam) + " elements";
+                 (higher ? "" : ", " + std::to_string(options.elementsPerBeam) + " elements");
     const auto run = [](const SpinUpOptions& o) { return flexbeam::examples::runSpinUp(o); };
     row.rerun = [options, run](double factor) { run(atAccuracyFactor(options, factor)); };
     for (const auto& n : runNearby(settings, row.seconds, options, run))
@@ -804,19 +805,23 @@ void printHeadline(const Settings& given) {
     }
     // One beam in cantilever modes with its field beyond second order (docs/theory.md §14):
     // orders 3 and 4, and 5 as order 4's refinement (its next order, AccuracyBands.h), each
-    // with the modes that refine the one before.
+    // with the modes that refine the one before, and orders 3 and 4 with twice the elements
+    // (the refinement of their mesh).
     const std::size_t secondOrderRows = beams.size();
     for (int order : {3, 4, 5})
-        for (int modes = 2; modes <= (order == 5 ? 4 : 5); ++modes) {
-            SpinUpOptions o = beamOptions(1, modes);
-            o.basis = flexbeam::ReductionBasis::CantileverModes;
-            o.fieldOrder = order;
-            beams.push_back(measureBeam(settings, o, "FlexBeam"));
-        }
+        for (int modes = 2; modes <= (order == 5 ? 4 : 5); ++modes)
+            for (int elements : {12, 24}) {
+                if (order == 5 && elements == 24) continue;
+                SpinUpOptions o = beamOptions(1, modes);
+                o.basis = flexbeam::ReductionBasis::CantileverModes;
+                o.fieldOrder = order, o.elementsPerBeam = elements;
+                beams.push_back(measureBeam(settings, o, "FlexBeam"));
+            }
     std::printf("Headline: spin-up, %.0f s simulated; accuracy 1e-6 unless acc; inextensible axis "
                 "unless 'dynamic axial'; free-tip modes (on the last beam of a series) unless "
                 "'Craig-Bampton' or 'cantilever modes' (the last beam's modes alone); the paper's "
-                "second-order field unless 'field order'; undamped unless beta (D = beta K, joints c = beta k); %s.\n",
+                "second-order field unless 'field order'; undamped unless beta (D = beta K, "
+                "joints c = beta k); %s.\n",
                 settings.duration,
                 settings.reports ? "100 Hz interpolated reports, as the spinup example"
                                  : "the tip observed at the integrator's steps (no reports)");
@@ -828,13 +833,16 @@ void printHeadline(const Settings& given) {
     SpinUpOptions coarse = beamOptions(1, 2), fine = beamOptions(1, 2), modal = beamOptions(1, 4);
     coarse.elementsPerBeam = 8, fine.elementsPerBeam = 64, dynamic.elementsPerBeam = 8;
     modal.elementsPerBeam = 8, modal.basis = flexbeam::ReductionBasis::CantileverModes;
-    SpinUpOptions quartic = modal;
+    SpinUpOptions cubic2 = modal, cubic3 = modal, quartic = modal;
+    cubic2.modes = 2, cubic2.fieldOrder = 3;
+    cubic3.modes = 3, cubic3.fieldOrder = 3;
     quartic.modes = 3, quartic.fieldOrder = 4;
     SpinUpModel coarseModel(coarse), fineModel(fine), dynamicModel(dynamic), modalModel(modal),
-        quarticModel(quartic);
+        cubic2Model(cubic2), cubic3Model(cubic3), quarticModel(quartic);
     const EvaluationCosts e = secondsPerEvaluation(
         {&rigidModel.system, &coarseModel.updSystem(), &fineModel.updSystem(),
-         &dynamicModel.updSystem(), &modalModel.updSystem(), &quarticModel.updSystem()},
+         &dynamicModel.updSystem(), &modalModel.updSystem(), &cubic2Model.updSystem(),
+         &cubic3Model.updSystem(), &quarticModel.updSystem()},
         settings);
     std::printf("\nOne derivative evaluation against one rigid body on the same prescribed pin:\n");
     for (int i : {1, 2})
@@ -844,14 +852,16 @@ void printHeadline(const Settings& given) {
                 1e6 * e.seconds[3], e.ratio[3]);
     std::printf("  1 beam x 4 cantilever modes (the same subspace, no tip body), 8 elements: "
                 "%.1f us: ratio %.2f\n", 1e6 * e.seconds[4], e.ratio[4]);
-    std::printf("  1 beam x 3 cantilever modes, field order 4, 8 elements: %.1f us: ratio %.2f\n",
-                1e6 * e.seconds[5], e.ratio[5]);
+    for (int i : {5, 6, 7})
+        std::printf("  1 beam x %d cantilever modes, field order %d, 8 elements: %.1f us: ratio "
+                    "%.2f\n", i == 5 ? 2 : 3, i == 7 ? 4 : 3, 1e6 * e.seconds[i], e.ratio[i]);
 
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
                 "model's row of least typical time (the median of its runs at %s "
                 "times its accuracy) whose worst error of those runs is in the band, and so are "
-                "its refinements' (FlexBeam: one more mode, twice the beams; chain: twice the "
-                "segments; either: accuracy 1e-6):\n",
+                "its refinements' (FlexBeam: one more mode, twice the beams, or for a field "
+                "beyond second order one more mode, the next order and twice the elements; "
+                "chain: twice the segments; either: accuracy 1e-6):\n",
                 describeNearbyFactors().c_str());
     printSpeedRatios(beams, chains, reference, {0.005, 0.002, 0.0005}, 2, settings);
     std::printf("\nThe same with FlexBeam's second-order rows only (the paper's field; the "
@@ -1147,8 +1157,9 @@ void compareFieldOrders(const Settings& settings) {
                 "%.6f m\n",
                 study.segments[0], study.segments[1], study.chainPeaks[0], study.chainPeaks[1],
                 study.reference);
-    std::printf("FlexBeam: 1 beam in as many cantilever modes, rkmerson, accuracy %g (its "
-                "second-order field, built from finite elements and invariants)\n\n",
+    std::printf("FlexBeam: 1 beam in as many cantilever modes with the field of the same order "
+                "(ReductionOptions::fieldOrder), rkmerson, accuracy %g, built from finite "
+                "elements and invariants\n\n",
                 study.flexBeamAccuracy);
     std::printf("%-14s %5s %12s %8s %9s %10s %14s %18s\n", "field", "modes", "max_defl_m",
                 "at_t_s", "error_%", "fastest", "FlexBeam_m", "FlexBeam-elastica");
@@ -1166,7 +1177,8 @@ void compareFieldOrders(const Settings& settings) {
     for (const flexbeam::benchmarks::FieldOrderRow& r : study.rows) print(r, "");
     print(study.halfStep, "  (half the time step)");
     print(study.doubleQuadrature, "  (twice the quadrature segments)");
-    std::printf("error_%%: against the reference, signed (+: the tip deflects more); fastest: the highest mode's clamped-free "
+    std::printf("error_%%: against the reference, signed (+: the tip deflects more); fastest: "
+                "the highest mode's clamped-free "
                 "frequency [rad/s]; FlexBeam-elastica [m].\n");
 }
 

@@ -33,8 +33,10 @@ echo "$err" | grep -q -- "--modes" || fail "spinup --basis cantilever --modes 0:
 # --field-order beyond 2: one beam in cantilever modes; otherwise a usage error (exit 2).
 "$bin/spinup/spinup" --duration 0.1 --basis cantilever --modes 3 --field-order 4 --out a.csv |
   head -1 | grep -q "field order 4" || fail "spinup --field-order 4"
-"$bin/spinup/spinup" --field-order 4 --out a.csv > /dev/null 2>&1
+err=$("$bin/spinup/spinup" --field-order 4 --out a.csv 2>&1 > /dev/null)
 [ $? -eq 2 ] || fail "spinup --field-order 4 without --basis cantilever: not a usage error"
+echo "$err" | grep -q -- "--basis cantilever" ||
+  fail "spinup --field-order 4: message does not name --basis cantilever: $err"
 
 # Bad flags: a message naming the flag and a non-zero exit.
 for args in "--beams 0" "--modes x" "--E -1" "--bogus" "--integrator euler" "--accuracy 0" \

@@ -56,31 +56,43 @@ TEST(AccuracyBands, ACancellationWinsOnlyTheBandItsRefinementsStayIn) {
     EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.0005), nullptr);
 }
 
-TEST(AccuracyBands, AFieldBeyondSecondOrderIsRefinedByItsNextOrder) {
-    // One beam whose field is of order 3 or 4 has no two-beam row; its field's next order
-    // stands for twice the beams, beside one more mode.
-    const auto higher = [](int modes, int order, double error, double seconds) {
+TEST(AccuracyBands, AFieldBeyondSecondOrderIsRefinedByItsNextOrderAndMesh) {
+    // One beam whose field is of order 3 or 4 has no two-beam row; its field's next order and
+    // twice its elements stand for twice the beams, beside one more mode.
+    const auto higher = [](int modes, int order, double error, double seconds, int elements = 12) {
         Row r = beam(1, modes, error, seconds);
-        r.fieldOrder = order;
+        r.fieldOrder = order, r.elements = elements;
         return r;
     };
     const std::vector<Row> rows = {higher(3, 3, 0.00025, 0.03), higher(4, 3, 0.0004, 0.08),
                                    higher(3, 4, 0.0001, 0.04),  higher(4, 4, 0.00005, 0.09),
-                                   higher(3, 5, 0.0001, 0.05)};
+                                   higher(3, 5, 0.0001, 0.05),  higher(3, 3, 0.00025, 0.03, 24),
+                                   higher(3, 4, 0.0001, 0.04, 24)};
     const std::vector<const Row*> refined = benchmarks::refinementsOf(rows[0], rows, kReference);
-    ASSERT_EQ(refined.size(), 2u);
+    ASSERT_EQ(refined.size(), 3u);
     EXPECT_EQ(refined[0], &rows[1]);  // one more mode, same order
     EXPECT_EQ(refined[1], &rows[2]);  // same modes, the next order
+    EXPECT_EQ(refined[2], &rows[5]);  // twice the elements
     EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.0005), &rows[0]);
     // Order 3's refinement by 4 modes is 0.04 %: out of a 0.03 % band, where order 4 with 3
-    // modes (refined by 4 modes and by order 5) wins.
+    // modes (refined by 4 modes, order 5 and 24 elements) wins.
     EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.0003), &rows[2]);
+    // Without its mesh refinement measured, a row cannot win; nor can the highest order.
+    std::vector<Row> unrefined(rows.begin(), rows.begin() + 5);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(unrefined, unrefined, kReference, 0.0005),
+              nullptr);
+    const std::vector<Row> highest = {higher(3, 5, 0.0001, 0.01), higher(4, 5, 0.0001, 0.02),
+                                      higher(3, 5, 0.0001, 0.02, 24)};
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(highest, highest, kReference, 0.0005), nullptr);
     // A second-order row is still refined by twice the beams, which is missing here.
-    Row second = beam(1, 3, 0.0001, 0.01);
     std::vector<Row> withSecond = rows;
-    withSecond.push_back(second);
+    withSecond.push_back(beam(1, 3, 0.0001, 0.01));
     withSecond.push_back(beam(1, 4, 0.0001, 0.02));
-    EXPECT_EQ(benchmarks::refinementsOf(withSecond[5], withSecond, kReference)[1], nullptr);
+    const std::vector<const Row*> second =
+        benchmarks::refinementsOf(withSecond[7], withSecond, kReference);
+    ASSERT_EQ(second.size(), 2u);
+    EXPECT_EQ(second[0], &withSecond[8]);
+    EXPECT_EQ(second[1], nullptr);
 }
 
 TEST(AccuracyBands, ALooseAccuracyNeedsItsModelAtTheDefaultAccuracy) {

@@ -150,8 +150,8 @@ TEST(CantileverBeam, SeriesEndsInIt) {
     ReductionOptions higher = cantilever(BeamVariant::Planar, AxialModel::Inextensible, 2);
     higher.fieldOrder = 4;
     try {
-        FlexibleBeamSeries(t.beams, hub, Transform(), BeamDefinition::uniform(1.0, test::softSection(1)),
-                           2, higher);
+        FlexibleBeamSeries(t.beams, hub, Transform(),
+                           BeamDefinition::uniform(1.0, test::softSection(1)), 2, higher);
         ADD_FAILURE() << "no exception";
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("fieldOrder"), std::string::npos) << e.what();

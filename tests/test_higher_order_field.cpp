@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -36,6 +37,8 @@ ReductionOptions higherOrder(int order, int modes = 3) {
     o.fieldOrder = order;
     return o;
 }
+
+double factorial(int k) { return k <= 1 ? 1 : k * factorial(k - 1); }
 
 /** The largest relative difference of two matrices' entries, against the larger's scale. */
 double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
@@ -71,6 +74,45 @@ TEST(HigherOrderField, OrderTwoIsTheSecondOrderFieldWithoutAxialContent) {
                 << "P_" << i << j;
 }
 
+TEST(HigherOrderField, InvariantsAreTheFieldsMomentsExactly) {
+    // f = int mu Phi_a and P_ij = int mu Phi_a,i^T Phi_a,j (no rotary inertia here) against the
+    // tests' own rule with 3p + 2 points per element, more than exactness needs (2p + 2).
+    BeamSection noRotary = section();
+    noRotary.rotaryInertia2 = 0;
+    const BeamDefinition beam = BeamDefinition::uniform(1.3, noRotary);
+    for (int order = 3; order <= ReductionOptions::kMaxFieldOrder; ++order) {
+        const ReductionOptions options = higherOrder(order);
+        const model::FiniteElementMesh mesh(beam, options.elements, BeamVariant::Planar);
+        const model::BoundaryFirstBasis basis = model::reduceCantileverModes(mesh, options);
+        const model::SecondOrderField rows(mesh, basis.transformation, true);
+        const model::MonomialBasis monomials(int(basis.transformation.cols()), order);
+        const model::PlanarHigherOrderField field(mesh, rows, monomials);
+        const model::InertiaInvariants inv =
+            model::computeInertiaInvariants(mesh, field, monomials);
+        const int Ns = monomials.size();
+        Eigen::MatrixXd f = Eigen::MatrixXd::Zero(3, Ns);
+        std::array<std::array<Eigen::MatrixXd, 3>, 3> P;
+        for (auto& row : P)
+            for (Eigen::MatrixXd& m : row) m.setZero(Ns, Ns);
+        for (int e = 0; e < mesh.getNumElements(); ++e) {
+            const double a = mesh.getElementStart(e), b = a + mesh.getElementLength(e);
+            for (const test::QuadraturePoint& g : test::gaussLegendre(3 * order + 2, a, b)) {
+                const Eigen::MatrixXd Phi = field.evaluate(g.x).axis;
+                const double w = g.weight * noRotary.massPerLength;
+                f += w * Phi;
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j)
+                        P[i][j] += w * Phi.row(i).transpose() * Phi.row(j);
+            }
+        }
+        EXPECT_LT(relativeDifference(inv.firstMoment, f), 1e-13) << "order " << order;
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                EXPECT_LT(relativeDifference(inv.secondMoment[i][j], P[i][j]), 1e-12)
+                    << "order " << order << ", P_" << i << j;
+    }
+}
+
 /** The exact inextensible axis at L from the field's own angle theta(x) (exact: linear in q),
 by the tests' own 20-point rule on 24 pieces (TestQuadrature.h): (int cos theta, int sin theta). */
 Eigen::Vector2d exactTip(const ReducedBeam& beam, const Eigen::VectorXd& q) {
@@ -103,7 +145,8 @@ TEST(HigherOrderField, TipIsTheExactKinematicsToTheNextOrder) {
         const double theta = std::abs(beam.calcTipPose(q)(2));
         EXPECT_GT(theta, 0.39) << "order " << order << ": a large rotation";
         const double ratio = errors[0] / errors[1], expected = std::pow(2.0, order + 1);
-        EXPECT_GT(ratio, 0.95 * expected) << "order " << order << ", errors " << errors[0] << ", " << errors[1];
+        EXPECT_GT(ratio, 0.95 * expected)
+            << "order " << order << ", errors " << errors[0] << ", " << errors[1];
         EXPECT_LT(ratio, 1.05 * expected) << "order " << order << ", errors " << errors[0];
     }
 }
@@ -126,18 +169,28 @@ TEST(HigherOrderField, PoseDerivativesAndTipAreThoseOfTheSectionPose) {
             }
             // Its direction cosines are the truncated rotation by theta, and a material point
             // off the axis moves with them.
+            // Taylor's remainder bounds the truncation by |theta|^(p+1) / (p+1)!.
             const SectionPose pose = beam.calcSectionPose(x, q);
             const double theta = pose.rotationVector(2);
-            EXPECT_NEAR(pose.directionCosines(1, 0), std::sin(theta), std::pow(theta, order + 1));
-            EXPECT_NEAR(pose.directionCosines(0, 0), std::cos(theta), std::pow(theta, order + 1));
+            const double remainder =
+                1.01 * std::pow(std::abs(theta), order + 1) / factorial(order + 1);
+            const Eigen::Matrix3d& R = pose.directionCosines;
+            EXPECT_NEAR(R(1, 0), std::sin(theta), remainder) << "order " << order;
+            EXPECT_NEAR(R(0, 0), std::cos(theta), remainder) << "order " << order;
+            EXPECT_GT(std::abs(R(0, 0) - std::cos(theta)) + std::abs(R(1, 0) - std::sin(theta)),
+                      0.1 * remainder)
+                << "order " << order << ": truncated, not exact";
             const Eigen::Vector3d point = beam.calcMaterialPoint(x, 0.01, 0.02, q);
-            EXPECT_LT((point - pose.position - pose.directionCosines * Eigen::Vector3d(0, 0.01, 0.02))
-                          .norm(), 1e-15);
+            const Eigen::Vector3d offset = pose.directionCosines * Eigen::Vector3d(0, 0.01, 0.02);
+            EXPECT_LT((point - pose.position - offset).norm(), 1e-15);
         }
+        // The tip pose is the tip's displacement from (L, 0) and its angle, as at order 2.
         const SectionPose tip = beam.calcSectionPose(beam.getLength(), q);
         const Eigen::VectorXd pose = beam.calcTipPose(q);
-        EXPECT_LT((pose - Eigen::Vector3d(tip.position(0), tip.position(1), tip.rotationVector(2)))
-                      .norm(), 1e-15);
+        const Eigen::Vector3d expected(tip.position(0) - beam.getLength(), tip.position(1),
+                                       tip.rotationVector(2));
+        EXPECT_LT((pose - expected).norm(), 1e-15) << "order " << order;
+        EXPECT_EQ(beam.calcTipPose(Eigen::VectorXd::Zero(3)).norm(), 0) << "order " << order;
         const Eigen::MatrixXd J = beam.calcSectionPoseJacobian(beam.getLength(), q);
         const Eigen::MatrixXd Jtip = beam.calcTipPoseJacobian(q);
         EXPECT_LT((Jtip.topRows(2) - J.middleRows(3, 2)).norm(), 1e-15);
@@ -152,7 +205,8 @@ TEST(HigherOrderField, InvariantsGiveTheFieldsGramMatrix) {
     for (int order : {3, 4, 5}) {
         const ReducedBeam beam(1.3, section(), higherOrder(order));
         const Eigen::VectorXd q = (Eigen::VectorXd(3) << 0.3, -0.06, 0.02).finished();
-        Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(3, 3), translation = Eigen::MatrixXd::Zero(3, 3);
+        Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(3, 3);
+        Eigen::MatrixXd translation = Eigen::MatrixXd::Zero(3, 3);
         Eigen::Vector3d moment = Eigen::Vector3d::Zero();
         const double mu = section().massPerLength, h = beam.getLength() / 6;
         for (int e = 0; e < 6; ++e)

@@ -476,20 +476,26 @@ void expectInvariantsMatchBruteForce(const BeamDefinition& definition,
 
 // ---------------------------------------------------------------------------------------------
 
-/** The derivatives of s(q) along a line q + t d at t = 0, by the five-point central formulas,
-which are exact for polynomials of degree <= 4 in t (first derivative) and <= 5 (second): s
+/** The derivatives of s(q) along a line q + t d at t = 0, by the seven-point central formulas,
+which are exact for polynomials of degree <= 6 in t (first derivative) and <= 7 (second): s
 along a line is a polynomial of the basis's degree. */
 Eigen::VectorXd lineDerivative(const model::MonomialBasis& basis, const Eigen::VectorXd& q,
                                const Eigen::VectorXd& d, int order) {
-    const double h = 0.5;
+    const double h = 0.25;
     const auto s = [&](double t) { return Eigen::VectorXd(basis.value(q + t * d)); };
-    if (order == 1) return (-s(2 * h) + 8 * s(h) - 8 * s(-h) + s(-2 * h)) / (12 * h);
-    return (-s(2 * h) + 16 * s(h) - 30 * s(0) + 16 * s(-h) - s(-2 * h)) / (12 * h * h);
+    if (order == 1)
+        return (-s(-3 * h) + 9 * s(-2 * h) - 45 * s(-h) + 45 * s(h) - 9 * s(2 * h) + s(3 * h)) /
+               (60 * h);
+    return (2 * s(-3 * h) - 27 * s(-2 * h) + 270 * s(-h) - 490 * s(0) + 270 * s(h) -
+            27 * s(2 * h) + 2 * s(3 * h)) /
+           (180 * h * h);
 }
 
 TEST(MonomialBasis, StructuredProductsEqualDenseJacobian) {
-    for (const int degree : {1, 2, 3, 4}) {
+    for (const int degree : {1, 2, 3, 4, 5}) {
         const int n = degree > 2 ? 3 : 5;
+        // Round-off grows with the degree's products; the quadratic paths are as before.
+        const double tolerance = degree <= 2 ? 1e-14 : 1e-13;
         const model::MonomialBasis basis(n, degree);
         const int Ns = basis.size();
         int expected = 0;  // C(n + degree, degree) monomials of degree <= `degree`
@@ -506,10 +512,12 @@ TEST(MonomialBasis, StructuredProductsEqualDenseJacobian) {
         // S itself, against the exact difference formula along each coordinate.
         for (int c = 0; c < n; ++c) {
             const Eigen::VectorXd column = lineDerivative(basis, q, Eigen::VectorXd::Unit(n, c), 1);
-            EXPECT_LT((S.col(c) - column).norm(), 1e-13) << "degree " << degree << ", column " << c;
+            EXPECT_LT((S.col(c) - column).norm(), tolerance)
+                << "degree " << degree << ", column " << c;
         }
         // The velocity part of sddot along q + t qdot (no qddot), and the value's entries.
-        EXPECT_LT((basis.velocityProduct(q, qdot) - lineDerivative(basis, q, qdot, 2)).norm(), 1e-12)
+        EXPECT_LT((basis.velocityProduct(q, qdot) - lineDerivative(basis, q, qdot, 2)).norm(),
+                  100 * tolerance)
             << "degree " << degree;
         const Eigen::VectorXd s = basis.value(q);
         for (int a = 0; a < Ns; ++a) {
@@ -523,19 +531,29 @@ TEST(MonomialBasis, StructuredProductsEqualDenseJacobian) {
             q1q2[1] = q1q2[2] = 1;
             EXPECT_EQ(basis.indexOf(q1q2), basis.quadraticIndex(2, 1)) << "degree " << degree;
         }
-        EXPECT_LT((basis.jacobianTimes(q, qdot) - S * qdot).norm(), 1e-14);
-        EXPECT_LT((basis.jacobianTransposeTimes(q, y) - S.transpose() * y).norm(), 1e-13);
-        EXPECT_LT((basis.timesJacobian(X, q) - X * S).norm(), 1e-13);
+        EXPECT_LT((basis.jacobianTimes(q, qdot) - S * qdot).norm(), tolerance);
+        EXPECT_LT((basis.jacobianTransposeTimes(q, y) - S.transpose() * y).norm(), tolerance);
+        EXPECT_LT((basis.timesJacobian(X, q) - X * S).norm(), tolerance);
         const Eigen::MatrixXd Y = X.transpose();
         // The forms that write into a block of a larger matrix.
         Eigen::MatrixXd big = Eigen::MatrixXd::Constant(n + 7, n + 9, 3.0);
         basis.timesJacobian(X, q, big.block(2, 3, 4, n));
-        EXPECT_LT((big.block(2, 3, 4, n) - X * S).norm(), 1e-13);
+        EXPECT_LT((big.block(2, 3, 4, n) - X * S).norm(), tolerance);
         basis.jacobianTransposeTimes(q, Y, big.block(1, 2, n, 4));
-        EXPECT_LT((big.block(1, 2, n, 4) - S.transpose() * Y).norm(), 1e-13);
+        EXPECT_LT((big.block(1, 2, n, 4) - S.transpose() * Y).norm(), tolerance);
         EXPECT_EQ(big(0, 0), 3.0);  // nothing outside the block
         EXPECT_EQ(big(n + 6, n + 8), 3.0);
     }
+}
+
+TEST(MonomialBasis, NoCoordinatesLeavesTheConstant) {
+    for (const int degree : {1, 2, 4}) {
+        const model::MonomialBasis basis(0, degree);
+        EXPECT_EQ(basis.size(), 1);
+        EXPECT_EQ(basis.value(Eigen::VectorXd()).size(), 1);
+        EXPECT_EQ(basis.value(Eigen::VectorXd())(0), 1);
+    }
+    EXPECT_THROW(model::MonomialBasis(2, 0), std::invalid_argument);
 }
 
 TEST(InvariantsBruteForce, OwnGaussRuleIsExactToDegree2nMinus1) {

@@ -75,7 +75,7 @@ TEST(ModalElastica, SteadySpinConservesTheJacobiIntegralOfEveryField) {
         }
         const double end = beam.calcJacobiIntegral(y.head(3), y.tail(3), rate);
         EXPECT_GT(std::abs(y(0) - 1.2), 0.05) << describeElasticaField(field) << ": it moved";
-        // Observed: 4e-13 of the scale; a halved h = Jdot qdot drifts by 2e-5.
+        // Observed: 4e-13 of the scale; with h's axial component halved it drifts by 3e-2.
         EXPECT_NEAR(end, start, 1e-10 * scale) << describeElasticaField(field);
     }
 }
@@ -96,10 +96,13 @@ TEST(ModalElastica, TipRateIsTheRateOfTheTipDeflection) {
 Lagrangian (docs/theory.md §13), built independently: finite elements, invariants and Simbody
 against analytic modes and quadrature. Through the spin-up's peak (6.77 s) their tips agree
 within 5e-7 m (observed 0.55-0.87e-7 m over 20 s at order 2 and 0.85e-7 m at orders 3 and 4 with
-3 modes: FlexBeam's 12 elements, both integrators). */
+3 modes: FlexBeam's 12 elements, both integrators), the peaks' times within 0.1 ms (observed
+about 1 us). */
 TEST(ModalElastica, FieldOfEachOrderIsFlexBeamsCantileverBeam) {
     const std::pair<ElasticaField, int> fields[] = {
-        {ElasticaField::SecondOrder, 2}, {ElasticaField::ThirdOrder, 3}, {ElasticaField::FourthOrder, 4}};
+        {ElasticaField::SecondOrder, 2},
+        {ElasticaField::ThirdOrder, 3},
+        {ElasticaField::FourthOrder, 4}};
     for (const auto& field : fields)
         for (int modes : {2, 3}) {
             ModalElasticaOptions o = elastica(field.first, modes);
@@ -116,7 +119,7 @@ TEST(ModalElastica, FieldOfEachOrderIsFlexBeamsCantileverBeam) {
             const std::string name = std::string(describeElasticaField(field.first)) + ", " +
                                      std::to_string(modes) + " modes";
             EXPECT_NEAR(ours.maxDeflection, theirs.maxDeflection, 5e-7) << name;
-            EXPECT_NEAR(ours.atTime, theirs.timeOfMax, 2e-3) << name;
+            EXPECT_NEAR(ours.atTime, theirs.timeOfMax, 1e-4) << name;
             EXPECT_LT(ours.maxDeflection, -0.5) << "the spin-up's peak is in the run";
         }
 }

@@ -54,7 +54,7 @@ struct SpinUpOptions {
     beam's only coordinates (the others, Craig-Bampton, get as many beyond their tips'). */
     int modes = 2;
     bool linear = false;      ///< classical linear FFR model instead of the second-order one
-    /** ReductionOptions::fieldOrder: 2 (the paper's), or 3 and 4 for one beam in cantilever
+    /** ReductionOptions::fieldOrder: 2 (the paper's), or 3 to 5 for one beam in cantilever
     modes (docs/theory.md §14). */
     int fieldOrder = 2;
     /** Axial treatment: Inextensible (the default, the fastest within 0.5 % of the converged

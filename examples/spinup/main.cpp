@@ -22,9 +22,10 @@ int main(int argc, char** argv) {
                      "coordinates, at least 1)");
     command.addSwitch("--linear", options.linear,
                       "classical linear floating-frame model (no second-order terms)");
-    command.addCount("--field-order", options.fieldOrder, 2, flexbeam::ReductionOptions::kMaxFieldOrder,
-                     "order of the field in the section angle (2: the paper's; 3 and 4: one "
-                     "beam with --basis cantilever, docs/theory.md §14)");
+    command.addCount("--field-order", options.fieldOrder, 2,
+                     flexbeam::ReductionOptions::kMaxFieldOrder,
+                     "order of the field in the section angle (2: the paper's; 3 to 5: one beam "
+                     "with --basis cantilever, docs/theory.md §14)");
     command.addChoice("--axial", axial, {"inextensible", "dynamic"},
                       "axial model (inextensible: no axial vibration; dynamic: the paper's)");
     command.addChoice("--basis", basis, {"free-tip", "craig-bampton", "cantilever"},
@@ -71,9 +72,10 @@ int main(int argc, char** argv) {
         csv.stream().precision(10);
         std::cout << "FlexBeam planar spin-up: " << options.beams << " beam(s) x "
                   << options.modes << " mode(s), "
-                  << (options.linear            ? std::string("linear FFR")
-                      : options.fieldOrder == 2 ? std::string("second order")
-                                                : "field order " + std::to_string(options.fieldOrder))
+                  << (options.linear ? std::string("linear FFR")
+                      : options.fieldOrder == 2
+                          ? std::string("second order")
+                          : "field order " + std::to_string(options.fieldOrder))
                   << (axial == "dynamic" ? ", dynamic axial" : ", inextensible axis")
                   << (basis == "craig-bampton" ? ", Craig-Bampton"
                       : basis == "cantilever"  ? ", cantilever modes"

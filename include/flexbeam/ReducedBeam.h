@@ -15,7 +15,9 @@ root is clamped to B.
 
 The only approximation beyond the finite-element discretization and its reduction is the field's:
 the displacement of every material point is the paper's second-order expansion (eq. 14),
-r = r0 + S qbar + G(qbar) qbar. The energies are exact functionals of that field:
+r = r0 + S qbar + G(qbar) qbar, or with ReductionOptions::fieldOrder p > 2 (planar, inextensible,
+cantilever modes) the expansion to order p (docs/theory.md §14). The energies are exact
+functionals of that field:
   T = 1/2 ∫rho |pdot|^2 dV = 1/2 w^T M(qbar) w,   V = 1/2 qbar^T K qbar - g . (m c(qbar))
 with generalized velocities w = (omega, v, qbardot) (frame angular velocity and frame-origin
 velocity, both resolved in B, then the elastic rates). M(qbar) is a Gram matrix, positive
@@ -130,7 +132,8 @@ public:
     forces (N = EA u', V2 = -M3', V3 = M2'). Exact for tip loads; under distributed or inertial
     loads they carry the modal truncation. */
     Eigen::Matrix<double, 6, 1> calcSectionLoads(double x, const Eigen::VectorXd& q) const;
-    /** Place of material point (x, y, z) in the beam frame, field of eq. 14. */
+    /** Place of material point (x, y, z) in the beam frame, by the beam's field (eq. 14, or of
+    order fieldOrder). */
     Eigen::Vector3d calcMaterialPoint(double x, double y, double z, const Eigen::VectorXd& q) const;
 
     /** Physical tip pose P(qbar) = qbar_b + h(qbar) (theory §4.3): Spatial (translation of the
@@ -178,7 +181,8 @@ public:
     /** Generalized forces (omega, v, qbar ordering) of a load per unit length acting on the
     axis, f(x) resolved in the beam frame: ∫ (r_a x f, f, (dr_a/dq)^T f) dx. A uniform load uses
     the exact invariant ∫ Phi_a dx; a varying one is integrated with 5 Gauss points per finite
-    element (exact for loads polynomial of degree <= 4 in x). */
+    element (exact for loads polynomial of degree <= 4 in x; with fieldOrder p > 2, max(5, p + 2)
+    points, exact to degree 2 at least). */
     Eigen::VectorXd calcUniformLoadForces(const Eigen::VectorXd& q,
                                           const Eigen::Vector3d& forcePerLength) const;
     Eigen::VectorXd calcDistributedLoadForces(

@@ -64,23 +64,23 @@ Eigen::VectorXd InertiaEvaluation::velocityForces(const Eigen::Vector3d& omega) 
     const Eigen::Matrix3d J = Pi.trace() * Eigen::Matrix3d::Identity() - Pi;
     // sddot_v is zero but in its entries of degree 2 and more (MonomialBasis::velocityProduct):
     // products with it take those columns only.
-    const Eigen::Index quadratic = s_.size() - 1 - n;  // the entries of degree >= 2
-    const auto sddotQuadratic = sddotVelocity_.tail(quadratic);
+    const Eigen::Index nonlinear = s_.size() - 1 - n;  // the entries of degree >= 2
+    const auto sddotNonlinear = sddotVelocity_.tail(nonlinear);
     // ∫rho r x rddot_v, with rddot_v = Phi sddot_v: component i = ((P_lj - P_jl) s) . sddot_v.
     Eigen::Vector3d rCrossAccel;
-    for (int i = 0; i < 3; ++i) rCrossAccel(i) = crossS_[i].tail(quadratic).dot(sddotQuadratic);
+    for (int i = 0; i < 3; ++i) rCrossAccel(i) = crossS_[i].tail(nonlinear).dot(sddotNonlinear);
     // Rotation: omega x J omega + 2 ∫rho r x (omega x rdot) + ∫rho r x rddot_v, where
     // ∫rho r x (omega x rdot) = omega tr(PiRate) - PiRate^T omega.
     b.head<3>() = omega.cross(J * omega) +
                   2 * (omega * PiRate.trace() - PiRate.transpose() * omega) + rCrossAccel;
     // Translation: omega x (omega x m c) + 2 omega x ∫rho rdot + ∫rho rddot_v.
     b.segment<3>(3) = W2 * firstMoment() + 2 * W * (inv_.firstMoment * sdot_) +
-                      inv_.firstMoment.rightCols(quadratic) * sddotQuadratic;
+                      inv_.firstMoment.rightCols(nonlinear) * sddotNonlinear;
     // Elastic: S^T sum_i [P_ii sddot_v + sum_j (W2_ij P_ij s + 2 W_ij P_ij sdot)], where
     // sum_ij W_ij P_ij = sum_i omega_i (P_lj - P_jl) for W = omega~.
     const int Ns = int(s_.size());
     const Eigen::VectorXd crossSdot = inv_.stackedCrossMoments * sdot_;  // nonzero (P_lj - P_jl) sdot
-    Eigen::VectorXd projected = inv_.secondMomentTrace.rightCols(quadratic) * sddotQuadratic;
+    Eigen::VectorXd projected = inv_.secondMomentTrace.rightCols(nonlinear) * sddotNonlinear;
     for (int i = 0; i < 3; ++i) {
         for (int j = 0; j < 3; ++j)
             if (!inv_.secondMomentIsZero[i][j]) projected += W2(i, j) * Ps(i, j);

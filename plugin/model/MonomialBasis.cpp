@@ -21,16 +21,16 @@ MonomialBasis::MonomialBasis(int n, int degree) : n_(n), degree_(degree) {
         exponents_.push_back(exponent);
     };
     add(std::vector<int>(n, 0));
-    for (int d = 1; d <= degree; ++d) {
+    for (int d = 1; n > 0 && d <= degree; ++d) {  // no coordinates: the constant alone
         std::vector<int> tuple(d, 0);
         while (true) {
             std::vector<int> exponent(n, 0);
             for (int k : tuple) ++exponent[k];
-            if (n > 0) add(exponent);
+            add(exponent);
             // The next nondecreasing tuple: raise the last entry that can rise, reset the rest.
             int i = d - 1;
             while (i >= 0 && tuple[i] == n - 1) --i;
-            if (i < 0 || n == 0) break;
+            if (i < 0) break;
             ++tuple[i];
             for (int j = i + 1; j < d; ++j) tuple[j] = tuple[i];
         }
@@ -138,7 +138,8 @@ void MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
         const Eigen::VectorXd s = value(q);
         for (int a = higherStart_; a < size_; ++a)
             for (int i = firstBegin_[a - higherStart_]; i < firstBegin_[a - higherStart_ + 1]; ++i)
-                out.row(first_[i].coordinate) += (first_[i].coefficient * s(first_[i].lower)) * Y.row(a);
+                out.row(first_[i].coordinate) +=
+                    (first_[i].coefficient * s(first_[i].lower)) * Y.row(a);
     }
 }
 

@@ -17,7 +17,7 @@ namespace model {
 /** The monomial vector s(q) and its time derivatives (theory §5.2): every monomial of the n
 coordinates of degree <= `degree`, ordered by degree; within degree 2 as quadraticIndex, within
 higher degrees by their sorted index tuples. Degree 1 is the linear FFR field's (1, q), degree 2
-the second-order field's, degrees 3 and 4 the higher-order planar field's (theory §14). */
+the second-order field's, degrees 3 to 5 the higher-order planar field's (theory §14). */
 class MonomialBasis {
 public:
     /** degree >= 1. */
@@ -47,7 +47,8 @@ public:
     /** S^T Y for Y with N_s rows, and X S again, into `out` (n x cols(Y), rows(X) x n; a block
     of a larger matrix, say), from S's structure and with no temporaries: the run-time
     evaluation's form. */
-    void jacobianTransposeTimes(const Eigen::VectorXd& q, const Eigen::Ref<const Eigen::MatrixXd>& Y,
+    void jacobianTransposeTimes(const Eigen::VectorXd& q,
+                                const Eigen::Ref<const Eigen::MatrixXd>& Y,
                                 Eigen::Ref<Eigen::MatrixXd> out) const;
     void timesJacobian(const Eigen::Ref<const Eigen::MatrixXd>& X, const Eigen::VectorXd& q,
                        Eigen::Ref<Eigen::MatrixXd> out) const;
@@ -71,8 +72,8 @@ private:
         double coefficient;
         int lower;
     };
-    /** The q_k qdot_k ... part of d^2 m_a/dt^2: coefficient s_lower qdot_k qdot_l, both
-    orders of (k, l) counted in coefficient (k <= l). */
+    /** One term of the velocity part of d^2 m_a/dt^2: coefficient s_lower qdot_k qdot_l, for
+    k <= l, the (l, k) term counted in coefficient when k != l. */
     struct SecondDerivative {
         int k, l;
         double coefficient;

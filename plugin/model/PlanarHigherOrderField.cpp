@@ -24,7 +24,8 @@ double taylorCoefficient(int j) {
 PlanarHigherOrderField::PlanarHigherOrderField(const FiniteElementMesh& mesh,
                                                const SecondOrderField& rows,
                                                const MonomialBasis& basis)
-    : mesh_(mesh), rows_(rows), basis_(basis), withinElementRule_(gaussLegendre(basis.degree() + 1)) {
+    : mesh_(mesh), rows_(rows), basis_(basis),
+      withinElementRule_(gaussLegendre(basis.degree() + 1)) {
     if (mesh.getVariant() != BeamVariant::Planar || basis.degree() < 2)
         throw std::logic_error("PlanarHigherOrderField: needs a planar mesh and degree >= 2");
     const int Ns = basis.size();
@@ -42,9 +43,10 @@ PlanarHigherOrderField::PlanarHigherOrderField(const FiniteElementMesh& mesh,
         if (!rows.rowsAt(mesh.getElementStart(e) + mesh.getElementLength(e)).u.isZero(0))
             throw std::logic_error("PlanarHigherOrderField: the reduction has axial content");
     atElementStart_.assign(1, Eigen::VectorXd::Zero(Ns));
-    for (int e = 0; e < mesh.getNumElements(); ++e)
-        atElementStart_.push_back(atElementStart_.back() +
-                                  integrateWithin(e, mesh.getElementStart(e) + mesh.getElementLength(e)));
+    for (int e = 0; e < mesh.getNumElements(); ++e) {
+        const double end = mesh.getElementStart(e) + mesh.getElementLength(e);
+        atElementStart_.push_back(atElementStart_.back() + integrateWithin(e, end));
+    }
     tip_ = compute(mesh.getLength());
 }
 

@@ -5,7 +5,8 @@
 The planar inextensible beam's field to order p >= 2 in its section angle (docs/theory.md §14):
 with theta = v' (the planar rotation vartheta3, linear in qbar) and u = 0 on the whole span,
 
-    r_a = (x + int_0^x c_p(theta), int_0^x s_p(theta), 0),   R b2 = (-s_p(theta), 1 + c_p(theta), 0),
+    r_a = (x + int_0^x c_p(theta), int_0^x s_p(theta), 0),
+    R b2 = (-s_p(theta), 1 + c_p(theta), 0),
 
 c_p and s_p being cos theta - 1 and sin theta to order p. Order 2 is the second-order field of
 §2 on that subspace; each order adds the next Taylor term. Every entry is a polynomial of degree

@@ -1,5 +1,6 @@
 #include "flexbeam/ReducedBeam.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -165,8 +166,14 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
       tipPose(field, mesh.getLength(), opts.variant),
       mobilizerTipPose(tipPose.inMobilizerCoordinates(opts.variant)) {
     axisIntegral.setZero(3, monomials.size());
+    // The axis has degree 4 on an element at order 2 and 2p + 1 at order p (theory §5.3, §14.3):
+    // 5 points integrate a load of degree 4 against it exactly, p + 2 one of degree 2 at order p.
+    const std::vector<model::GaussPoint> loadRule =
+        higherOrderField ? model::gaussLegendre(std::max(5, opts.fieldOrder + 2))
+                         : std::vector<model::GaussPoint>(model::gaussLegendre5().begin(),
+                                                          model::gaussLegendre5().end());
     for (int e = 0; e < mesh.getNumElements(); ++e)
-        for (const model::GaussPoint& g : model::gaussLegendre5()) {
+        for (const model::GaussPoint& g : loadRule) {
             const double h = mesh.getElementLength(e), x = mesh.getElementStart(e) + g.xi * h;
             axisSamples.push_back({x, g.weight * h, axisCoefficients(x)});
             axisIntegral += axisSamples.back().weight * axisSamples.back().Phi;
@@ -317,10 +324,11 @@ Eigen::Vector3d ReducedBeam::calcMaterialPoint(double x, double y, double z,
 
 Eigen::VectorXd ReducedBeam::calcTipPose(const Eigen::VectorXd& q) const {
     requireSize(q, getNumCoordinates(), "calcTipPose: q");
-    if (const auto& higher = impl_->higherOrderField) {  // planar: (t1, t2, vartheta3)
+    if (const auto& higher = impl_->higherOrderField) {
+        // Planar (t1, t2, vartheta3), t the tip's displacement from its undeformed place (L, 0).
         const model::PlanarHigherOrderField::Section k = higher->evaluate(getLength());
-        const Eigen::Vector3d t = k.axis * impl_->monomials.value(q);
-        return Eigen::Vector3d(t(0), t(1), k.angle.dot(q));
+        const Eigen::Vector3d r = k.axis * impl_->monomials.value(q);
+        return Eigen::Vector3d(r(0) - getLength(), r(1), k.angle.dot(q));
     }
     return impl_->tipPose.evaluate(q);
 }

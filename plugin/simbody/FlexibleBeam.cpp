@@ -64,7 +64,7 @@ void attachTip(internal::BeamElement& element, SimTK::MobilizedBody& frame,
 }
 
 /** The deformed section at x in the beam frame B: its axis point and its exact rotation
-exp(vartheta~) (Rodrigues), consistent with the field's R to second order. */
+exp(vartheta~) (Rodrigues), consistent with the field's R to its order (second, or fieldOrder). */
 SimTK::Transform sectionInBeamFrame(const ReducedBeam& model, double x, const Eigen::VectorXd& q) {
     const SectionPose pose = model.calcSectionPose(x, q);
     const Eigen::Vector3d& v = pose.rotationVector;

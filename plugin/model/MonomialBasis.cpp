@@ -76,6 +76,15 @@ void MonomialBasis::fillHigherDegrees(const Eigen::VectorXd& q, Eigen::VectorXd&
     }
 }
 
+template <class F>
+void MonomialBasis::forEachHigherDerivative(const Eigen::VectorXd& q, F&& f) const {
+    if (higherStart_ == size_) return;
+    const Eigen::VectorXd s = value(q);
+    for (int a = higherStart_; a < size_; ++a)
+        for (int i = firstBegin_[a - higherStart_]; i < firstBegin_[a - higherStart_ + 1]; ++i)
+            f(a, first_[i].coordinate, first_[i].coefficient * s(first_[i].lower));
+}
+
 Eigen::VectorXd MonomialBasis::value(const Eigen::VectorXd& q) const {
     Eigen::VectorXd s(size_);
     s(0) = 1;
@@ -96,12 +105,7 @@ Eigen::MatrixXd MonomialBasis::jacobian(const Eigen::VectorXd& q) const {
                 S(quadraticIndex(k, l), k) += q(l);
                 S(quadraticIndex(k, l), l) += q(k);
             }
-    if (higherStart_ < size_) {
-        const Eigen::VectorXd s = value(q);
-        for (int a = higherStart_; a < size_; ++a)
-            for (int i = firstBegin_[a - higherStart_]; i < firstBegin_[a - higherStart_ + 1]; ++i)
-                S(a, first_[i].coordinate) = first_[i].coefficient * s(first_[i].lower);
-    }
+    forEachHigherDerivative(q, [&](int a, int k, double d) { S(a, k) = d; });
     return S;
 }
 
@@ -114,12 +118,7 @@ Eigen::VectorXd MonomialBasis::jacobianTimes(const Eigen::VectorXd& q,
         for (int k = 0; k < n_; ++k)
             for (int l = k; l < n_; ++l)
                 sdot(quadraticIndex(k, l)) = q(l) * qdot(k) + q(k) * qdot(l);
-    if (higherStart_ < size_) {
-        const Eigen::VectorXd s = value(q);
-        for (int a = higherStart_; a < size_; ++a)
-            for (int i = firstBegin_[a - higherStart_]; i < firstBegin_[a - higherStart_ + 1]; ++i)
-                sdot(a) += first_[i].coefficient * s(first_[i].lower) * qdot(first_[i].coordinate);
-    }
+    forEachHigherDerivative(q, [&](int a, int k, double d) { sdot(a) += d * qdot(k); });
     return sdot;
 }
 
@@ -134,13 +133,7 @@ void MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
                 out.row(k) += q(l) * row;
                 out.row(l) += q(k) * row;
             }
-    if (higherStart_ < size_) {
-        const Eigen::VectorXd s = value(q);
-        for (int a = higherStart_; a < size_; ++a)
-            for (int i = firstBegin_[a - higherStart_]; i < firstBegin_[a - higherStart_ + 1]; ++i)
-                out.row(first_[i].coordinate) +=
-                    (first_[i].coefficient * s(first_[i].lower)) * Y.row(a);
-    }
+    forEachHigherDerivative(q, [&](int a, int k, double d) { out.row(k) += d * Y.row(a); });
 }
 
 Eigen::VectorXd MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
@@ -153,12 +146,7 @@ Eigen::VectorXd MonomialBasis::jacobianTransposeTimes(const Eigen::VectorXd& q,
                 out(k) += q(l) * yk;
                 out(l) += q(k) * yk;
             }
-    if (higherStart_ < size_) {
-        const Eigen::VectorXd s = value(q);
-        for (int a = higherStart_; a < size_; ++a)
-            for (int i = firstBegin_[a - higherStart_]; i < firstBegin_[a - higherStart_ + 1]; ++i)
-                out(first_[i].coordinate) += first_[i].coefficient * s(first_[i].lower) * y(a);
-    }
+    forEachHigherDerivative(q, [&](int a, int k, double d) { out(k) += d * y(a); });
     return out;
 }
 
@@ -178,16 +166,11 @@ void MonomialBasis::timesJacobian(const Eigen::Ref<const Eigen::MatrixXd>& X,
             for (Eigen::Index r = 0; r < rows; ++r) outK[r] += ql * column[r];
             for (Eigen::Index r = 0; r < rows; ++r) outL[r] += qk * column[r];
         }
-    if (higherStart_ == size_) return;
-    const Eigen::VectorXd s = value(q);
-    for (int a = higherStart_; a < size_; ++a) {
+    forEachHigherDerivative(q, [&](int a, int k, double d) {
         const double* column = X.col(a).data();
-        for (int i = firstBegin_[a - higherStart_]; i < firstBegin_[a - higherStart_ + 1]; ++i) {
-            double* outK = out.col(first_[i].coordinate).data();
-            const double factor = first_[i].coefficient * s(first_[i].lower);
-            for (Eigen::Index r = 0; r < rows; ++r) outK[r] += factor * column[r];
-        }
-    }
+        double* outK = out.col(k).data();
+        for (Eigen::Index r = 0; r < rows; ++r) outK[r] += d * column[r];
+    });
 }
 
 Eigen::MatrixXd MonomialBasis::timesJacobian(const Eigen::MatrixXd& X,

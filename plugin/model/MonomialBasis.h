@@ -81,6 +81,11 @@ private:
     };
     /** Entries of degree >= 3 in s = value(q), given the lower ones already in s. */
     void fillHigherDegrees(const Eigen::VectorXd& q, Eigen::VectorXd& s) const;
+    /** f(a, k, d m_a/d q_k) for every monomial a of degree >= 3 and coordinate k it holds, from
+    one s = value(q) (nothing without such monomials): the part of S that the structured
+    products add to the quadratic one. Defined in the .cpp, its only user. */
+    template <class F>
+    void forEachHigherDerivative(const Eigen::VectorXd& q, F&& f) const;
 
     int n_, size_, degree_;
     int higherStart_;  ///< index of the first monomial of degree >= 3 (size_ if none)

@@ -324,22 +324,22 @@ Eigen::Vector3d ReducedBeam::calcMaterialPoint(double x, double y, double z,
 
 Eigen::VectorXd ReducedBeam::calcTipPose(const Eigen::VectorXd& q) const {
     requireSize(q, getNumCoordinates(), "calcTipPose: q");
-    if (const auto& higher = impl_->higherOrderField) {
+    if (impl_->higherOrderField) {
         // Planar (t1, t2, vartheta3), t the tip's displacement from its undeformed place (L, 0).
-        const model::PlanarHigherOrderField::Section k = higher->evaluate(getLength());
-        const Eigen::Vector3d r = k.axis * impl_->monomials.value(q);
-        return Eigen::Vector3d(r(0) - getLength(), r(1), k.angle.dot(q));
+        const SectionPose tip = calcSectionPose(getLength(), q);
+        return Eigen::Vector3d(tip.position(0) - getLength(), tip.position(1),
+                               tip.rotationVector(2));
     }
     return impl_->tipPose.evaluate(q);
 }
 
 Eigen::MatrixXd ReducedBeam::calcTipPoseJacobian(const Eigen::VectorXd& q) const {
     requireSize(q, getNumCoordinates(), "calcTipPoseJacobian: q");
-    if (const auto& higher = impl_->higherOrderField) {
-        const model::PlanarHigherOrderField::Section k = higher->evaluate(getLength());
+    if (impl_->higherOrderField) {  // the rows of (t1, t2, vartheta3) in the section's
+        const Eigen::Matrix<double, 6, Eigen::Dynamic> section =
+            calcSectionPoseJacobian(getLength(), q);
         Eigen::MatrixXd J(3, getNumCoordinates());
-        J.topRows(2) = impl_->monomials.timesJacobian(k.axis, q).topRows(2);
-        J.row(2) = k.angle;
+        J << section.middleRows<2>(3), section.row(2);
         return J;
     }
     return impl_->tipPose.jacobian(q);

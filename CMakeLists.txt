@@ -47,11 +47,13 @@ add_library(flexbeam_model
   plugin/model/CantileverModes.cpp
   plugin/model/FreeTipModes.cpp
   plugin/model/SecondOrderField.cpp
+  plugin/model/SecondOrderKinematics.cpp
   plugin/model/PlanarHigherOrderField.cpp
   plugin/model/MonomialBasis.cpp
   plugin/model/InertiaInvariants.cpp
   plugin/model/InertiaEvaluation.cpp
   plugin/model/TipPoseMap.cpp
+  plugin/model/ReductionOptions.cpp
   plugin/model/ReducedBeam.cpp)
 target_include_directories(flexbeam_model
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

@@ -53,6 +53,7 @@ flexbeam_simbody_test(test_inextensible)
 flexbeam_simbody_test(test_statics_gradient)
 flexbeam_simbody_test(test_input_validation)
 flexbeam_simbody_test(test_api_fuzz_simbody)
+flexbeam_simbody_test(test_reduction_options)
 
 add_executable(test_spinup test_spinup.cpp)
 target_link_libraries(test_spinup PRIVATE flexbeam_spinup GTest::gtest_main)

@@ -44,6 +44,16 @@ inline Eigen::VectorXd randomVector(int n, double scale, unsigned seed) {
     return v;
 }
 
+/** The paper's model (ReductionOptions::paper) with `elements` elements, `normalModes` modes
+and the field of `fieldOrder` (1: the linear floating-frame model). */
+inline ReductionOptions paperOptions(int elements, int normalModes, BeamVariant variant,
+                                     int fieldOrder = 2) {
+    ReductionOptions o = ReductionOptions::paper(variant, normalModes);
+    o.elements = elements;
+    o.fieldOrder = fieldOrder;
+    return o;
+}
+
 /** The message of the std::invalid_argument that reducing a 1 m beam of distinctSection()
 with `o` throws, or "no exception". */
 inline std::string reductionError(const ReductionOptions& o) {

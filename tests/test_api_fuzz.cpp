@@ -58,7 +58,7 @@ TEST(ApiFuzz, EverySectionPropertyAndLength) {
         {"massPerLength", &BeamSection::massPerLength},
         {"rotaryInertia2", &BeamSection::rotaryInertia2},
         {"rotaryInertia3", &BeamSection::rotaryInertia3}};
-    ReductionOptions options;
+    ReductionOptions options = ReductionOptions::paper();
     options.elements = 4;
     for (const auto& field : fields)
         for (double value : adversarialNumbers()) {
@@ -111,12 +111,12 @@ TEST(ApiFuzz, DampingAndReductionOptions) {
         });
     }
     for (int count : adversarialCounts()) {
-        ReductionOptions options;
+        ReductionOptions options = ReductionOptions::paper();
         options.elements = count;
         expectDocumentedOutcome("elements " + std::to_string(count), [&] {
             return reducesToFiniteModel(BeamDefinition::uniform(1.0, section), options);
         });
-        options = ReductionOptions();
+        options = ReductionOptions::paper();
         options.normalModes = count;
         expectDocumentedOutcome("normalModes " + std::to_string(count), [&] {
             return reducesToFiniteModel(BeamDefinition::uniform(1.0, section), options);
@@ -139,17 +139,17 @@ TEST(ApiFuzz, DampingAndReductionOptions) {
     // Documented outcomes only: 2 is an invalid variant and axial model but a valid basis
     // (CantileverModes); 3 is invalid for all three.
     for (int variant : {-1, 2, 3, 1000}) {
-        ReductionOptions options;
+        ReductionOptions options = ReductionOptions::paper();
         options.variant = static_cast<BeamVariant>(variant);
         expectDocumentedOutcome("variant " + std::to_string(variant), [&] {
             return reducesToFiniteModel(BeamDefinition::uniform(1.0, section), options);
         });
-        options = ReductionOptions();
+        options = ReductionOptions::paper();
         options.axial = static_cast<AxialModel>(variant);
         expectDocumentedOutcome("axial " + std::to_string(variant), [&] {
             return reducesToFiniteModel(BeamDefinition::uniform(1.0, section), options);
         });
-        options = ReductionOptions();
+        options = ReductionOptions::paper();
         options.basis = static_cast<ReductionBasis>(variant);
         expectDocumentedOutcome("basis " + std::to_string(variant), [&] {
             return reducesToFiniteModel(BeamDefinition::uniform(1.0, section), options);
@@ -183,7 +183,7 @@ class ApiFuzzOnModel
     : public ::testing::TestWithParam<std::tuple<BeamVariant, ReductionBasis>> {};
 
 TEST_P(ApiFuzzOnModel, EveryMethodWithAdversarialArguments) {
-    ReductionOptions options;
+    ReductionOptions options = ReductionOptions::paper();
     options.elements = 6, options.normalModes = 2;
     options.variant = std::get<0>(GetParam()), options.basis = std::get<1>(GetParam());
     const ReducedBeam beam(1.0, test::distinctSection(), options);

@@ -54,7 +54,7 @@ bool realizesToFiniteTip(MultibodySystem& system, const MobilizedBody& tip) {
 }
 
 ReductionOptions planar() {
-    ReductionOptions r;
+    ReductionOptions r = ReductionOptions::paper();
     r.elements = 4, r.normalModes = 2, r.variant = BeamVariant::Planar;
     return r;
 }
@@ -224,7 +224,7 @@ TEST(ApiFuzzSimbody, CallsOnABeamWithoutTipBody) {
 
 TEST(ApiFuzzSimbody, SeriesAccessorsAtEveryStage) {
     test::BeamTestSystem t;
-    ReductionOptions spatial;
+    ReductionOptions spatial = ReductionOptions::paper();
     spatial.elements = 4;
     const FlexibleBeamSeries series(t.beams, t.matter.updGround(), Transform(),
                                     BeamDefinition::uniform(1.0, test::softSection(1)), 2, spatial);

@@ -29,7 +29,7 @@ BeamSection softSection() {
 TEST(BeamDynamics, UndeformedFrameBlockIsTheRigidBody) {
     const BeamSection s = softSection();
     const double L = 1.3;
-    const ReducedBeam beam(L, s, ReductionOptions{5, 2, BeamVariant::Spatial, true});
+    const ReducedBeam beam(L, s, test::paperOptions(5, 2, BeamVariant::Spatial));
     const Eigen::MatrixXd M = beam.calcMassMatrix(Eigen::VectorXd::Zero(beam.getNumCoordinates()));
     const double m = s.massPerLength * L;
     EXPECT_NEAR(beam.getMass(), m, 1e-12 * m);
@@ -46,7 +46,7 @@ TEST(BeamDynamics, UndeformedFrameBlockIsTheRigidBody) {
 }
 
 TEST(BeamDynamics, GravityIsTheGradientOfItsPotential) {
-    const ReducedBeam beam(1.3, softSection(), ReductionOptions{5, 2, BeamVariant::Spatial, true});
+    const ReducedBeam beam(1.3, softSection(), test::paperOptions(5, 2, BeamVariant::Spatial));
     const int n = beam.getNumCoordinates();
     const Eigen::VectorXd q = test::randomVector(n, 0.05, 3), qdot = test::randomVector(n, 0.3, 4);
     FrameMotion frame;
@@ -140,7 +140,7 @@ Invariants maxRelativeDrift(const ReducedBeam& beam, FloatingState s, double dur
 }
 
 void expectConservative(bool secondOrder, BeamVariant variant) {
-    ReductionOptions o{6, 2, variant, secondOrder};
+    ReductionOptions o = test::paperOptions(6, 2, variant, secondOrder ? 2 : 1);
     const ReducedBeam beam(1.3, softSection(), o);
     const int n = beam.getNumCoordinates();
     FloatingState s{test::randomVector(n, 0.03, 11), test::randomVector(n, 0.2, 12),

@@ -43,7 +43,7 @@ TEST(BeamSection, EachStiffnessAndMassMustBePositiveAndFinite) {
             BeamSection s = test::distinctSection();
             s.*m.field = bad;
             expectInvalid([&] { s.validate(); }, m.name);
-            expectInvalid([&] { ReducedBeam(1.0, s, ReductionOptions()); }, m.name);
+            expectInvalid([&] { ReducedBeam(1.0, s, ReductionOptions::paper()); }, m.name);
         }
 }
 
@@ -79,29 +79,29 @@ TEST(BeamSection, RectangleProperties) {
 
 TEST(BeamDefinition, LengthAndSegmentsValidated) {
     for (double bad : {0.0, -2.0, kNaN, kInf})
-        expectInvalid([&] { ReducedBeam(bad, test::distinctSection(), ReductionOptions()); },
+        expectInvalid([&] { ReducedBeam(bad, test::distinctSection(), ReductionOptions::paper()); },
                       "length");
     BeamDefinition empty;
-    expectInvalid([&] { ReducedBeam(empty, ReductionOptions()); }, "segments");
+    expectInvalid([&] { ReducedBeam(empty, ReductionOptions::paper()); }, "segments");
 }
 
 TEST(BeamDefinition, DampingMustBeNonNegative) {
     BeamDamping d;
     d.stiffnessProportional = -1;
-    expectInvalid([&] { ReducedBeam(1.0, test::distinctSection(), ReductionOptions(), d); },
+    expectInvalid([&] { ReducedBeam(1.0, test::distinctSection(), ReductionOptions::paper(), d); },
                   "stiffnessProportional");
     d = BeamDamping();
     d.modalDampingRatio = kNaN;
-    expectInvalid([&] { ReducedBeam(1.0, test::distinctSection(), ReductionOptions(), d); },
+    expectInvalid([&] { ReducedBeam(1.0, test::distinctSection(), ReductionOptions::paper(), d); },
                   "modalDampingRatio");
 }
 
 TEST(ReductionOptions, ImpossibleRequestsThrow) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 0;
     expectInvalid([&] { ReducedBeam(1.0, test::distinctSection(), o); }, "elements");
-    o = ReductionOptions();
-    o.normalModes = -1;
+    o = ReductionOptions::paper();
+    o.normalModes = -2;  // -1 is ReductionOptions::kAutomatic
     expectInvalid([&] { ReducedBeam(1.0, test::distinctSection(), o); }, "normalModes");
     // 2 elements: one interior node, 6 interior coordinates.
     o.elements = 2;
@@ -122,14 +122,14 @@ TEST(ReductionOptions, ImpossibleRequestsThrow) {
     // More segments than elements.
     BeamDefinition two;
     two.segments = {{0.5, test::distinctSection()}, {0.5, test::distinctSection()}};
-    o = ReductionOptions();
+    o = ReductionOptions::paper();
     o.elements = 1;
     o.normalModes = 0;
     expectInvalid([&] { ReducedBeam(two, o); }, "elements");
 }
 
 TEST(ReducedBeam, RuntimeArgumentsChecked) {
-    const ReducedBeam beam(1.0, test::distinctSection(), ReductionOptions());
+    const ReducedBeam beam(1.0, test::distinctSection(), ReductionOptions::paper());
     const int n = beam.getNumCoordinates();
     expectInvalid([&] { beam.calcTipPose(Eigen::VectorXd::Zero(n + 1)); }, "q");
     Eigen::VectorXd q = Eigen::VectorXd::Zero(n);

@@ -30,7 +30,7 @@ BeamSection planarSection() {
 
 struct Cantilever : test::BeamTestSystem {
     Cantilever(int count, BeamVariant variant) {
-        ReductionOptions o;
+        ReductionOptions o = ReductionOptions::paper();
         o.elements = 6, o.normalModes = 1, o.variant = variant;
         BeamSection s = planarSection();
         s.rotaryInertia2 = s.rotaryInertia3 = 1e-4;  // the spatial beam needs twist inertia

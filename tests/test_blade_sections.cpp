@@ -177,7 +177,7 @@ TEST(BladeSections, PretwistedTaperedTipDeflectionIsTheUnitLoadIntegral) {
     ASSERT_GT(std::abs(w), 0.1 * std::abs(v));  // the twist couples the planes strongly
     double previousError = 0;
     for (int elements : {8, 16, 32}) {
-        ReductionOptions o;
+        ReductionOptions o = ReductionOptions::paper();
         o.elements = elements, o.normalModes = 2;
         const ReducedBeam beam(pretwistedTaperedBeam(), o);
         Eigen::VectorXd Q = Eigen::VectorXd::Zero(beam.getNumCoordinates());
@@ -262,7 +262,7 @@ TEST(BladeSections, PretwistedTaperedFrequenciesMatchAnIndependentRitzSolution) 
         previousError = error, previous = fe;
     }
     // The reduced model: Craig-Bampton with 16 modes (8 per bending plane) on 16 elements.
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 16, o.normalModes = 16, o.axial = AxialModel::Inextensible;
     const Eigen::VectorXd reduced = ReducedBeam(pretwistedTaperedBeam(), o).calcClampedFrequencies(4);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(reduced(i) / ritz(i), 1, 1e-4) << "mode " << i;
@@ -295,7 +295,7 @@ TEST(BladeSections, StationsInterpolateEveryPropertyLinearly) {
     bad.twist = std::nan("");
     EXPECT_THROW(BeamDefinition::fromStations({{0.0, root}, {1.0, bad}}), std::invalid_argument);
     // A planar beam cannot be twisted.
-    ReductionOptions planar;
+    ReductionOptions planar = ReductionOptions::paper();
     planar.variant = BeamVariant::Planar;
     EXPECT_THROW(ReducedBeam(beam, planar), std::invalid_argument);
 }

@@ -24,7 +24,7 @@ namespace {
 using namespace SimTK;
 
 ReductionOptions cantilever(BeamVariant variant, AxialModel axial, int modes = 4) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 6, o.normalModes = modes, o.variant = variant, o.axial = axial;
     o.basis = ReductionBasis::CantileverModes;
     return o;

@@ -24,7 +24,7 @@ namespace {
 using test::steppedBeam;
 
 ReductionOptions cantilever(int modes, BeamVariant variant, AxialModel axial) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 12, o.normalModes = modes, o.variant = variant, o.axial = axial;
     o.basis = ReductionBasis::CantileverModes;
     return o;
@@ -147,7 +147,7 @@ TEST(CantileverModes, PlanarInextensibleSpansTheFreeTipSubspace) {
 
 TEST(CantileverModes, ModesPerFamilyAndBelowFrequency) {
     ReductionOptions o = cantilever(0, BeamVariant::Spatial, AxialModel::Inextensible);
-    o.modeSelection = ModeSelection::PerFamily;
+    o.modeSelection = ModeSelection::PerFamily, o.normalModes = ReductionOptions::kAutomatic;
     o.modesPerFamily = {0, 2, 1, 1};  // axial, bending b2, bending b3, torsion
     const ReducedBeam perFamily(steppedBeam(), o);
     ASSERT_EQ(perFamily.getNumCoordinates(), 4);
@@ -160,7 +160,7 @@ TEST(CantileverModes, ModesPerFamilyAndBelowFrequency) {
 
     const ReducedBeam lowest(steppedBeam(), cantilever(6, BeamVariant::Spatial,
                                                        AxialModel::Inextensible));
-    o.modeSelection = ModeSelection::BelowFrequency;
+    o.modeSelection = ModeSelection::BelowFrequency, o.modesPerFamily = {};
     o.frequencyCutoff = 0.5 * (lowest.getNormalModeFrequencies()(2) +
                                lowest.getNormalModeFrequencies()(3));
     const ReducedBeam below(steppedBeam(), o);
@@ -177,7 +177,7 @@ TEST(CantileverModes, ClearErrors) {
     o = cantilever(100, BeamVariant::Planar, AxialModel::Inextensible);
     o.elements = 4;
     EXPECT_NE(message(o).find("normalModes must be in [1, 8]"), std::string::npos) << message(o);
-    o.modeSelection = ModeSelection::PerFamily;
+    o.modeSelection = ModeSelection::PerFamily, o.normalModes = ReductionOptions::kAutomatic;
     o.modesPerFamily = {0, 0, 0, 0};
     EXPECT_NE(message(o).find("selects no mode"), std::string::npos) << message(o);
     o.modesPerFamily = {1, 0, 0, 0};

@@ -91,9 +91,9 @@ double lowestLagFrequency(const ReducedBeam& planar, double spin) {
 }
 
 ReducedBeam spinningBeam(BeamVariant variant, bool secondOrder, double flapEI, double lagEI) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 8, o.normalModes = variant == BeamVariant::Spatial ? 4 : 2;
-    o.variant = variant, o.secondOrder = secondOrder;
+    o.variant = variant, o.fieldOrder = secondOrder ? 2 : 1;
     return ReducedBeam(kLength, section(flapEI, lagEI), o);
 }
 

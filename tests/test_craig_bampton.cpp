@@ -89,7 +89,7 @@ TEST(CraigBampton, BlockStructure) {
 TEST(CraigBampton, InvariantModalMassEqualsProjectedFiniteElementMass) {
     // Two independent code paths: T^T M_FE T (mesh assembly) and ∫rho S^T S from the field.
     for (BeamVariant variant : {BeamVariant::Spatial, BeamVariant::Planar}) {
-        ReductionOptions o;
+        ReductionOptions o = ReductionOptions::paper();
         o.elements = 7, o.normalModes = 3, o.variant = variant;
         const ReducedBeam beam(steppedBeam(), o);
         const Eigen::MatrixXd& projected = beam.getImpl().basis.mass;
@@ -101,8 +101,9 @@ TEST(CraigBampton, InvariantModalMassEqualsProjectedFiniteElementMass) {
 BeamSection flatBlade() { return BeamSection::rectangle(7.0e10, 2.6e10, 2700, 0.05, 0.005); }
 
 ReductionOptions bladeOptions(ModeSelection selection) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 16, o.variant = BeamVariant::Spatial, o.modeSelection = selection;
+    if (selection != ModeSelection::Lowest) o.normalModes = ReductionOptions::kAutomatic;  // unread
     return o;
 }
 
@@ -126,7 +127,7 @@ double lowestOfFamily(const ReducedBeam& beam, ModeFamily family) {
 TEST(ReducedBeam, InextensibleClampedFrequenciesHoldTheAxialCoordinate) {
     const BeamSection section = test::distinctSection(false);
     const double length = 1.3;
-    ReductionOptions options;
+    ReductionOptions options = ReductionOptions::paper();
     options.variant = BeamVariant::Planar;
     options.elements = 8;
     options.normalModes = 2;

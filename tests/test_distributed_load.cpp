@@ -27,7 +27,7 @@ struct LoadedCantilever : test::BeamTestSystem {
         s.axialStiffness = 4.0e6, s.torsionalStiffness = 1.0;
         s.bendingStiffness2 = 1.0, s.bendingStiffness3 = kEI;
         s.massPerLength = 1.5;
-        ReductionOptions o;
+        ReductionOptions o = ReductionOptions::paper();
         o.elements = 12, o.normalModes = modes, o.variant = BeamVariant::Planar;
         beam.reset(new FlexibleBeam(beams, matter.updGround(), Transform(),
                                     ReducedBeam(kLength, s, o)));

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "TestBeams.h"
 #include "SimbodyTestSupport.h"
 #include "flexbeam/FlexibleBeam.h"
 
@@ -26,7 +27,7 @@ using test::advanceTo;
 
 struct Pendulum : test::FlexiblePendulum {
     Pendulum(double stiffnessScale, double massFraction, BeamVariant variant = BeamVariant::Spatial)
-        : FlexiblePendulum(section(stiffnessScale), ReductionOptions{6, 2, variant, true},
+        : FlexiblePendulum(section(stiffnessScale), test::paperOptions(6, 2, variant),
                            massFraction) {}
 };
 
@@ -105,7 +106,7 @@ TEST(FlexibleBeam, TwistedOffsetTaperedBladePendulumConservesEnergy) {
     tip.centroidOffset2 = -0.01, tip.centroidOffset3 = 0.02;
     tip.massPerLength *= 0.6, tip.rotaryInertia2 *= 0.5, tip.rotaryInertia3 *= 0.5;
     const ReducedBeam model(BeamDefinition::fromStations({{0.0, root}, {kLength, tip}}),
-                            ReductionOptions{6, 2, BeamVariant::Spatial, true});
+                            test::paperOptions(6, 2, BeamVariant::Spatial));
     test::BeamTestSystem s;
     Force::Gravity(s.forces, s.matter, -YAxis, 9.81);
     FlexibleBeam beam(s.beams, model, [&](const Body& body) {
@@ -134,7 +135,7 @@ TEST(FlexibleBeam, TwistedOffsetTaperedBladePendulumConservesEnergy) {
 double swingUnderUniformGravity(double massFraction) {
     test::BeamTestSystem s;
     Force::UniformGravity(s.forces, s.matter, Vec3(0, -9.81, 0));
-    const ReducedBeam model(kLength, section(1), ReductionOptions{6, 2, BeamVariant::Spatial, true});
+    const ReducedBeam model(kLength, section(1), test::paperOptions(6, 2, BeamVariant::Spatial));
     FlexibleBeamOptions options;
     options.bodyMassFraction = massFraction;
     FlexibleBeam beam(s.beams, model, [&](const Body& body) {
@@ -204,7 +205,7 @@ using namespace SimTK;
 /** A free-floating beam: its frame body on a Free mobilizer from Ground, no gravity. */
 struct FloatingBeam : test::BeamTestSystem {
     explicit FloatingBeam(double massFraction)
-        : model(kLength, section(1), ReductionOptions{6, 2, BeamVariant::Spatial, true}) {
+        : model(kLength, section(1), test::paperOptions(6, 2, BeamVariant::Spatial)) {
         FlexibleBeamOptions options;
         options.bodyMassFraction = massFraction;
         beam.reset(new FlexibleBeam(beams, model, [&](const Body& body) {
@@ -292,7 +293,7 @@ TEST(FlexibleBeam, StiffFloatingBeamMovesAsTheRigidBody) {
         SimbodyMatterSubsystem m2(system);
         GeneralForceSubsystem f2(system);
         FlexibleBeamSubsystem beams(system);
-        const ReducedBeam model(kLength, section(scale), ReductionOptions{6, 2, BeamVariant::Spatial, true});
+        const ReducedBeam model(kLength, section(scale), test::paperOptions(6, 2, BeamVariant::Spatial));
         FlexibleBeam beam(beams, model, [&](const Body& body) {
             return MobilizedBody::Bushing(m2.Ground(), Transform(), body, Transform());
         });
@@ -322,7 +323,7 @@ TEST(FlexibleBeam, ModalDampingDissipatesEnergy) {
     BeamDamping damping;
     damping.modalDampingRatio = 0.05;
     damping.stiffnessProportional = 1e-4;
-    const ReducedBeam model(kLength, section(1), ReductionOptions{6, 2, BeamVariant::Planar, true},
+    const ReducedBeam model(kLength, section(1), test::paperOptions(6, 2, BeamVariant::Planar),
                             damping);
     FlexibleBeam beam(beams, matter.updGround(), Transform(), model);
     State state = system.realizeTopology();
@@ -364,7 +365,7 @@ TEST(FlexibleBeam, ClearErrors) {
     FlexibleBeamSubsystem beams(system);
     BeamSection noTwistInertia = section(1);
     noTwistInertia.rotaryInertia2 = noTwistInertia.rotaryInertia3 = 0;
-    const ReducedBeam spatial(kLength, noTwistInertia, ReductionOptions());
+    const ReducedBeam spatial(kLength, noTwistInertia, ReductionOptions::paper());
     try {
         FlexibleBeam(beams, matter.updGround(), Transform(), spatial);
         ADD_FAILURE() << "no exception";
@@ -374,7 +375,7 @@ TEST(FlexibleBeam, ClearErrors) {
     // A frame body of another system.
     MultibodySystem other;
     SimbodyMatterSubsystem otherMatter(other);
-    const ReducedBeam good(kLength, section(1), ReductionOptions());
+    const ReducedBeam good(kLength, section(1), ReductionOptions::paper());
     try {
         FlexibleBeam(beams, otherMatter.updGround(), Transform(), good);
         ADD_FAILURE() << "no exception";

@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "TestBeams.h"
 #include "SimbodyTestSupport.h"
 #include "flexbeam/FlexibleBeam.h"
 
@@ -25,7 +26,7 @@ using test::advanceTo;
 
 struct FlexibleDoublePendulum : test::BeamTestSystem {
     explicit FlexibleDoublePendulum(double scale)
-        : model(kLength, section(scale), ReductionOptions{6, 2, BeamVariant::Planar, true}) {
+        : model(kLength, section(scale), test::paperOptions(6, 2, BeamVariant::Planar)) {
         Force::Gravity(forces, matter, -YAxis, 9.81);
         beam.reset(new FlexibleBeam(beams, model, [&](const Body& b) {
             return MobilizedBody::Pin(matter.Ground(), Transform(), b, Transform());

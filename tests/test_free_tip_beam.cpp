@@ -20,7 +20,7 @@ namespace {
 using namespace SimTK;
 
 ReductionOptions freeTip(BeamVariant variant, AxialModel axial) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 6, o.normalModes = 2, o.variant = variant, o.axial = axial;
     o.basis = ReductionBasis::FreeTipModes;
     return o;

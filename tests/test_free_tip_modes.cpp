@@ -27,7 +27,7 @@ namespace {
 using test::steppedBeam;
 
 ReductionOptions freeTip(int modes, AxialModel axial = AxialModel::Inextensible) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.normalModes = modes, o.axial = axial, o.basis = ReductionBasis::FreeTipModes;
     return o;
 }

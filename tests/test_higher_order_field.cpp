@@ -31,7 +31,7 @@ BeamSection section(double rotaryInertia = 0) {
 }
 
 ReductionOptions higherOrder(int order, int modes = 3) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 6, o.normalModes = modes, o.variant = BeamVariant::Planar;
     o.axial = AxialModel::Inextensible, o.basis = ReductionBasis::CantileverModes;
     o.fieldOrder = order;
@@ -240,9 +240,9 @@ TEST(HigherOrderField, RefusesWhatItIsNotDerivedFor) {
         EXPECT_NE(text.find(requirement), std::string::npos) << text;
     };
     ReductionOptions o = higherOrder(ReductionOptions::kMaxFieldOrder + 1);
-    expectNames(o, "[2, " + std::to_string(ReductionOptions::kMaxFieldOrder) + "]");
-    o = higherOrder(1);
-    expectNames(o, "[2, ");
+    expectNames(o, "[1, " + std::to_string(ReductionOptions::kMaxFieldOrder) + "]");
+    o = higherOrder(0);  // 1 is the linear model; nothing below it
+    expectNames(o, "[1, ");
     o = higherOrder(3), o.variant = BeamVariant::Spatial;
     expectNames(o, "BeamVariant::Planar");
     o = higherOrder(3), o.axial = AxialModel::Dynamic;
@@ -251,8 +251,6 @@ TEST(HigherOrderField, RefusesWhatItIsNotDerivedFor) {
     expectNames(o, "ReductionBasis::CantileverModes");
     o = higherOrder(3), o.basis = ReductionBasis::FreeTipModes;
     expectNames(o, "ReductionBasis::CantileverModes");
-    o = higherOrder(3), o.secondOrder = false;
-    expectNames(o, "secondOrder");
     const ReducedBeam beam(1.3, section(), higherOrder(4));
     EXPECT_THROW(beam.getTipPoseHessian(0), std::invalid_argument);
     EXPECT_THROW(beam.calcMobilizerTipPose(Eigen::VectorXd::Zero(3)), std::invalid_argument);

@@ -14,6 +14,7 @@
 
 #include <cmath>
 
+#include "TestBeams.h"
 #include "SimbodyTestSupport.h"
 #include "flexbeam/FlexibleBeamSeries.h"
 #include "flexbeam/StaticEquilibrium.h"
@@ -27,7 +28,7 @@ using test::advanceTo;
 const double kLength = 1.0;
 
 ReductionOptions options(BeamVariant variant, AxialModel axial, int modes = 2) {
-    ReductionOptions o{6, modes, variant, true};
+    ReductionOptions o = test::paperOptions(6, modes, variant);
     o.axial = axial;
     return o;
 }

@@ -41,7 +41,7 @@ bool contains(const std::string& text, const std::string& part) {
 struct Cantilever : test::BeamTestSystem {
     Cantilever() : model(1.0, test::softSection(1), planar()), beam(beams, matter.updGround(), Transform(), model) {}
     static ReductionOptions planar() {
-        ReductionOptions r;
+        ReductionOptions r = ReductionOptions::paper();
         r.normalModes = 2, r.variant = BeamVariant::Planar;
         return r;
     }
@@ -70,7 +70,7 @@ TEST(InputValidation, ScaleMistakesNameTheProperty) {
 
 TEST(InputValidation, UnboundedSizesAreRefusedBeforeAllocating) {
     for (int elements : {100000, std::numeric_limits<int>::max()}) {
-        ReductionOptions options;
+        ReductionOptions options = ReductionOptions::paper();
         options.elements = elements;
         const std::string message = invalidArgumentMessage(
             [&] { ReducedBeam(1.0, test::softSection(1), options); });
@@ -182,7 +182,9 @@ TEST(InputValidation, StaticsSaysConvergedForOrdinaryLoadsInsideTheRange) {
     section.massPerLength = 2.7, section.rotaryInertia2 = section.rotaryInertia3 = 1e-4;
     for (double load : {200.0, 400.0, 600.0, 900.0}) {
         test::BeamTestSystem t;
-        const ReducedBeam model(1.0, section, {});
+        ReductionOptions defaults;  // the defaults for a beam whose tip carries the load
+        defaults.tip = TipAttachment::Body;
+        const ReducedBeam model(1.0, section, defaults);
         FlexibleBeam beam(t.beams, t.matter.updGround(), Transform(), model);
         State state = t.system.realizeTopology();
         t.system.realizeModel(state);

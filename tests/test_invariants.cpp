@@ -112,11 +112,11 @@ BeamDefinition twoSegmentBeam() {
 }
 
 ReductionOptions options(BeamVariant variant, bool secondOrder, int normalModes) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 6;
     o.normalModes = normalModes;
     o.variant = variant;
-    o.secondOrder = secondOrder;
+    o.fieldOrder = secondOrder ? 2 : 1;
     return o;
 }
 
@@ -220,7 +220,7 @@ class BruteForceBeam {
 public:
     BruteForceBeam(const ReducedBeam& beam, const BeamDefinition& definition) {
         const auto& impl = beam.getImpl();
-        secondOrder_ = impl.options.secondOrder;
+        secondOrder_ = (impl.options.fieldOrder >= 2);
         // Pieces on which everything is a polynomial: element and segment boundaries.
         std::vector<double> breaks, segmentEnds;
         for (int e = 0; e < impl.mesh.getNumElements(); ++e)

@@ -28,7 +28,7 @@ void expectRelative(double actual, double expected, const char* what) {
 TEST(LinearStatics, UniformCantilever) {
     const BeamSection s = test::distinctSection();
     const double L = 1.3, P = 7.0, M = 3.0;
-    const ReducedBeam beam(L, s, ReductionOptions{6, 2, BeamVariant::Spatial, true});
+    const ReducedBeam beam(L, s, test::paperOptions(6, 2, BeamVariant::Spatial));
     const double EI2 = s.bendingStiffness2, EI3 = s.bendingStiffness3;
 
     Eigen::VectorXd q = solveTipLoad(beam, V, P);  // force along b2: bending about b3
@@ -54,7 +54,7 @@ TEST(LinearStatics, UniformCantilever) {
 TEST(LinearStatics, PlanarVariant) {
     const BeamSection s = test::distinctSection();
     const double L = 2.0, P = 5.0;
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.variant = BeamVariant::Planar;
     const ReducedBeam beam(L, s, o);
     ASSERT_EQ(beam.getNumBoundaryCoordinates(), 3);
@@ -73,7 +73,7 @@ TEST(LinearStatics, SteppedCantileverByUnitLoad) {
     const double a = 0.8, b = 0.5, L = a + b, P = 2.0;
     BeamDefinition def;
     def.segments = {{a, root}, {b, tip}};
-    const ReducedBeam beam(def, ReductionOptions{5, 1, BeamVariant::Spatial, true});
+    const ReducedBeam beam(def, test::paperOptions(5, 1, BeamVariant::Spatial));
     const double EIr = root.bendingStiffness3, EIt = tip.bendingStiffness3;
     const auto cube = [](double t) { return t * t * t; };
     const double v = P / 3 * ((cube(L) - cube(L - a)) / EIr + cube(L - a) / EIt);

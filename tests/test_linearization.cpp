@@ -119,7 +119,7 @@ struct ClampedBeam : BeamTestSystem {
 };
 
 ReductionOptions reduction(AxialModel axial, int modes) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 8, o.normalModes = modes, o.axial = axial;
     return o;
 }
@@ -256,7 +256,7 @@ TEST(Linearization, ModeStateEvolvesAsTheLinearModeSays) {
 TEST(Linearization, ModeDeflectionAndFamiliesTellBendingFromTorsion) {
     // A section softer along b3 (EI2 < EI3) with one torsion mode kept.
     ReductionOptions o = reduction(AxialModel::Dynamic, 0);
-    o.modeSelection = ModeSelection::PerFamily;
+    o.modeSelection = ModeSelection::PerFamily, o.normalModes = ReductionOptions::kAutomatic;
     o.modesPerFamily = {0, 2, 2, 1};
     ClampedBeam clamped(test::softSection(1), o);
     const SystemLinearization linear(clamped.beams, clamped.state);
@@ -350,7 +350,7 @@ std::vector<double> runPoint(const ReducedBeam& model, double spin) {
 }
 
 TEST(ParallelSweep, ThreadsGiveBitwiseTheSequentialResults) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 6, o.normalModes = 2;
     const ReducedBeam model(1.0, test::softSection(1), o);  // shared: it is immutable
     const std::vector<double> spins = {0.5, 2, 4, 6};

@@ -92,9 +92,9 @@ TEST(Rotor, AtRestTheLinearizedRotorHasTheBladesClampedFrequencies) {
     std::sort(all.begin(), all.end());
     // The blade model, reduced as the example does; inextensible, so its clamped frequencies
     // are those of K and M without the axial tip coordinate (index 0).
-    ReductionOptions r;
+    ReductionOptions r = ReductionOptions::paper();
     r.elements = o.elements, r.axial = AxialModel::Inextensible;
-    r.modeSelection = ModeSelection::PerFamily;
+    r.modeSelection = ModeSelection::PerFamily, r.normalModes = ReductionOptions::kAutomatic;
     r.modesPerFamily = {0, o.bendingModes, o.bendingModes, o.torsionModes};
     const ReducedBeam model(BeamDefinition::fromStationTable(o.bladeTable), r);
     const int n = model.getNumCoordinates() - 1;

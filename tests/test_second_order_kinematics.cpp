@@ -88,11 +88,11 @@ BeamDefinition steppedBeam() {
 }
 
 ReducedBeam makeBeam(BeamVariant variant, bool secondOrder = true, int normalModes = 3) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 8;
     o.normalModes = normalModes;
     o.variant = variant;
-    o.secondOrder = secondOrder;
+    o.fieldOrder = secondOrder ? 2 : 1;
     return ReducedBeam(steppedBeam(), o);
 }
 

@@ -54,7 +54,7 @@ TEST(SpinUp, FreeTipModesAgreeWithCraigBamptonInFewerSteps) {
         examples::SpinUpOptions freeTip;
         freeTip.run.duration = 9;  // the peak is near 6.8 s
         freeTip.beams = beams, freeTip.modes = beams == 1 ? 2 : 0;
-        ASSERT_EQ(freeTip.basis, ReductionBasis::FreeTipModes);
+        freeTip.basis = ReductionBasis::FreeTipModes, freeTip.fieldOrder = 2;
         examples::SpinUpOptions craigBampton = freeTip;
         craigBampton.basis = ReductionBasis::CraigBampton;
         const examples::SpinUpResult f = examples::runSpinUp(freeTip);
@@ -81,6 +81,7 @@ TEST(SpinUp, CantileverModesAreTheFreeTipBeamWithoutItsTipBody) {
             freeTip.run.accuracy = 1e-9;
             freeTip.run.observeSteps = !reports;
             freeTip.modes = k;
+            freeTip.basis = ReductionBasis::FreeTipModes, freeTip.fieldOrder = 2;
             examples::SpinUpOptions modes = freeTip;
             modes.basis = ReductionBasis::CantileverModes;
             modes.modes = 2 + k;
@@ -173,7 +174,7 @@ TEST(SpinUp, ObservingTheStepsGivesThePeakOfTheReports) {
 
 TEST(SpinUp, LinearFloatingFrameModelDiverges) {
     examples::SpinUpOptions options;
-    options.linear = true;
+    options.fieldOrder = 1;
     const examples::SpinUpResult r = examples::runSpinUp(options);
     EXPECT_TRUE(r.diverged);
     EXPECT_GT(std::abs(r.maxDeflection), 5.0);

@@ -42,7 +42,7 @@ struct Problem {
 };
 
 ReductionOptions options(BeamVariant variant, AxialModel axial) {
-    ReductionOptions o{6, 2, variant, true};
+    ReductionOptions o = test::paperOptions(6, 2, variant);
     o.axial = axial;
     return o;
 }

@@ -161,7 +161,7 @@ void expectBothSolvesAgree(test::BeamTestSystem& t, unsigned seed,
 }
 
 ReductionOptions options(BeamVariant variant, int modes, AxialModel axial) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 6, o.normalModes = modes, o.variant = variant, o.axial = axial;
     return o;
 }

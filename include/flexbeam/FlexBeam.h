@@ -7,6 +7,7 @@ reduced model (free of Simbody), the subsystem, single beams and beams in series
 linearization about a steady state, and parallel sweeps. */
 
 #include "flexbeam/BeamSection.h"
+#include "flexbeam/ReductionOptions.h"
 #include "flexbeam/BeamStationTable.h"
 #include "flexbeam/FlexibleBeam.h"
 #include "flexbeam/FlexibleBeamSeries.h"

@@ -16,11 +16,13 @@ namespace flexbeam {
 
 /** N beams in series, a substructured beam (paper §3.2): the beam's properties are split into
 N equal lengths, each reduced with the same options, beam i+1 clamped to the tip body of beam
-i. The first beam is placed like a single FlexibleBeam. ReductionBasis::FreeTipModes and
-CantileverModes apply to the last beam only; the others carry the next beam on their tips and
-use CraigBampton, with `normalModes` fixed-interface modes each (so with CantileverModes, where
-`normalModes` counts the last beam's only coordinates, the others have as many beyond their
-tips'). With CantileverModes the last beam has no tip body (getTipBody throws). */
+i. The first beam is placed like a single FlexibleBeam. The options' basis (ReductionBasis,
+Automatic included) applies to the last beam only; the others carry the next beam on their tips
+and use CraigBampton, with `normalModes` fixed-interface modes each (its default, 2, when
+`normalModes` is kAutomatic). With more than one beam the field is of second order
+(ReductionOptions::fieldOrder kAutomatic; a higher order is refused). With CantileverModes
+(the default when `tip` is TipAttachment::None) the last beam has no tip body (getTipBody
+throws). */
 class FlexibleBeamSeries {
 public:
     FlexibleBeamSeries(FlexibleBeamSubsystem& beams, SimTK::MobilizedBody& frameBody,

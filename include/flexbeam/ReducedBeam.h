@@ -34,6 +34,7 @@ build the model. Copies share one immutable model. */
 #include <vector>
 
 #include "flexbeam/BeamSection.h"
+#include "flexbeam/ReductionOptions.h"
 
 namespace flexbeam {
 

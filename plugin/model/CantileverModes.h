@@ -16,6 +16,9 @@ namespace model {
 
 /** A BoundaryFirstBasis with numBoundary = 0: the modes `options` selects (normalModes lowest,
 or per family, or below a frequency), at least one, mass-normalized with K = diag(omega^2).
+With ModeSelection::Automatic on a spatial beam, the normalModes lowest bending modes and, last,
+the static twist shape of a unit tip torque (theory §12.4), mass-normalized, with its Rayleigh
+frequency and the Torsion family; M and K are then full.
 With AxialModel::Inextensible they are the modes of the mesh with every axial coordinate held,
 so none has axial content and no constraint is needed (theory §12.2). Throws
 std::invalid_argument naming the option when it selects no mode or more than the mesh has. */

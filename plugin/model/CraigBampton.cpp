@@ -28,6 +28,20 @@ std::vector<int> selectModes(const std::vector<ModeFamily>& families,
                              const Eigen::VectorXd& frequencies,
                              const ReductionOptions& options) {
     std::vector<int> chosen;
+    if (options.modeSelection == ModeSelection::Automatic) {
+        // The spatial cantilever-mode beam's bending modes (ReductionOptions.h): the
+        // normalModes lowest of either plane; its torsion shape is added by the reduction
+        // (CantileverModes.cpp).
+        for (int i = 0; i < frequencies.size() && int(chosen.size()) < options.normalModes; ++i)
+            if (families[i] == ModeFamily::BendingB2 || families[i] == ModeFamily::BendingB3)
+                chosen.push_back(i);
+        if (int(chosen.size()) < options.normalModes)
+            throw std::invalid_argument(
+                "ReductionOptions.normalModes asks for " + std::to_string(options.normalModes) +
+                " bending modes; the mesh has only " + std::to_string(chosen.size()) +
+                ". Use more elements or fewer modes.");
+        return chosen;
+    }
     if (options.modeSelection == ModeSelection::BelowFrequency) {
         for (int i = 0; i < frequencies.size(); ++i)
             if (frequencies(i) < options.frequencyCutoff) chosen.push_back(i);
@@ -88,8 +102,7 @@ ModeFamily classifyModeFamily(const FiniteElementMesh& mesh, const Eigen::Vector
 
 BoundaryFirstBasis reduceCraigBampton(const FiniteElementMesh& mesh, int normalModes,
                                      bool inextensible) {
-    ReductionOptions options;
-    options.normalModes = normalModes;
+    ReductionOptions options = ReductionOptions::paper(mesh.getVariant(), normalModes);
     options.axial = inextensible ? AxialModel::Inextensible : AxialModel::Dynamic;
     return reduceCraigBampton(mesh, options);
 }

@@ -17,6 +17,7 @@ Nodal coordinates, root (node 0) clamped and removed:
 #include <vector>
 
 #include "flexbeam/BeamSection.h"
+#include "flexbeam/ReductionOptions.h"
 
 namespace flexbeam {
 namespace model {

@@ -103,11 +103,8 @@ bool hasFullRowRank(const Eigen::MatrixXd& B, const FiniteElementMesh& mesh) {
 
 BoundaryFirstBasis reduceFreeTipModes(const FiniteElementMesh& mesh,
                                       const ReductionOptions& options) {
-    if (options.modeSelection != ModeSelection::Lowest)
-        throw std::invalid_argument(
-            "ReductionOptions.modeSelection must be Lowest with ReductionBasis::FreeTipModes "
-            "(its modes are the tip-free beam's lowest bending modes); use "
-            "ReductionBasis::CraigBampton to choose modes per family or below a frequency");
+    // ReductionOptions::validate() holds the combination rules (Lowest only); the count
+    // depends on the mesh.
     const int k = options.normalModes;
     if (k < 0 || k > mesh.getNumFreeDofs())  // the latter before any count is formed with it
         throw std::invalid_argument(

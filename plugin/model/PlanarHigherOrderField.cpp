@@ -1,7 +1,10 @@
 #include "PlanarHigherOrderField.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include "InertiaInvariants.h"
 
 namespace flexbeam {
 namespace model {
@@ -107,6 +110,57 @@ double PlanarHigherOrderField::truncatedSine(double theta) const {
     double sum = 0;
     for (int j = 1; j <= order(); j += 2) sum += taylorCoefficient(j) * std::pow(theta, j);
     return sum;
+}
+
+SectionPose PlanarHigherOrderField::sectionPose(double x, const Eigen::VectorXd& q) const {
+    const Section k = evaluate(x);
+    const double theta = k.angle.dot(q);
+    const double c = truncatedCosine(theta), s = truncatedSine(theta);
+    Eigen::Matrix3d R;
+    R << c, -s, 0, s, c, 0, 0, 0, 1;
+    return {k.axis * basis_.value(q), Eigen::Vector3d(0, 0, theta), R};
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> PlanarHigherOrderField::sectionPoseJacobian(
+    double x, const Eigen::VectorXd& q) const {
+    const Section k = evaluate(x);
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, q.size());
+    J.topRows<2>().setZero();
+    J.row(2) = k.angle;
+    J.bottomRows<3>() = basis_.timesJacobian(k.axis, q);
+    return J;
+}
+
+Eigen::Vector3d PlanarHigherOrderField::materialPoint(double x, double y, double z,
+                                                      const Eigen::VectorXd& q) const {
+    const Section k = evaluate(x);
+    return (k.axis + y * k.normal) * basis_.value(q) + Eigen::Vector3d(0, 0, z);
+}
+
+Eigen::Matrix<double, 3, Eigen::Dynamic> PlanarHigherOrderField::axisCoefficients(double x) const {
+    return evaluate(x).axis;
+}
+
+Eigen::VectorXd PlanarHigherOrderField::tipPose(const Eigen::VectorXd& q) const {
+    const double L = mesh_.getLength();
+    const SectionPose tip = sectionPose(L, q);
+    return Eigen::Vector3d(tip.position(0) - L, tip.position(1), tip.rotationVector(2));
+}
+
+Eigen::MatrixXd PlanarHigherOrderField::tipPoseJacobian(const Eigen::VectorXd& q) const {
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> section =
+        sectionPoseJacobian(mesh_.getLength(), q);
+    Eigen::MatrixXd J(3, q.size());
+    J << section.middleRows<2>(3), section.row(2);  // the rows of (t1, t2, vartheta3)
+    return J;
+}
+
+InertiaInvariants PlanarHigherOrderField::computeInvariants() const {
+    return computeInertiaInvariants(mesh_, *this, basis_);
+}
+
+std::vector<GaussPoint> PlanarHigherOrderField::loadRule() const {
+    return gaussLegendre(std::max(5, order() + 2));
 }
 
 }  // namespace model

@@ -18,6 +18,7 @@ AxialModel::Inextensible): the constructor checks that u vanishes. */
 #include <Eigen/Dense>
 #include <vector>
 
+#include "FieldKinematics.h"
 #include "GaussQuadrature.h"
 #include "MonomialBasis.h"
 #include "SecondOrderField.h"
@@ -25,7 +26,7 @@ AxialModel::Inextensible): the constructor checks that u vanishes. */
 namespace flexbeam {
 namespace model {
 
-class PlanarHigherOrderField {
+class PlanarHigherOrderField final : public FieldKinematics {
 public:
     /** The field of order basis.degree() (>= 2) over `rows`' reduced coordinates (its rows of v
     and v' only: SecondOrderField::rowsAt). Throws std::logic_error if rows' u is not zero on
@@ -49,6 +50,21 @@ public:
     /** Gauss points per element that integrate the invariants' integrands exactly on a
     uniform segment (degree 4p + 2: the axis' entries have degree 2p + 1 in x). */
     int invariantGaussPoints() const { return 2 * order() + 2; }
+
+    /** FieldKinematics: the section's angle theta = angle q is its rotation vector's third
+    component; its direction cosines are cos and sin of theta to order p; the tip pose is the
+    planar (t1, t2, vartheta3), t the tip's displacement from its undeformed place (L, 0). */
+    SectionPose sectionPose(double x, const Eigen::VectorXd& q) const override;
+    Eigen::Matrix<double, 6, Eigen::Dynamic> sectionPoseJacobian(
+        double x, const Eigen::VectorXd& q) const override;
+    Eigen::Vector3d materialPoint(double x, double y, double z,
+                                  const Eigen::VectorXd& q) const override;
+    Eigen::Matrix<double, 3, Eigen::Dynamic> axisCoefficients(double x) const override;
+    Eigen::VectorXd tipPose(const Eigen::VectorXd& q) const override;
+    Eigen::MatrixXd tipPoseJacobian(const Eigen::VectorXd& q) const override;
+    InertiaInvariants computeInvariants() const override;
+    /** max(5, p + 2) points: exact for loads of degree 2 against the axis (degree 2p + 1). */
+    std::vector<GaussPoint> loadRule() const override;
 
 private:
     /** multinomial(alpha) prod_i psi_i^alpha_i for each monomial: the coefficients of

@@ -11,71 +11,13 @@
 #include "GaussQuadrature.h"
 #include "ModalAnalysis.h"
 #include "NumberText.h"
+#include "PlanarHigherOrderField.h"
 #include "ReducedBeamImpl.h"
 #include "ReferenceSection.h"
+#include "SecondOrderKinematics.h"
 
 namespace flexbeam {
 namespace {
-
-const ReductionOptions& validated(const ReductionOptions& options) {
-    if (options.elements < 1 || options.elements > ReductionOptions::kMaxElements)
-        throw std::invalid_argument("ReductionOptions.elements must be in [1, " +
-                                    std::to_string(ReductionOptions::kMaxElements) + "]; got " +
-                                    std::to_string(options.elements));
-    if (options.normalModes < 0)
-        throw std::invalid_argument("ReductionOptions.normalModes must be >= 0; got " +
-                                    std::to_string(options.normalModes));
-    if (options.variant != BeamVariant::Spatial && options.variant != BeamVariant::Planar)
-        throw std::invalid_argument("ReductionOptions.variant must be Spatial or Planar");
-    if (options.axial != AxialModel::Dynamic && options.axial != AxialModel::Inextensible)
-        throw std::invalid_argument("ReductionOptions.axial must be Dynamic or Inextensible");
-    switch (options.modeSelection) {
-        case ModeSelection::Lowest: break;
-        case ModeSelection::PerFamily:
-            for (int count : options.modesPerFamily)
-                if (count < 0)
-                    throw std::invalid_argument(
-                        "ReductionOptions.modesPerFamily entries must be >= 0; got " +
-                        std::to_string(count));
-            break;
-        case ModeSelection::BelowFrequency:
-            if (!(std::isfinite(options.frequencyCutoff) && options.frequencyCutoff > 0))
-                throw std::invalid_argument(
-                    "ReductionOptions.frequencyCutoff must be finite and > 0 [rad/s] with "
-                    "ModeSelection::BelowFrequency; got " + toText(options.frequencyCutoff));
-            break;
-        default:
-            throw std::invalid_argument(
-                "ReductionOptions.modeSelection must be Lowest, PerFamily or BelowFrequency");
-    }
-    if (options.basis != ReductionBasis::CraigBampton &&
-        options.basis != ReductionBasis::FreeTipModes &&
-        options.basis != ReductionBasis::CantileverModes)
-        throw std::invalid_argument(
-            "ReductionOptions.basis must be CraigBampton, FreeTipModes or CantileverModes");
-    if (options.fieldOrder < 2 || options.fieldOrder > ReductionOptions::kMaxFieldOrder)
-        throw std::invalid_argument("ReductionOptions.fieldOrder must be in [2, " +
-                                    std::to_string(ReductionOptions::kMaxFieldOrder) + "]; got " +
-                                    std::to_string(options.fieldOrder));
-    if (options.fieldOrder > 2) {
-        // The orders beyond the paper's are derived for the planar inextensible beam without
-        // tip coordinates (docs/theory.md §14): say which requirement is missing.
-        const char* missing =
-            options.variant != BeamVariant::Planar ? "variant = BeamVariant::Planar"
-            : options.axial != AxialModel::Inextensible ? "axial = AxialModel::Inextensible"
-            : options.basis != ReductionBasis::CantileverModes
-                ? "basis = ReductionBasis::CantileverModes (a beam with a tip body has a "
-                  "second-order tip map)"
-            : !options.secondOrder ? "secondOrder = true (the linear FFR model has no higher "
-                                     "terms)"
-                                   : nullptr;
-        if (missing)
-            throw std::invalid_argument("ReductionOptions.fieldOrder = " +
-                                        std::to_string(options.fieldOrder) + " needs " + missing +
-                                        "; use fieldOrder = 2 otherwise (docs/theory.md §14)");
-    }
-    return options;
-}
 
 model::BoundaryFirstBasis reduce(const model::FiniteElementMesh& mesh,
                                  const ReductionOptions& options) {
@@ -84,6 +26,14 @@ model::BoundaryFirstBasis reduce(const model::FiniteElementMesh& mesh,
         case ReductionBasis::CantileverModes: return model::reduceCantileverModes(mesh, options);
         default: return model::reduceCraigBampton(mesh, options);
     }
+}
+
+/** The field of `order` (ReductionOptions::fieldOrder) over the beam's second-order field. */
+std::unique_ptr<const model::FieldKinematics> makeKinematics(
+    int order, const model::FiniteElementMesh& mesh, const model::SecondOrderField& field,
+    const model::MonomialBasis& monomials, const model::TipPoseMap& tipPose) {
+    if (order > 2) return std::make_unique<model::PlanarHigherOrderField>(mesh, field, monomials);
+    return std::make_unique<model::SecondOrderKinematics>(mesh, field, monomials, tipPose);
 }
 
 /** A beam reduced with ReductionBasis::CantileverModes has no boundary coordinates to solve
@@ -151,31 +101,23 @@ void requireFiniteResult(const Eigen::MatrixBase<Derived>& x, const char* name) 
 }  // namespace
 
 ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts)
-    : options(validated(opts)),
+    : options(opts.resolved()),
       definition(beam),
       mesh(beam, opts.elements, opts.variant),
-      basis(reduce(mesh, opts)),
-      field(mesh, basis.transformation, opts.secondOrder),
-      monomials(int(basis.mass.rows()), opts.secondOrder ? opts.fieldOrder : 1),
-      higherOrderField(opts.fieldOrder > 2 ? std::make_unique<model::PlanarHigherOrderField>(
-                                                 mesh, field, monomials)
-                                           : nullptr),
-      invariants(higherOrderField
-                     ? model::computeInertiaInvariants(mesh, *higherOrderField, monomials)
-                     : model::computeInertiaInvariants(mesh, field, monomials)),
-      tipPose(field, mesh.getLength(), opts.variant),
-      mobilizerTipPose(tipPose.inMobilizerCoordinates(opts.variant)) {
+      basis(reduce(mesh, options)),
+      field(mesh, basis.transformation, options.fieldOrder >= 2),
+      monomials(int(basis.mass.rows()), std::max(1, options.fieldOrder)),
+      tipPose(field, mesh.getLength(), options.variant),
+      mobilizerTipPose(tipPose.inMobilizerCoordinates(options.variant)),
+      kinematics(makeKinematics(options.fieldOrder, mesh, field, monomials, tipPose)),
+      invariants(kinematics->computeInvariants()) {
+
     axisIntegral.setZero(3, monomials.size());
-    // The axis has degree 4 on an element at order 2 and 2p + 1 at order p (theory §5.3, §14.3):
-    // 5 points integrate a load of degree 4 against it exactly, p + 2 one of degree 2 at order p.
-    const std::vector<model::GaussPoint> loadRule =
-        higherOrderField ? model::gaussLegendre(std::max(5, opts.fieldOrder + 2))
-                         : std::vector<model::GaussPoint>(model::gaussLegendre5().begin(),
-                                                          model::gaussLegendre5().end());
+    const std::vector<model::GaussPoint> loadRule = kinematics->loadRule();
     for (int e = 0; e < mesh.getNumElements(); ++e)
         for (const model::GaussPoint& g : loadRule) {
             const double h = mesh.getElementLength(e), x = mesh.getElementStart(e) + g.xi * h;
-            axisSamples.push_back({x, g.weight * h, axisCoefficients(x)});
+            axisSamples.push_back({x, g.weight * h, kinematics->axisCoefficients(x)});
             axisIntegral += axisSamples.back().weight * axisSamples.back().Phi;
         }
     const int n = int(basis.mass.rows());
@@ -189,11 +131,6 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
         damping(basis.numBoundary + i, basis.numBoundary + i) +=
             2 * beam.damping.modalDampingRatio * basis.normalModeFrequencies(i);
     undamped = damping.isZero(0);
-}
-
-Eigen::Matrix<double, 3, Eigen::Dynamic> ReducedBeam::Impl::axisCoefficients(double x) const {
-    if (higherOrderField) return higherOrderField->evaluate(x).axis;
-    return monomials.coefficients(field.evaluate(x).axis);
 }
 
 ReducedBeam::ReducedBeam(const BeamDefinition& beam, const ReductionOptions& options)
@@ -253,16 +190,7 @@ SectionPose ReducedBeam::calcSectionPose(double x, const Eigen::VectorXd& q) con
         throw std::invalid_argument("calcSectionPose: x must be in [0, " + toText(getLength()) +
                                     "]; got " + toText(x));
     requireSize(q, getNumCoordinates(), "calcSectionPose: q");
-    if (const auto& higher = impl_->higherOrderField) {
-        const model::PlanarHigherOrderField::Section k = higher->evaluate(x);
-        const double theta = k.angle.dot(q);
-        const double c = higher->truncatedCosine(theta), s = higher->truncatedSine(theta);
-        Eigen::Matrix3d R;
-        R << c, -s, 0, s, c, 0, 0, 0, 1;
-        return {k.axis * impl_->monomials.value(q), Eigen::Vector3d(0, 0, theta), R};
-    }
-    const model::SectionKinematics k = impl_->field.evaluate(x);
-    return {k.axis.evaluate(q), k.rotation.evaluate(q), k.directionCosines(q)};
+    return impl_->kinematics->sectionPose(x, q);
 }
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> ReducedBeam::calcSectionPoseJacobian(
@@ -271,18 +199,7 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> ReducedBeam::calcSectionPoseJacobian(
         throw std::invalid_argument("calcSectionPoseJacobian: x must be in [0, " +
                                     toText(getLength()) + "]; got " + toText(x));
     requireSize(q, getNumCoordinates(), "calcSectionPoseJacobian: q");
-    Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, getNumCoordinates());
-    if (const auto& higher = impl_->higherOrderField) {
-        const model::PlanarHigherOrderField::Section k = higher->evaluate(x);
-        J.topRows<2>().setZero();
-        J.row(2) = k.angle;
-        J.bottomRows<3>() = impl_->monomials.timesJacobian(k.axis, q);
-        return J;
-    }
-    const model::SectionKinematics k = impl_->field.evaluate(x);
-    J.topRows<3>() = k.rotation.jacobian(q);
-    J.bottomRows<3>() = k.axis.jacobian(q);
-    return J;
+    return impl_->kinematics->sectionPoseJacobian(x, q);
 }
 
 Eigen::Matrix<double, 6, 1> ReducedBeam::calcSectionLoads(double x,
@@ -315,34 +232,17 @@ Eigen::Vector3d ReducedBeam::calcMaterialPoint(double x, double y, double z,
     requireBounded(y, "calcMaterialPoint: y");
     requireBounded(z, "calcMaterialPoint: z");
     requireSize(q, getNumCoordinates(), "calcMaterialPoint: q");
-    if (const auto& higher = impl_->higherOrderField) {
-        const model::PlanarHigherOrderField::Section k = higher->evaluate(x);
-        return (k.axis + y * k.normal) * impl_->monomials.value(q) + Eigen::Vector3d(0, 0, z);
-    }
-    return impl_->field.evaluate(x).materialPoint(y, z).evaluate(q);
+    return impl_->kinematics->materialPoint(x, y, z, q);
 }
 
 Eigen::VectorXd ReducedBeam::calcTipPose(const Eigen::VectorXd& q) const {
     requireSize(q, getNumCoordinates(), "calcTipPose: q");
-    if (impl_->higherOrderField) {
-        // Planar (t1, t2, vartheta3), t the tip's displacement from its undeformed place (L, 0).
-        const SectionPose tip = calcSectionPose(getLength(), q);
-        return Eigen::Vector3d(tip.position(0) - getLength(), tip.position(1),
-                               tip.rotationVector(2));
-    }
-    return impl_->tipPose.evaluate(q);
+    return impl_->kinematics->tipPose(q);
 }
 
 Eigen::MatrixXd ReducedBeam::calcTipPoseJacobian(const Eigen::VectorXd& q) const {
     requireSize(q, getNumCoordinates(), "calcTipPoseJacobian: q");
-    if (impl_->higherOrderField) {  // the rows of (t1, t2, vartheta3) in the section's
-        const Eigen::Matrix<double, 6, Eigen::Dynamic> section =
-            calcSectionPoseJacobian(getLength(), q);
-        Eigen::MatrixXd J(3, getNumCoordinates());
-        J << section.middleRows<2>(3), section.row(2);
-        return J;
-    }
-    return impl_->tipPose.jacobian(q);
+    return impl_->kinematics->tipPoseJacobian(q);
 }
 
 Eigen::MatrixXd ReducedBeam::getTipPoseHessian(int j) const {

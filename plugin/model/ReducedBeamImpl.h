@@ -2,18 +2,20 @@
 #define FLEXBEAM_MODEL_REDUCED_BEAM_IMPL_H_
 
 /** @file
-What a ReducedBeam holds: the mesh it was built from, the Craig-Bampton basis, the second-order
-field (and, with ReductionOptions::fieldOrder > 2, the planar field of that order), its
-invariants and the tip map. Only construction touches the mesh; run-time evaluation uses the
+What a ReducedBeam holds: the mesh it was built from, the reduction basis, the second-order
+field's deformation rows, the field of the beam's order as a FieldKinematics (the second-order
+field, or with ReductionOptions::fieldOrder > 2 the planar field of that order), its invariants
+and the tip map. Only construction touches the mesh; run-time evaluation uses the
 invariants alone. */
 
 #include <memory>
 #include <vector>
 
 #include "CraigBampton.h"
+#include "FieldKinematics.h"
 #include "FiniteElementMesh.h"
 #include "InertiaInvariants.h"
-#include "PlanarHigherOrderField.h"
+#include "MonomialBasis.h"
 #include "SecondOrderField.h"
 #include "TipPoseMap.h"
 #include "flexbeam/ReducedBeam.h"
@@ -30,15 +32,17 @@ public:
     BeamDefinition definition;
     model::FiniteElementMesh mesh;
     model::BoundaryFirstBasis basis;
-    model::SecondOrderField field;  // refers to mesh
+    /** The second-order field (refers to mesh): its deformation rows serve every order (the
+    strains, the loads), its polynomials the orders 1 and 2. */
+    model::SecondOrderField field;
     model::MonomialBasis monomials;
-    /** With ReductionOptions::fieldOrder > 2 the field of that order (refers to mesh, field
-    and monomials): the invariants, the sections and the tip come from it, and field serves
-    for its deformation rows only. */
-    std::unique_ptr<const model::PlanarHigherOrderField> higherOrderField;
-    model::InertiaInvariants invariants;
+    /** The second-order tip map, which a tip body rides on (fieldOrder <= 2). */
     model::TipPoseMap tipPose;
     model::TipPoseMap mobilizerTipPose;  // tipPose in the tip mobilizer's coordinates
+    /** The field of the beam's order (refers to mesh, field, monomials and tipPose): the
+    sections, material points, tip, axis and invariants come from it. */
+    std::unique_ptr<const model::FieldKinematics> kinematics;
+    model::InertiaInvariants invariants;
     /** The axis r_a = Phi_a s(q) at 5 Gauss points per element, and its integral. */
     struct AxisSample {
         double x, weight;
@@ -48,8 +52,6 @@ public:
     Eigen::Matrix<double, 3, Eigen::Dynamic> axisIntegral;
     Eigen::MatrixXd modalMass;  // ∫rho S^T S: the elastic block of M at qbar = 0
     Eigen::MatrixXd damping;
-    /** The axis r_a = Phi s(q) at x, from whichever field the beam has. */
-    Eigen::Matrix<double, 3, Eigen::Dynamic> axisCoefficients(double x) const;
     bool undamped = true;  // damping is exactly zero: its product is skipped
 };
 

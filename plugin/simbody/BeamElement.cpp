@@ -84,10 +84,10 @@ void BeamElement::setWithoutTipBody() {
 const SimTK::MobilizedBody& BeamElement::getTipBody() const {
     if (!hasTip_)
         throw std::invalid_argument(
-            "FlexibleBeam: this beam has no tip body (it is reduced with "
-            "ReductionBasis::CantileverModes, whose coordinates are its modes alone); reduce it "
-            "with ReductionBasis::CraigBampton or FreeTipModes to join something to its tip, or "
-            "read its tip with FlexibleBeam::calcTipTransformInBeamFrame");
+            "FlexibleBeam: this beam has no tip body (it is reduced in cantilever modes, "
+            "ReductionBasis::CantileverModes, the default when ReductionOptions::tip is "
+            "TipAttachment::None, whose coordinates are its modes alone); set ReductionOptions::tip = TipAttachment::Body to join something to "
+            "its tip, or read its tip with FlexibleBeam::calcTipTransformInBeamFrame");
     return tip_;
 }
 

@@ -11,15 +11,19 @@ namespace {
 
 /** Piece i of `count`'s reduction: every piece but the last carries the next one on its tip,
 which a free-tip basis cannot bend (ReductionBasis::FreeTipModes) and a cantilever-mode one
-cannot carry (CantileverModes has no tip body), so those use Craig-Bampton. */
+cannot carry (CantileverModes has no tip body), so those use Craig-Bampton; the field's order
+is the series' (a field beyond second order is for one beam, ReductionOptions::validate). */
 ReductionOptions pieceOptions(const ReductionOptions& options, std::size_t i, std::size_t count) {
-    if (options.fieldOrder > 2 && count > 1)
-        throw std::invalid_argument(
-            "FlexibleBeamSeries: ReductionOptions.fieldOrder > 2 is for a single beam (count = "
-            "1, in cantilever modes): the inner beams of a series carry the next beam on a tip "
-            "body, whose map is second order; use fieldOrder = 2 for a series");
+    options.validate(int(count));
     ReductionOptions piece = options;
-    if (i + 1 < count) piece.basis = ReductionBasis::CraigBampton;
+    piece.fieldOrder = options.resolvedFieldOrder(int(count));
+    if (i + 1 < count) {
+        piece.basis = ReductionBasis::CraigBampton;
+        piece.tip = TipAttachment::Body;
+        if (piece.modeSelection == ModeSelection::Automatic &&
+            options.resolvedBasis() == ReductionBasis::CantileverModes)
+            piece.normalModes = ReductionOptions::kAutomatic;  // Craig-Bampton's own default
+    }
     return piece;
 }
 

@@ -53,6 +53,7 @@ RootMomentStudy studyRootMoment(double duration, const std::vector<int>& segment
     for (const auto& bm : beamsAndModes) {
         examples::SpinUpOptions o;
         o.beams = bm.first, o.modes = bm.second;
+        o.basis = ReductionBasis::FreeTipModes, o.fieldOrder = 2;  // the published rows'
         o.run.duration = duration;
         const std::vector<double> history = rootMoments(examples::runSpinUp(o));
         RootMomentRow row;

@@ -79,7 +79,9 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
         tip = addChain(forces, hub, X_HB, o.segments, o.stiffnessDamping, tipStation);
     } else {
         ReductionOptions reduction;
-        reduction.normalModes = o.modes;
+        // PerFamily reads its counts, not normalModes (ReductionOptions::validate).
+        reduction.normalModes =
+            o.modeSelection == ModeSelection::Lowest ? o.modes : ReductionOptions::kAutomatic;
         reduction.modeSelection = o.modeSelection;
         reduction.modesPerFamily = o.modesPerFamily;
         reduction.variant = BeamVariant::Spatial;

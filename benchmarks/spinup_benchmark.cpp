@@ -258,7 +258,7 @@ Row measureBeam(const Settings& settings, SpinUpOptions options, const std::stri
     // The fields beyond second order, at any number of elements, are one family: their next
     // order and twice their elements refine them (AccuracyBands.h).
     const bool higher = options.fieldOrder > 2;
-    row.family = std::string(options.linear ? "linear" : higher ? "higher-order" : "second-order") +
+    row.family = std::string(options.fieldOrder == 1 ? "linear" : higher ? "higher-order" : "second-order") +
                  (options.axial == flexbeam::AxialModel::Dynamic ? ", dynamic axial" : "") +
                  (craigBampton ? ", Craig-Bampton" : "") + (cantilever ? ", cantilever modes" : "") +
                  (higher ? "" : ", " + std::to_string(options.elementsPerBeam) + " elements");
@@ -440,9 +440,23 @@ RigidBodyRun timeRigidBodySpinUp(const Settings& settings, bool reports) {
     return measured;
 }
 
+/** The benchmark's second-order rows: `beams` beams in the free-tip basis with `modes` modes each
+(the settings of its published tables; the library's defaults have their own row,
+defaultOptions). */
 SpinUpOptions beamOptions(int beams, int modes) {
     SpinUpOptions o;
     o.beams = beams, o.modes = modes;
+    o.basis = flexbeam::ReductionBasis::FreeTipModes, o.fieldOrder = 2;
+    return o;
+}
+
+/** The spin-up as a user builds it, every reduction option the library's default, with those
+defaults made (ReductionOptions::resolved) so that the row is labelled and refined like the
+others. */
+SpinUpOptions defaultOptions() {
+    SpinUpOptions o;
+    const flexbeam::ReductionOptions r = o.reduction().resolved(o.beams);
+    o.basis = r.basis, o.fieldOrder = r.fieldOrder, o.modes = r.normalModes;
     return o;
 }
 
@@ -479,7 +493,7 @@ double compareAccuracyAndCost(const Settings& settings) {
     for (int b : beamCounts)
         recommended.push_back(measureBeam(settings, recommendedOptions(b, 2), "FlexBeam"));
     SpinUpOptions linear = beamOptions(1, 2);
-    linear.linear = true;
+    linear.fieldOrder = 1;
     const Row linearRow = measureBeam(settings, linear, "linear FFR");
     for (int n : segmentCounts) chains.push_back(measureChain(settings, n, "rkmerson"));
     // The chain in FlexBeam's recommended setting too: the same damping law (c = beta k on every
@@ -561,7 +575,7 @@ stable, so both models can run the same manoeuvre. */
 void compareWithLinearModel(const Settings& settings) {
     SpinUpOptions secondOrder = beamOptions(1, 2), linear = beamOptions(1, 2);
     secondOrder.manoeuvre.omega = linear.manoeuvre.omega = 2.0;
-    linear.linear = true;
+    linear.fieldOrder = 1;
     const Row slow2 = measureBeam(settings, secondOrder, "FlexBeam");
     const Row slow1 = measureBeam(settings, linear, "linear FFR");
     SpinUpModel secondOrderModel(secondOrder), linearModel(linear);
@@ -738,6 +752,38 @@ void compareIntegrators(const Settings& settings, double reference) {
 /** The headline figures in a few minutes: steps with and without the axial vibration, the cost
 of one evaluation against one rigid body, mesh independence, and the speed ratio against the
 rigid chain at equal accuracy, each model in its cheapest setting measured here. */
+/** The row of the library's defaults beside the bands' winners: its error and, in each band it
+passes by the same rule (its worst error of the nearby runs and its refinements', among `rows`),
+its speed ratio against the band's chain row, re-timed alternately. */
+void printDefaultsRow(const Row& defaults, const std::vector<Row>& rows,
+                      const std::vector<Row>& chains, double reference,
+                      const std::vector<double>& tolerances, const Settings& settings) {
+    using flexbeam::benchmarks::typicalAccuracyFactor;
+    const std::vector<Row> all = join(rows, chains);
+    std::printf("The library's defaults (SpinUpOptions() and ReductionOptions(): %s): peak "
+                "%.6f m, error %.3f %% (refined: %s)\n", defaults.configuration.c_str(),
+                defaults.maxDeflection, 100 * std::abs(defaults.maxDeflection / reference - 1),
+                describeRefinements(defaults, all, reference).c_str());
+    for (double tolerance : tolerances) {
+        std::printf("  error <= %.2f %%: ", 100 * tolerance);
+        const Row* chain = cheapestConvergedWithin(chains, all, reference, tolerance);
+        if (!cheapestConvergedWithin(std::vector<Row>{defaults}, all, reference, tolerance)) {
+            std::printf("the defaults are not within this band (missed)\n");
+            continue;
+        }
+        if (!chain) {
+            std::printf("no chain row passes\n");
+            continue;
+        }
+        const Alternated t = timeAlternately([&] { defaults.rerun(typicalAccuracyFactor(defaults)); },
+                                             [&] { chain->rerun(typicalAccuracyFactor(*chain)); },
+                                             alternations(settings));
+        std::printf("against the rigid chain %s: speed ratio %.1f (re-timed alternately: %.3f s "
+                    "against %.3f s)\n", describeChoice(*chain).c_str(),
+                    t.secondSeconds / t.firstSeconds, t.firstSeconds, t.secondSeconds);
+    }
+}
+
 void printHeadline(const Settings& given) {
     // In a few minutes: a case that is slow (and so never a band's cheapest) is timed once.
     Settings settings = given;
@@ -864,6 +910,10 @@ void printHeadline(const Settings& given) {
                 "chain: twice the segments; either: accuracy 1e-6):\n",
                 describeNearbyFactors().c_str());
     printSpeedRatios(beams, chains, reference, {0.005, 0.002, 0.0005}, 2, settings);
+    std::printf("\n");
+    Row defaults = measureBeam(settings, defaultOptions(), "FlexBeam");
+    defaults.configuration = "library defaults = " + defaults.configuration;
+    printDefaultsRow(defaults, beams, chains, reference, {0.005, 0.002, 0.0005}, settings);
     std::printf("\nThe same with FlexBeam's second-order rows only (the paper's field; the "
                 "previous headline's rows):\n");
     printSpeedRatios(std::vector<Row>(beams.begin(), beams.begin() + secondOrderRows), chains,

@@ -33,10 +33,24 @@ echo "$err" | grep -q -- "--modes" || fail "spinup --basis cantilever --modes 0:
 # --field-order beyond 2: one beam in cantilever modes; otherwise a usage error (exit 2).
 "$bin/spinup/spinup" --duration 0.1 --basis cantilever --modes 3 --field-order 4 --out a.csv |
   head -1 | grep -q "field order 4" || fail "spinup --field-order 4"
-err=$("$bin/spinup/spinup" --field-order 4 --out a.csv 2>&1 > /dev/null)
-[ $? -eq 2 ] || fail "spinup --field-order 4 without --basis cantilever: not a usage error"
-echo "$err" | grep -q -- "--basis cantilever" ||
-  fail "spinup --field-order 4: message does not name --basis cantilever: $err"
+err=$("$bin/spinup/spinup" --field-order 4 --basis free-tip --out a.csv 2>&1 > /dev/null)
+[ $? -eq 2 ] || fail "spinup --field-order 4 --basis free-tip: not a usage error"
+echo "$err" | grep -q -- "--basis auto or cantilever" ||
+  fail "spinup --field-order 4 --basis free-tip: message does not name the basis: $err"
+# The defaults are the library's recommended model: one beam in cantilever modes, field order 3.
+"$bin/spinup/spinup" --duration 0.1 --out a.csv | head -1 |
+  grep -q "cantilever modes, planar, inextensible axis, field order 3, 2 lowest modes" ||
+  fail "spinup's default is not the library's: $("$bin/spinup/spinup" --duration 0.1 --out a.csv | head -1)"
+"$bin/spinup/spinup" --duration 0.1 --beams 2 --out a.csv | head -1 | grep -q "field order 2" ||
+  fail "spinup --beams 2 is not of second order"
+"$bin/spinup/spinup" --help | grep -q -- "--modes N .* or auto (default auto" ||
+  fail "spinup --help does not show --modes' automatic default"
+"$bin/spinup/spinup" --duration 0.1 --modes auto --field-order auto --out a.csv > /dev/null ||
+  fail "spinup --modes auto --field-order auto"
+if err=$("$bin/spinup/spinup" --linear --field-order 3 2>&1 > /dev/null); then
+  fail "spinup --linear --field-order 3 succeeded"
+fi
+echo "$err" | grep -q -- "--linear" || fail "spinup --linear --field-order 3: $err"
 
 # Bad flags: a message naming the flag and a non-zero exit.
 for args in "--beams 0" "--modes x" "--E -1" "--bogus" "--integrator euler" "--accuracy 0" \

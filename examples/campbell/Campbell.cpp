@@ -43,6 +43,9 @@ CampbellPoint calcCampbellPoint(double spin, const CampbellOptions& o) {
     reduction.elements = o.elements;
     reduction.variant = BeamVariant::Spatial;
     reduction.axial = o.axial;
+    // The diagram's families, each from its own modes: Craig-Bampton's fixed-interface modes
+    // per family, as the documented frequencies were computed.
+    reduction.basis = ReductionBasis::CraigBampton;
     reduction.modeSelection = ModeSelection::PerFamily;
     reduction.modesPerFamily = {o.axial == AxialModel::Dynamic ? 1 : 0, o.bendingModes,
                                 o.bendingModes, o.torsionModes};

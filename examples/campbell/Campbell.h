@@ -20,6 +20,7 @@ lambda = 30 on the diagram. The different rotary inertias also split flap from l
 #include <vector>
 
 #include "flexbeam/BeamSection.h"
+#include "flexbeam/ReductionOptions.h"
 
 namespace flexbeam {
 namespace examples {

@@ -82,6 +82,21 @@ void CommandLine::addCount(const std::string& flag, int& target, int lowest, int
          nullptr});
 }
 
+void CommandLine::addCountOrAuto(const std::string& flag, int& target, int automatic,
+                                 int lowest, int highest, const std::string& automaticMeans,
+                                 const std::string& help) {
+    const std::string shown = target == automatic ? "auto: " + automaticMeans
+                                                  : std::to_string(target);
+    add({flag, "N", help + " [" + std::to_string(lowest) + ", " + std::to_string(highest) +
+                        "] or auto (default " + shown + ")",
+         [&target, flag, automatic, lowest, highest](const std::string& text) {
+             target = text == "auto" ? automatic
+                                     : readCount(flag, text, lowest, highest,
+                                                 "a whole number or auto");
+         },
+         nullptr});
+}
+
 void CommandLine::addCountList(const std::string& flag, std::vector<int>& target, int lowest,
                                int highest, const std::string& help) {
     std::string defaults;

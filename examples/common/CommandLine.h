@@ -49,6 +49,10 @@ public:
     /** Whole number in [lowest, highest]. */
     void addCount(const std::string& flag, int& target, int lowest, int highest,
                   const std::string& help);
+    /** Whole number in [lowest, highest], or `auto` for `automatic` (the library's choice,
+    e.g. ReductionOptions::kAutomatic; `automaticMeans` says what it resolves to in the help). */
+    void addCountOrAuto(const std::string& flag, int& target, int automatic, int lowest,
+                        int highest, const std::string& automaticMeans, const std::string& help);
     /** Comma-separated whole numbers, each in [lowest, highest]; at least one. */
     void addCountList(const std::string& flag, std::vector<int>& target, int lowest, int highest,
                       const std::string& help);

@@ -20,7 +20,9 @@ int main() {
     const flexbeam::BeamSection section =
         flexbeam::BeamSection::rectangle(/*E*/ 7.0e10, /*G*/ 2.6e10, /*rho*/ 2700,
                                          /*width*/ 0.03, /*height*/ 0.01);
-    const flexbeam::ReducedBeam model(/*length*/ 1.0, section, flexbeam::ReductionOptions());
+    flexbeam::ReductionOptions options;              // the recommended model for...
+    options.tip = flexbeam::TipAttachment::Body;     // ...a tip that carries a body
+    const flexbeam::ReducedBeam model(/*length*/ 1.0, section, options);
     MobilizedBody::Pin hub(matter.Ground(), Transform(),
                            Body::Rigid(MassProperties(1.0, Vec3(0), Inertia(0.1))), Transform());
     flexbeam::FlexibleBeam blade(beams, hub, Transform(), model);  // root clamped to the hub

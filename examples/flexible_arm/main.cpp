@@ -40,9 +40,9 @@ int main(int argc, char** argv) {
         // Aluminium strip 1.2 m long, 40 mm wide in the plane of motion (x-y), 8 mm thick.
         const flexbeam::BeamSection strip = flexbeam::BeamSection::rectangle(
             7.0e10, 2.6e10, 2700, /*width*/ 0.04, /*height*/ 0.008);
-        flexbeam::ReductionOptions options;
+        flexbeam::ReductionOptions options;  // the library's recommended model...
         options.normalModes = 3, options.variant = flexbeam::BeamVariant::Planar;
-        options.axial = flexbeam::AxialModel::Inextensible;  // the examples' default
+        options.tip = flexbeam::TipAttachment::Body;  // ...for a tip that carries the elbow
         const flexbeam::ReducedBeam link(1.2, strip, options);
 
         MobilizedBody::Pin hub(matter.Ground(), Transform(),

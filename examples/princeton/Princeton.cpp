@@ -34,6 +34,7 @@ PrincetonTip solvePrinceton(double load, double thetaDeg, int beams, int modes,
     flexbeam::FlexibleBeamSubsystem beamSystem(system);
     flexbeam::ReductionOptions options;
     options.elements = 8, options.normalModes = modes, options.axial = axial;
+    options.tip = flexbeam::TipAttachment::Body;  // the tip load acts on the tip body
     // The example's default is the dynamic axial model: the inextensible axis pays off in
     // dynamics (no axial vibration in the time step) and brings nothing to statics.
     // Root clamped to Ground, rotated about the beam axis: at theta = 0 the chord b2 is

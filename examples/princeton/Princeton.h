@@ -9,6 +9,7 @@ EI = 2.429 N m^2). Loads 4.448, 8.896 and 13.345 N (the paper's Table 1 prints k
 Each case is a static equilibrium solved by Newton on the total potential energy. */
 
 #include "flexbeam/BeamSection.h"
+#include "flexbeam/ReductionOptions.h"
 
 namespace flexbeam {
 namespace examples {

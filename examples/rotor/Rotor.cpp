@@ -26,7 +26,9 @@ public:
         ReductionOptions reduction;
         reduction.elements = o.elements;
         reduction.variant = BeamVariant::Spatial;
-        reduction.axial = AxialModel::Inextensible;
+        // The Campbell diagram's families, each from its own modes: Craig-Bampton's
+        // fixed-interface modes per family, as the documented frequencies were computed.
+        reduction.basis = ReductionBasis::CraigBampton;
         reduction.modeSelection = ModeSelection::PerFamily;
         reduction.modesPerFamily = {0, o.bendingModes, o.bendingModes, o.torsionModes};
         const BeamDefinition blade = BeamDefinition::fromStationTable(o.bladeTable);

@@ -62,6 +62,17 @@ SimTK::Vec3 findTipVelocityInBody(const FlexibleBeamSeries& series, const State&
     return ~body.getBodyTransform(s).R() * v_G;
 }
 
+ReductionOptions SpinUpOptions::reduction() const {
+    ReductionOptions r;
+    r.elements = elementsPerBeam;
+    r.normalModes = modes;
+    r.variant = BeamVariant::Planar;
+    r.fieldOrder = fieldOrder;
+    r.axial = axial;
+    r.basis = basis;
+    return r;
+}
+
 SpinUpModel::SpinUpModel(const SpinUpOptions& o)
     : matter_(system_), forces_(system_), beams_(system_) {
     BeamSection section;  // Euler-Bernoulli, planar: no rotary inertia
@@ -73,16 +84,8 @@ SpinUpModel::SpinUpModel(const SpinUpOptions& o)
 
     BeamDamping damping;
     damping.stiffnessProportional = o.stiffnessDamping;
-    ReductionOptions reduction;
-    reduction.elements = o.elementsPerBeam;
-    reduction.normalModes = o.modes;
-    reduction.variant = BeamVariant::Planar;
-    reduction.secondOrder = !o.linear;
-    reduction.fieldOrder = o.fieldOrder;
-    reduction.axial = o.axial;
-    reduction.basis = o.basis;
     series_.reset(new FlexibleBeamSeries(
-        beams_, BeamDefinition::uniform(kLength, section, damping), o.beams, reduction,
+        beams_, BeamDefinition::uniform(kLength, section, damping), o.beams, o.reduction(),
         [&](const Body& hub) {
             MobilizedBody::Pin pin(matter_.Ground(), Transform(), hub, Transform());
             prescribeSpinUp(pin, o.manoeuvre);

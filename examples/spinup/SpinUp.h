@@ -50,21 +50,22 @@ struct SpinUpManoeuvre {
 
 struct SpinUpOptions {
     int beams = 1;            ///< in series
-    /** Normal modes per beam: beyond the tip's coordinates, or with CantileverModes the last
-    beam's only coordinates (the others, Craig-Bampton, get as many beyond their tips'). */
-    int modes = 2;
-    bool linear = false;      ///< classical linear FFR model instead of the second-order one
-    /** ReductionOptions::fieldOrder: 2 (the paper's), or 3 to 5 for one beam in cantilever
-    modes (docs/theory.md §14). */
-    int fieldOrder = 2;
-    /** Axial treatment: Inextensible (the default, the fastest within 0.5 % of the converged
-    spin-up peak) or Dynamic (the paper's model with its axial vibration). */
+    /** The beams' reduction, as ReductionOptions (every default is the library's: the
+    recommended model, docs/options.md). normalModes: per beam, beyond the tip's coordinates,
+    or with cantilever modes the last beam's only coordinates (the others, Craig-Bampton, get
+    as many beyond their tips'); kAutomatic: the library's choice (2). */
+    int modes = ReductionOptions::kAutomatic;
+    /** ReductionOptions::fieldOrder: 1 the classical linear FFR model, 2 the paper's, 3 to 5 for
+    one beam in cantilever modes (docs/theory.md §14); kAutomatic: the library's choice (3 for
+    one beam in cantilever modes, 2 otherwise). */
+    int fieldOrder = ReductionOptions::kAutomatic;
+    /** Axial treatment: Inextensible (the default) or Dynamic (the paper's model with its axial
+    vibration). */
     AxialModel axial = AxialModel::Inextensible;
-    /** Reduction basis: FreeTipModes (the default: the spin-up's tip is free, and its
-    subspace's highest frequency, which holds an explicit step, is about half Craig-Bampton's) or
-    CraigBampton (the paper's), or CantileverModes (the modes alone, no tip body). With beams
-    in series only the last uses FreeTipModes or CantileverModes. */
-    ReductionBasis basis = ReductionBasis::FreeTipModes;
+    /** Reduction basis: Automatic (the default: the spin-up's tip carries nothing, so cantilever
+    modes), FreeTipModes, CraigBampton (the paper's) or CantileverModes. With beams in series
+    only the last uses FreeTipModes or CantileverModes. */
+    ReductionBasis basis = ReductionBasis::Automatic;
     double youngsModulus = 6.8952e10;
     int elementsPerBeam = 12; ///< finite elements used to build each beam's invariants
     /** beta of stiffness-proportional damping D = beta K [s]; 0 (the benchmark) is undamped. A
@@ -77,6 +78,9 @@ struct SpinUpOptions {
     /** With `visualize`: seconds the final frame stays on screen before the run returns (for a
     screenshot; scripts/render-spinup-frame.sh). */
     double visualizeHold = 0;
+
+    /** The beams' ReductionOptions (planar, elementsPerBeam, modes, fieldOrder, axial, basis). */
+    ReductionOptions reduction() const;
 };
 
 struct SpinUpSample {

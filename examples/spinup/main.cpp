@@ -13,25 +13,31 @@
 
 int main(int argc, char** argv) {
     using namespace flexbeam::examples;
-    SpinUpOptions options;
-    std::string out = "spinup.csv", axial = "inextensible", basis = "free-tip";
+    SpinUpOptions options;  // the library's recommended model: cantilever modes, field order 3
+    std::string out = "spinup.csv", axial = "inextensible", basis = "auto";
+    bool linear = false;
+    constexpr int kAuto = flexbeam::ReductionOptions::kAutomatic;
     CommandLine command("spinup", "The planar spin-up of a flexible beam on a prescribed hub.");
     command.addCount("--beams", options.beams, 1, 100, "beams in series");
-    command.addCount("--modes", options.modes, 0, 20,
-                     "normal modes per beam (with --basis cantilever: the last beam's only "
-                     "coordinates, at least 1)");
-    command.addSwitch("--linear", options.linear,
-                      "classical linear floating-frame model (no second-order terms)");
-    command.addCount("--field-order", options.fieldOrder, 2,
-                     flexbeam::ReductionOptions::kMaxFieldOrder,
-                     "order of the field in the section angle (2: the paper's; 3 to 5: one beam "
-                     "with --basis cantilever, docs/theory.md §14)");
+    command.addCountOrAuto("--modes", options.modes, kAuto, 0, 20,
+                           "the library's: 2 (0 with --basis free-tip)",
+                           "normal modes per beam (in cantilever modes: the last beam's only "
+                           "coordinates, at least 1)");
+    command.addSwitch("--linear", linear,
+                      "classical linear floating-frame model (field order 1: no second-order "
+                      "terms)");
+    command.addCountOrAuto("--field-order", options.fieldOrder, kAuto, 1,
+                           flexbeam::ReductionOptions::kMaxFieldOrder,
+                           "the library's: 3 for one beam in cantilever modes, 2 otherwise",
+                           "order of the field in the section angle (1: linear, 2: the paper's; "
+                           "3 to 5: one beam in cantilever modes, docs/theory.md §14)");
     command.addChoice("--axial", axial, {"inextensible", "dynamic"},
                       "axial model (inextensible: no axial vibration; dynamic: the paper's)");
-    command.addChoice("--basis", basis, {"free-tip", "craig-bampton", "cantilever"},
-                      "reduction basis (free-tip: the tip-free beam's modes, about half the "
-                      "highest frequency; craig-bampton: the paper's; cantilever: the last "
-                      "beam's modes alone, without tip coordinates or tip body)");
+    command.addChoice("--basis", basis, {"auto", "free-tip", "craig-bampton", "cantilever"},
+                      "reduction basis (auto: the library's choice, cantilever modes for this "
+                      "free tip; cantilever: the last beam's modes alone, without tip "
+                      "coordinates or tip body; free-tip: the tip-free beam's modes with the "
+                      "tip's coordinates; craig-bampton: the paper's)");
     command.addNumber("--E", options.youngsModulus, NumberRange::between(1e6, 1e13),
                       "Young's modulus [Pa]; the classic benchmark's is 6.8952e10");
     command.addNumber("--omega", options.manoeuvre.omega, NumberRange::between(-1e3, 1e3),
@@ -56,31 +62,34 @@ int main(int argc, char** argv) {
                                            : flexbeam::AxialModel::Inextensible;
         options.basis = basis == "craig-bampton" ? flexbeam::ReductionBasis::CraigBampton
                         : basis == "cantilever"  ? flexbeam::ReductionBasis::CantileverModes
-                                                 : flexbeam::ReductionBasis::FreeTipModes;
-        if (basis == "cantilever" && options.modes < 1)
-            throw UsageError("--modes must be at least 1 with --basis cantilever (the modes are "
-                             "the last beam's only coordinates); got " +
-                             std::to_string(options.modes));
+                        : basis == "free-tip"    ? flexbeam::ReductionBasis::FreeTipModes
+                                                 : flexbeam::ReductionBasis::Automatic;
+        if (linear) {
+            if (options.fieldOrder != kAuto && options.fieldOrder != 1)
+                throw UsageError("--linear is field order 1; it contradicts --field-order " +
+                                 std::to_string(options.fieldOrder));
+            options.fieldOrder = 1;
+        }
+        // The library's rules (ReductionOptions::validate), reported in terms of the flags.
+        const flexbeam::ReductionOptions reduction = options.reduction();
+        const bool cantilever =
+            reduction.resolvedBasis() == flexbeam::ReductionBasis::CantileverModes;
+        if (cantilever && options.modes == 0)
+            throw UsageError("--modes must be at least 1 in cantilever modes (--basis auto or "
+                             "cantilever: the modes are the last beam's only coordinates); got 0");
         if (options.fieldOrder > 2 &&
-            (basis != "cantilever" || options.beams != 1 || options.linear || axial == "dynamic"))
+            (!cantilever || options.beams != 1 || axial == "dynamic"))
             throw UsageError("--field-order " + std::to_string(options.fieldOrder) +
-                             " needs --basis cantilever, --beams 1 and the inextensible axis "
-                             "(without --linear): the field beyond second order is derived for "
-                             "one planar inextensible beam without tip body (docs/theory.md §14)");
+                             " needs cantilever modes (--basis auto or cantilever), --beams 1 "
+                             "and the inextensible axis: the field beyond second order is "
+                             "derived for one planar inextensible beam without tip body "
+                             "(docs/theory.md §14)");
         AtomicOutputFile csv(out, "--out");  // fails here, before simulating, if unwritable
         csv.stream() << "t,tip_transverse_m,tip_axial_m,theta_rad,root_moment_Nm\n";
         csv.stream().precision(10);
-        std::cout << "FlexBeam planar spin-up: " << options.beams << " beam(s) x "
-                  << options.modes << " mode(s), "
-                  << (options.linear ? std::string("linear FFR")
-                      : options.fieldOrder == 2
-                          ? std::string("second order")
-                          : "field order " + std::to_string(options.fieldOrder))
-                  << (axial == "dynamic" ? ", dynamic axial" : ", inextensible axis")
-                  << (basis == "craig-bampton" ? ", Craig-Bampton"
-                      : basis == "cantilever"  ? ", cantilever modes"
-                                               : ", free-tip modes")
-                  << ", E = " << options.youngsModulus
+        std::cout << "FlexBeam planar spin-up: " << options.beams << " beam(s); "
+                  << (options.beams > 1 ? "the last " : "") << flexbeam::describe(reduction.resolved(options.beams))
+                  << "; E = " << options.youngsModulus
                   << " Pa, Omega = " << options.manoeuvre.omega
                   << " rad/s, T = " << options.manoeuvre.spinUpTime << " s, "
                   << options.run.duration << " s simulated\n";

@@ -1,7 +1,9 @@
 #include "flexbeam/BeamStationTable.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -42,6 +44,36 @@ std::vector<std::string> splitFields(const std::string& line) {
     return fields;
 }
 
+/** `text` with every byte outside printable ASCII written as \xNN: a NUL, a byte-order mark
+or a control character in a field must show in the message, not vanish from it. */
+std::string visible(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        const unsigned char byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte < 0x7f) {
+            out += c;
+        } else {
+            char escaped[8];
+            std::snprintf(escaped, sizeof escaped, "\\x%02X", unsigned(byte));
+            out += escaped;
+        }
+    }
+    return out;
+}
+
+/** The UTF-8 byte-order mark some editors put at the start of a file: not part of the table. */
+const std::string kUtf8Bom = "\xEF\xBB\xBF";
+
+/** A twistDegrees value within BeamSection::kMaxTwist once converted, checked here so that
+the error names the column and the value as the table gives them (in degrees). */
+void checkTwistDegrees(const std::string& context, double degrees, const std::string& typed) {
+    if (!(std::isfinite(degrees) && std::abs(degrees * kDegree) <= BeamSection::kMaxTwist))
+        throw std::invalid_argument(context + ": column twistDegrees must be finite, within +-" +
+                                    toText(BeamSection::kMaxTwist / kDegree) + " deg (" +
+                                    toText(BeamSection::kMaxTwist) + " rad); got " +
+                                    visible(typed) + " deg");
+}
+
 bool isSkipped(const std::string& line) {
     const std::string t = trim(line);
     return t.empty() || t[0] == '#';
@@ -73,6 +105,8 @@ std::vector<BeamStation> readBeamStationTable(std::istream& in, const std::strin
     std::vector<std::string> header;
     while (std::getline(in, line)) {
         ++lineNumber;
+        if (lineNumber == 1 && line.compare(0, kUtf8Bom.size(), kUtf8Bom) == 0)
+            line.erase(0, kUtf8Bom.size());
         if (isSkipped(line)) continue;
         header = splitFields(line);
         break;
@@ -86,11 +120,11 @@ std::vector<BeamStation> readBeamStationTable(std::istream& in, const std::strin
         if (!known) {
             std::string list;
             for (const Column& c : kColumns) list += std::string(list.empty() ? "" : ", ") + c.name;
-            throw std::invalid_argument(where() + "unknown column \"" + name + "\"; the columns are " +
-                                        list);
+            throw std::invalid_argument(where() + "unknown column \"" + visible(name) +
+                                        "\"; the columns are " + list);
         }
         if (present.count(name))
-            throw std::invalid_argument(where() + "column " + name + " appears twice");
+            throw std::invalid_argument(where() + "column " + visible(name) + " appears twice");
         present[name] = 1;
     }
     for (const Column& c : kColumns)
@@ -110,15 +144,18 @@ std::vector<BeamStation> readBeamStationTable(std::istream& in, const std::strin
                                         " fields (as the header), got " +
                                         std::to_string(fields.size()));
         BeamStation station;
+        const std::string context = where() + "station " + std::to_string(stations.size());
         for (std::size_t i = 0; i < fields.size(); ++i) {
             char* end = nullptr;
             const double value = std::strtod(fields[i].c_str(), &end);
-            if (fields[i].empty() || *end != '\0')
-                throw std::invalid_argument(where() + "column " + header[i] + ": \"" + fields[i] +
+            // The whole field must be read: strtod stops at an embedded NUL as at the end.
+            if (fields[i].empty() || end != fields[i].c_str() + fields[i].size())
+                throw std::invalid_argument(where() + "column " + std::to_string(i + 1) + " (" +
+                                            header[i] + "): \"" + visible(fields[i]) +
                                             "\" is not a number");
+            if (header[i] == "twistDegrees") checkTwistDegrees(context, value, fields[i]);
             set(station, header[i], value);
         }
-        const std::string context = where() + "station " + std::to_string(stations.size());
         station.section.validate(context);
         if (stations.empty() && station.x != 0)
             throw std::invalid_argument(context + ": column x: the first station must be the "
@@ -136,11 +173,19 @@ std::vector<BeamStation> readBeamStationTable(std::istream& in, const std::strin
 }
 
 std::vector<BeamStation> readBeamStationTable(const std::string& path) {
+    // A directory opens as a stream on some systems and then reads as empty: name it.
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error))
+        throw std::invalid_argument("readBeamStationTable: \"" + path + "\" is a directory, "
+                                    "not a regular readable file; give the station table's file");
     std::ifstream file(path);
     if (!file)
         throw std::invalid_argument("readBeamStationTable: cannot open \"" + path +
                                     "\" for reading");
-    return readBeamStationTable(file, path);
+    std::vector<BeamStation> stations = readBeamStationTable(file, path);
+    if (file.bad())
+        throw std::invalid_argument("readBeamStationTable: reading \"" + path + "\" failed");
+    return stations;
 }
 
 BeamDefinition BeamDefinition::fromStationTable(const std::string& path,

@@ -1,0 +1,92 @@
+// Defects of issue #29 in the station table, the stations and the mesh placement, each with
+// the input that used to be accepted (or misreported) and what it gets now:
+//  - stations a sliver apart (1e-6 m) gave an element on the sliver and garbage frequencies:
+//    the mesh now folds such a segment into its neighbour's element, integrated piecewise;
+//  - centroid offsets were bounded only by 1e100 m: now by the beam's length;
+//  - a field with an embedded NUL read as its prefix; a directory read as an empty table; a
+//    UTF-8 byte-order mark was an invisible part of the first column's name; a twistDegrees
+//    out of range was reported in radians under the name "twist".
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "flexbeam/BeamStationTable.h"
+
+namespace flexbeam {
+namespace {
+
+std::string tableErrorOf(const std::string& table) {
+    std::istringstream in(table);
+    try {
+        readBeamStationTable(in, "blade.csv");
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+template <class F>
+std::string errorOf(F f) {
+    try {
+        f();
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+void expectNames(const std::string& message, const std::vector<std::string>& parts) {
+    for (const std::string& part : parts)
+        EXPECT_NE(message.find(part), std::string::npos)
+            << "\"" << message << "\" should name \"" << part << "\"";
+}
+
+const std::string kHeader =
+    "x,axialStiffness,torsionalStiffness,bendingStiffness2,bendingStiffness3,massPerLength";
+
+// --- 6, 15: the table's text ----------------------------------------------------------------
+
+TEST(StationTableDefects, AFieldWithAnEmbeddedNulIsNotANumber) {
+    // Line 3, column 4 (bendingStiffness2) is "1", NUL, "5": not the number 1.
+    const std::string table =
+        kHeader + "\n0,1,1,1,1,1\n1,1,1," + std::string("1\0" "5", 3) + ",1,1\n";
+    expectNames(tableErrorOf(table), {"blade.csv", "line 3", "column 4", "bendingStiffness2",
+                                      "\"1\\x005\"", "not a number"});
+}
+
+TEST(StationTableDefects, ADirectoryIsNamedAsSuch) {
+    const std::string dir = std::filesystem::temp_directory_path().string();
+    expectNames(errorOf([&] { readBeamStationTable(dir); }),
+                {dir, "is a directory", "not a regular readable file"});
+}
+
+TEST(StationTableDefects, AUtf8ByteOrderMarkIsSkipped) {
+    const std::string rows = "\n0,1,1,1,1,1\n1.5,1,1,1,1,1\n";
+    std::istringstream in("\xEF\xBB\xBF" + kHeader + rows);
+    const std::vector<BeamStation> stations = readBeamStationTable(in, "blade.csv");
+    ASSERT_EQ(stations.size(), 2u);
+    EXPECT_EQ(stations[1].x, 1.5);
+    // One elsewhere is an unknown column, shown as bytes rather than invisibly.
+    expectNames(tableErrorOf(kHeader + ",\xEF\xBB\xBFtwist" + rows.substr(0, 1) +
+                             "0,1,1,1,1,1,0\n1,1,1,1,1,1,0\n"),
+                {"line 1", "unknown column \"\\xEF\\xBB\\xBFtwist\""});
+}
+
+TEST(StationTableDefects, TwistDegreesOutOfRangeIsReportedInDegrees) {
+    const std::string message =
+        tableErrorOf(kHeader + ",twistDegrees\n0,1,1,1,1,1,0\n1,1,1,1,1,1,100000\n");
+    expectNames(message, {"blade.csv", "line 3", "station 1", "twistDegrees", "100000", "deg"});
+    EXPECT_EQ(message.find("1745"), std::string::npos) << message;
+    EXPECT_EQ(message.find("[rad]"), std::string::npos) << message;
+    // Just inside the limit is accepted: 100 rad = 5729.577... deg.
+    EXPECT_EQ(tableErrorOf(kHeader + ",twistDegrees\n0,1,1,1,1,1,0\n1,1,1,1,1,1,-5729.5\n"),
+              "(no error)");
+}
+
+}  // namespace
+}  // namespace flexbeam

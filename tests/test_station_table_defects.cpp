@@ -15,7 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "TestBeams.h"
 #include "flexbeam/BeamStationTable.h"
+#include "flexbeam/ReducedBeam.h"
 
 namespace flexbeam {
 namespace {
@@ -48,6 +50,42 @@ void expectNames(const std::string& message, const std::vector<std::string>& par
 
 const std::string kHeader =
     "x,axialStiffness,torsionalStiffness,bendingStiffness2,bendingStiffness3,massPerLength";
+
+// --- 5: centroid offsets -------------------------------------------------------------------
+
+TEST(StationTableDefects, CentroidOffsetsAreBoundedByTheBeamLength) {
+    BeamSection s = test::distinctSection();
+    // Stations (the whole beam): within +-the beam's length.
+    for (double offset : {1e60, 1e6, 1.5, -2.0}) {
+        SCOPED_TRACE(offset);
+        BeamSection bad = s;
+        bad.centroidOffset3 = offset;
+        expectNames(errorOf([&] { BeamDefinition::fromStations({{0.0, s}, {1.0, bad}}); }),
+                    {"station 1", "centroidOffset3", "within +-1 m", "the beam's length"});
+        expectNames(errorOf([&] { BeamDefinition::fromStations({{0.0, bad}, {1.0, s}}); }),
+                    {"station 0", "centroidOffset3", "within +-1 m"});
+    }
+    s.centroidOffset2 = 1.0, s.centroidOffset3 = -1.0;  // up to the length is accepted
+    EXPECT_NO_THROW(BeamDefinition::fromStations({{0.0, s}, {1.0, s}}).validate());
+    s = test::distinctSection();
+    // Any definition (it may be a piece of a series): within kMaxPieces times its length.
+    for (double offset : {1e60, 1e6, -1000.5}) {
+        SCOPED_TRACE(offset);
+        BeamSection bad = s;
+        bad.centroidOffset2 = offset;
+        expectNames(errorOf([&] { ReducedBeam(1.0, bad, ReductionOptions()); }),
+                    {"segment 0", "centroidOffset2", "within +-1e+03 m", "beam's length 1 m"});
+    }
+    // A blade's offsets stay valid on its pieces in series (a tenth of its length here).
+    s.centroidOffset2 = 0.5;
+    const std::vector<BeamDefinition> pieces =
+        BeamDefinition::fromStations({{0.0, s}, {1.0, s}}).splitIntoEqualPieces(10);
+    EXPECT_NO_THROW(ReducedBeam(pieces[3], ReductionOptions()));
+    // The table names the line, the station and the column.
+    const std::string rows = "0,1,1,1,1,1,0\n2,1,1,1,1,1,0.5\n4,1,1,1,1,1,4.5\n";
+    expectNames(tableErrorOf(kHeader + ",centroidOffset2\n" + rows),
+                {"blade.csv", "line 4", "station 2", "centroidOffset2", "4.5", "within +-4 m"});
+}
 
 // --- 6, 15: the table's text ----------------------------------------------------------------
 

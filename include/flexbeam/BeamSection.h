@@ -51,6 +51,12 @@ struct BeamSection {
     stiffnesses and mass must be finite and > 0, rotary inertias finite and >= 0, twist and
     offsets finite. `context` prefixes the message (e.g. "segment 2"). */
     void validate(const std::string& context = "BeamSection") const;
+    /** Throws std::invalid_argument unless both centroid offsets are within +-beamLength: a
+    mass centroid farther off the axis than the beam is long is a unit mistake (the
+    frequencies collapse as 1/offset). fromStations and the station table apply it;
+    BeamDefinition::validate, whose definition may be a piece of a beam in series, allows
+    BeamDefinition::kMaxPieces times its length. */
+    void validateCentroidOffsets(const std::string& context, double beamLength) const;
 
     /** Every property (stiffnesses, inertias, twist, offsets) of a + t (b - a). */
     static BeamSection interpolate(const BeamSection& a, const BeamSection& b, double t);

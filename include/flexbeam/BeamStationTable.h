@@ -19,9 +19,12 @@ members:
     centroidOffset2     optional  [m] (default 0)
     centroidOffset3     optional  [m] (default 0)
 
-Any other column, a missing required one, a row with the wrong number of fields, a field that
-is not a number, x not increasing, or a property out of its range (BeamSection::validate)
-throws std::invalid_argument naming the source, the line and the column. */
+A leading UTF-8 byte-order mark is skipped. Any other column, a missing required one, a row
+with the wrong number of fields, a field that is not a number in full (an embedded NUL
+included), x not increasing, a property out of its range (BeamSection::validate; twistDegrees
+in degrees), or a centroid offset beyond the beam's length (the last x) throws
+std::invalid_argument naming the source, the line and the column; bytes that do not print
+are shown as \xNN. */
 
 #include <istream>
 #include <string>
@@ -33,7 +36,8 @@ namespace flexbeam {
 
 /** The stations of the table read from `in`; `source` names it in error messages. */
 std::vector<BeamStation> readBeamStationTable(std::istream& in, const std::string& source);
-/** The stations of the file at `path` (throws std::invalid_argument if it cannot be read). */
+/** The stations of the file at `path` (throws std::invalid_argument if it is a directory or
+cannot be read). */
 std::vector<BeamStation> readBeamStationTable(const std::string& path);
 
 }  // namespace flexbeam

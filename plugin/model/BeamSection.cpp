@@ -52,6 +52,21 @@ constexpr double BeamSection::*kProperties[] = {
     &BeamSection::massPerLength, &BeamSection::rotaryInertia2, &BeamSection::rotaryInertia3,
     &BeamSection::twist, &BeamSection::centroidOffset2, &BeamSection::centroidOffset3};
 
+/** Both centroid offsets within +-bound (`boundIs` says what the bound is). A mass centroid
+farther off the axis than the beam is long is a unit mistake: the torsional and bending
+frequencies collapse as 1/offset (1e60 m gave 4e-59 rad/s). */
+void requireOffsetsWithin(const BeamSection& s, const std::string& context, double bound,
+                          const std::string& boundIs) {
+    const std::pair<const char*, double> offsets[] = {{"centroidOffset2", s.centroidOffset2},
+                                                      {"centroidOffset3", s.centroidOffset3}};
+    for (const auto& [name, offset] : offsets)
+        if (!(std::abs(offset) <= bound))
+            throw std::invalid_argument(context + ": " + name + " [m] must be within +-" +
+                                        toText(bound) + " m (" + boundIs +
+                                        "; a centroid farther off the axis is a unit mistake); "
+                                        "got " + toText(offset));
+}
+
 }  // namespace
 
 BeamSection BeamSection::interpolate(const BeamSection& a, const BeamSection& b, double t) {
@@ -107,6 +122,11 @@ void BeamSection::validate(const std::string& context) const {
     requireFinite(context, "centroidOffset3 [m]", centroidOffset3, kLargest);
 }
 
+void BeamSection::validateCentroidOffsets(const std::string& context, double beamLength) const {
+    requireOffsetsWithin(*this, context, beamLength,
+                         toText(beamLength) + " m, the beam's length");
+}
+
 void BeamDamping::validate() const {
     requireNonNegative("BeamDamping", "stiffnessProportional", stiffnessProportional);
     requireNonNegative("BeamDamping", "modalDampingRatio", modalDampingRatio);
@@ -147,6 +167,10 @@ BeamDefinition BeamDefinition::fromStations(const std::vector<BeamStation>& stat
         segment.endSection = stations[i].section;
         d.segments.push_back(segment);
     }
+    // Offsets are bounded by the beam's length, known once every x is.
+    for (std::size_t i = 0; i < stations.size(); ++i)
+        stations[i].section.validateCentroidOffsets(
+            "BeamDefinition::fromStations: station " + std::to_string(i), stations.back().x);
     d.validate();
     return d;
 }
@@ -176,6 +200,19 @@ void BeamDefinition::validate() const {
         requirePositive(context, "length", segments[i].length);
         segments[i].section.validate(context + " section");
         if (segments[i].endSection) segments[i].endSection->validate(context + " endSection");
+    }
+    // A definition may be a piece of a longer beam (splitIntoEqualPieces: at least
+    // 1/kMaxPieces of it), whose offsets are bounded by that beam's length: here the bound is
+    // kMaxPieces times this one's. fromStations and the station table, which have the whole
+    // beam, hold offsets to its length.
+    const double length = getLength(), bound = kMaxPieces * length;
+    const std::string boundIs = std::to_string(kMaxPieces) + " times the beam's length " +
+                                toText(length) + " m, which bounds a piece of a beam in series";
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        const std::string context = "BeamDefinition segment " + std::to_string(i);
+        requireOffsetsWithin(segments[i].section, context + " section", bound, boundIs);
+        if (segments[i].endSection)
+            requireOffsetsWithin(*segments[i].endSection, context + " endSection", bound, boundIs);
     }
     damping.validate();
 }

@@ -135,6 +135,7 @@ std::vector<BeamStation> readBeamStationTable(std::istream& in, const std::strin
         throw std::invalid_argument(where() + "give twist [rad] or twistDegrees [deg], not both");
 
     std::vector<BeamStation> stations;
+    std::vector<int> stationLines;  // for the errors found once the length is known
     while (std::getline(in, line)) {
         ++lineNumber;
         if (isSkipped(line)) continue;
@@ -165,10 +166,16 @@ std::vector<BeamStation> readBeamStationTable(std::istream& in, const std::strin
                                         "station; got " + toText(station.x) + " after " +
                                         toText(stations.back().x));
         stations.push_back(station);
+        stationLines.push_back(lineNumber);
     }
     if (stations.size() < 2)
         throw std::invalid_argument(source + ": a beam needs at least two stations (root and "
                                     "tip); got " + std::to_string(stations.size()));
+    for (std::size_t i = 0; i < stations.size(); ++i)
+        stations[i].section.validateCentroidOffsets(
+            source + " line " + std::to_string(stationLines[i]) + ": station " +
+                std::to_string(i),
+            stations.back().x);
     return stations;
 }
 

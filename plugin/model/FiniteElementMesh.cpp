@@ -14,34 +14,36 @@ namespace flexbeam {
 namespace model {
 namespace {
 
-/** Elements per segment: proportional to segment length, at least one each, summing to total
-(largest-remainder rounding). */
-std::vector<int> distributeElements(const BeamDefinition& beam, int total) {
-    const int segments = int(beam.segments.size());
-    if (total < segments)
-        throw std::invalid_argument("ReductionOptions.elements must be >= the number of beam "
-                                    "segments (" + std::to_string(segments) + "); got " +
-                                    std::to_string(total));
-    const double length = beam.getLength();
-    std::vector<int> count(segments);
-    std::vector<double> remainder(segments);
-    for (int s = 0; s < segments; ++s) {
-        const double ideal = total * beam.segments[s].length / length;
-        count[s] = std::max(1, int(std::floor(ideal)));
-        remainder[s] = ideal - count[s];
+/** Elements per interval between nodes at segment boundaries: proportional to the interval's
+length, at least one each, summing to total (largest-remainder rounding). */
+std::vector<int> distributeElements(const std::vector<double>& intervals, double length,
+                                    int total) {
+    const int count = int(intervals.size());
+    if (total < count)
+        throw std::invalid_argument(
+            "ReductionOptions.elements must be >= the number of beam segments (" +
+            std::to_string(count) + ", not counting those shorter than " +
+            toText(FiniteElementMesh::kSliverFraction) +
+            " of an element, which share their neighbour's); got " + std::to_string(total));
+    std::vector<int> elements(count);
+    std::vector<double> remainder(count);
+    for (int s = 0; s < count; ++s) {
+        const double ideal = total * intervals[s] / length;
+        elements[s] = std::max(1, int(std::floor(ideal)));
+        remainder[s] = ideal - elements[s];
     }
-    int assigned = std::accumulate(count.begin(), count.end(), 0);
+    int assigned = std::accumulate(elements.begin(), elements.end(), 0);
     while (assigned < total) {
         const int s = int(std::max_element(remainder.begin(), remainder.end()) - remainder.begin());
-        ++count[s], remainder[s] -= 1, ++assigned;
+        ++elements[s], remainder[s] -= 1, ++assigned;
     }
     while (assigned > total) {  // only when the at-least-one rule overshot
         int s = -1;
-        for (int i = 0; i < segments; ++i)
-            if (count[i] > 1 && (s < 0 || remainder[i] < remainder[s])) s = i;
-        --count[s], remainder[s] += 1, --assigned;
+        for (int i = 0; i < count; ++i)
+            if (elements[i] > 1 && (s < 0 || remainder[i] < remainder[s])) s = i;
+        --elements[s], remainder[s] += 1, --assigned;
     }
-    return count;
+    return elements;
 }
 
 // Hermite cubics on xi in [0,1] and their xi-derivatives: H1, H2 (slope at a), H3, H4 (slope at b).
@@ -102,21 +104,58 @@ FiniteElementMesh::FiniteElementMesh(const BeamDefinition& beam, int elements,
                         "BeamDefinition segment " + std::to_string(i) + ": twist " +
                         toText(section->twist) + " rad on a planar beam; a twisted section "
                         "bends out of the beam's plane: use BeamVariant::Spatial");
-    const std::vector<int> perSegment = distributeElements(beam, elements);
-    double x = 0;
-    for (std::size_t s = 0; s < beam.segments.size(); ++s) {
-        const double h = beam.segments[s].length / perSegment[s];
-        for (int i = 0; i < perSegment[s]; ++i) {
-            elementStart_.push_back(x + i * h);
-            elementLength_.push_back(h);
-            elementSegment_.push_back(beam.segments[s]);
-            elementSegmentStart_.push_back(x);
-        }
-        x += beam.segments[s].length;
-    }
-    length_ = x;
+    placeElements(beam, elements);
     checkFrequencyScales(beam);
     assemble();
+}
+
+void FiniteElementMesh::placeElements(const BeamDefinition& beam, int elements) {
+    segments_ = beam.segments;
+    double x = 0;
+    for (const BeamSegment& segment : segments_) segmentStart_.push_back(x), x += segment.length;
+    length_ = x;
+    // Nodes at the segment boundaries that leave no sliver: each interval between them is a
+    // run of segments [first[i], first[i + 1]), its length their lengths' sum (for one
+    // segment, its length exactly, as the elements' lengths below assume).
+    const double sliver = kSliverFraction * length_ / elements;
+    std::vector<int> first{0};
+    for (int s = 1; s < int(segments_.size()); ++s)
+        if (segmentStart_[s] - segmentStart_[first.back()] >= sliver &&
+            length_ - segmentStart_[s] >= sliver)
+            first.push_back(s);
+    first.push_back(int(segments_.size()));
+    std::vector<double> intervals;
+    for (std::size_t i = 0; i + 1 < first.size(); ++i) {
+        double sum = 0;
+        for (int s = first[i]; s < first[i + 1]; ++s) sum += segments_[s].length;
+        intervals.push_back(sum);
+    }
+    const std::vector<int> perInterval = distributeElements(intervals, length_, elements);
+    for (std::size_t i = 0; i < intervals.size(); ++i) {
+        const double start = segmentStart_[first[i]], h = intervals[i] / perInterval[i];
+        for (int k = 0; k < perInterval[i]; ++k) {
+            const double a = start + k * h;
+            elementStart_.push_back(a);
+            elementLength_.push_back(h);
+            // The parts of [a, a + h] in each segment of the interval (a sliver's part may
+            // vanish to round-off: left out).
+            std::vector<ElementPiece> pieces;
+            if (first[i + 1] - first[i] == 1) pieces.push_back({a, h, first[i]});
+            else
+                for (int s = first[i]; s < first[i + 1]; ++s) {
+                    const double end = s + 1 == first[i + 1] ? a + h
+                                       : std::min(a + h, segmentStart_[s + 1]);
+                    const double begin = s == first[i] ? a : std::max(a, segmentStart_[s]);
+                    if (end > begin) pieces.push_back({begin, end - begin, s});
+                }
+            elementPieces_.push_back(pieces);
+        }
+    }
+}
+
+int FiniteElementMesh::findSegment(double x) const {
+    const auto it = std::upper_bound(segmentStart_.begin(), segmentStart_.end(), x);
+    return std::max(0, int(it - segmentStart_.begin()) - 1);
 }
 
 void FiniteElementMesh::checkFrequencyScales(const BeamDefinition& beam) const {
@@ -125,11 +164,7 @@ void FiniteElementMesh::checkFrequencyScales(const BeamDefinition& beam) const {
     // out as "massless" and the error would blame normalModes.
     constexpr double kLowest = 1e-120, kHighest = 1e120;
     const double L = length_;
-    // Properties vary linearly along a segment: their extremes are at the element ends.
-    for (int end = 0; end < 2 * getNumElements(); ++end) {
-        const int e = end / 2;
-        const double x = elementStart_[e] + (end % 2) * elementLength_[e];
-        const BeamSection s = elementSegment_[e].sectionAt(x - elementSegmentStart_[e]);
+    const auto check = [&](int e, const BeamSection& s) {
         const double h = elementLength_[e], m = s.massPerLength;
         const double h2 = h * h, L4 = L * L * L * L;
         const double stiffest = std::max({s.axialStiffness / h2, s.bendingStiffness2 / (h2 * h2),
@@ -145,7 +180,15 @@ void FiniteElementMesh::checkFrequencyScales(const BeamDefinition& beam) const {
                 std::to_string(e) + ") are outside what double precision can reduce ([" +
                 toText(kLowest) + ", " + toText(kHighest) +
                 "]); check the units of the lengths, stiffnesses and masses");
-    }
+    };
+    // Properties vary linearly along a segment: their extremes are at the pieces' ends.
+    for (int e = 0; e < getNumElements(); ++e)
+        for (const ElementPiece& piece : elementPieces_[e]) {
+            const BeamSegment& segment = segments_[piece.segment];
+            const double start = piece.start - segmentStart_[piece.segment];
+            check(e, segment.sectionAt(start));
+            check(e, segment.sectionAt(start + piece.length));
+        }
 }
 
 int FiniteElementMesh::findElement(double x) const {
@@ -154,12 +197,12 @@ int FiniteElementMesh::findElement(double x) const {
 }
 
 BeamSection FiniteElementMesh::sectionAt(double x) const {
-    const int e = findElement(x);
-    return elementSegment_[e].sectionAt(x - elementSegmentStart_[e]);
+    const int s = findSegment(x);
+    return segments_[s].sectionAt(x - segmentStart_[s]);
 }
 
 BeamSection FiniteElementMesh::sectionRateAt(double x) const {
-    return elementSegment_[findElement(x)].sectionRate();
+    return segments_[findSegment(x)].sectionRate();
 }
 
 int FiniteElementMesh::getGlobalDof(int e, int localDof) const {
@@ -215,17 +258,18 @@ void FiniteElementMesh::assemble() {
     mass_.setZero(N, N);
     stiffness_.setZero(N, N);
     for (int e = 0; e < getNumElements(); ++e) {
-        const double h = elementLength_[e];
         Eigen::MatrixXd Me = Eigen::MatrixXd::Zero(n, n), Ke = Eigen::MatrixXd::Zero(n, n);
         const auto symmetric = [](const Eigen::RowVectorXd& a, const Eigen::RowVectorXd& b) {
             return Eigen::MatrixXd(a.transpose() * b + b.transpose() * a);
         };
-        for (const GaussPoint& g : gaussLegendre5()) {
-            const double x = elementStart_[e] + g.xi * h;
+        // Gauss points on each part of the element in one segment (the whole element, unless
+        // it took a sliver), where the section varies smoothly.
+        for (const SectionPoint& p : sectionQuadrature(e, gaussLegendre5())) {
+            const double x = p.x;
             const DeformationRows r = evaluateLocal(e, x);
-            const ReferenceSection s = toReferenceAxes(sectionAt(x));
+            const ReferenceSection s = toReferenceAxes(sectionAt(p));
             const Eigen::Matrix2d& D = s.bendingStiffness;
-            const double w = g.weight * h;
+            const double w = p.weight;
             // Strain energy (theory §10.2): EA u'^2 + GJ phi'^2 + kappa^T D kappa with
             // kappa = (-w'', v''), in the reference axes.
             Ke += w * (s.axialStiffness * r.du.transpose() * r.du +

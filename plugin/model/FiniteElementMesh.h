@@ -31,8 +31,32 @@ struct DeformationRows {
     DeformationRows transformed(const Eigen::MatrixXd& T) const;
 };
 
+/** A part of an element within one beam segment: the section varies linearly over it, so an
+integral of section properties over the element takes a Gauss rule on each part. */
+struct ElementPiece {
+    double start, length;
+    int segment;
+};
+
+/** A point of a Gauss rule over an element: where, its weight [m], the segment holding it. */
+struct SectionPoint {
+    double x, weight;
+    int segment;
+};
+
+/** Nodes sit at the segment boundaries, elements spread over each segment by its length,
+except where a boundary would leave a sliver (closer than kSliverFraction of an element's
+nominal length L/elements to the previous node or the tip): such a boundary gets no node, and
+the element across it integrates each segment over its own part (getPieces). An element on a
+sliver is stiffer than the rest by (nominal/sliver)^3, and the eigensolution loses that much
+precision: with stations 1e-6 m apart the lowest frequency came out 1e-6 rad/s, and an element
+1.6e-3 of the others already put it 1.5e-4 off (test_station_table_defects). Folding the sliver
+costs that element only the exactness of its cubics across a step in the properties over under
+a tenth of its length (where the properties are continuous, as between stations, nothing). */
 class FiniteElementMesh {
 public:
+    static constexpr double kSliverFraction = 0.1;
+
     FiniteElementMesh(const BeamDefinition& beam, int elements, BeamVariant variant);
 
     BeamVariant getVariant() const { return variant_; }
@@ -44,10 +68,27 @@ public:
 
     double getElementStart(int e) const { return elementStart_[e]; }
     double getElementLength(int e) const { return elementLength_[e]; }
+    /** The parts of element e in each segment it spans, in order (one part, the whole element,
+    unless a sliver segment was folded into it). */
+    const std::vector<ElementPiece>& getPieces(int e) const { return elementPieces_[e]; }
+    /** `rule` (GaussPoints on [0, 1]) on each piece of element e: integrals of section
+    properties over the element (exact where the rule is, segment by segment). */
+    template <class Rule>
+    std::vector<SectionPoint> sectionQuadrature(int e, const Rule& rule) const {
+        std::vector<SectionPoint> points;
+        for (const ElementPiece& p : elementPieces_[e])
+            for (const auto& g : rule)
+                points.push_back({p.start + g.xi * p.length, g.weight * p.length, p.segment});
+        return points;
+    }
+    /** The section at such a point, from its own segment. */
+    BeamSection sectionAt(const SectionPoint& p) const {
+        return segments_[p.segment].sectionAt(p.x - segmentStart_[p.segment]);
+    }
     /** Element containing x in [0, L] (the last one for x = L). */
     int findElement(double x) const;
-    /** The section at x in [0, L] (of the segment holding element findElement(x)), and the
-    rate at which its properties vary there (zero on a uniform segment). */
+    /** The section at x in [0, L] (at a segment boundary, the next segment's), and the rate
+    at which its properties vary there (zero on a uniform segment). */
     BeamSection sectionAt(double x) const;
     BeamSection sectionRateAt(double x) const;
 
@@ -65,6 +106,8 @@ public:
     const Eigen::MatrixXd& getStiffnessMatrix() const { return stiffness_; }
 
 private:
+    void placeElements(const BeamDefinition& beam, int elements);
+    int findSegment(double x) const;
     void assemble();
     /** Throws when the beam's frequency scales leave double precision (unit mistakes). */
     void checkFrequencyScales(const BeamDefinition& beam) const;
@@ -73,9 +116,10 @@ private:
     int dofsPerNode_;
     double length_ = 0;
     std::vector<double> elementStart_, elementLength_;
-    /** The segment each element belongs to, and where that segment starts. */
-    std::vector<BeamSegment> elementSegment_;
-    std::vector<double> elementSegmentStart_;
+    std::vector<std::vector<ElementPiece>> elementPieces_;
+    /** The beam's segments and where each starts. */
+    std::vector<BeamSegment> segments_;
+    std::vector<double> segmentStart_;
     Eigen::MatrixXd mass_, stiffness_;
 };
 

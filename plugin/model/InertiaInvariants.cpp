@@ -40,11 +40,12 @@ InertiaInvariants integrateInvariants(const FiniteElementMesh& mesh, int Ns, con
                     inv.secondMoment[i][j].noalias() += weight * X.row(i).transpose() * Y.row(j);
         }
     };
+    // The rule on each part of an element in one segment (the whole element unless it took a
+    // sliver segment): the section is smooth there.
     for (int e = 0; e < mesh.getNumElements(); ++e) {
-        const double h = mesh.getElementLength(e);
-        for (const GaussPoint& g : rule) {
-            const double dx = g.weight * h, x = mesh.getElementStart(e) + g.xi * h;
-            const ReferenceSection s = toReferenceAxes(mesh.sectionAt(x));
+        for (const SectionPoint& p : mesh.sectionQuadrature(e, rule)) {
+            const double dx = p.weight, x = p.x;
+            const ReferenceSection s = toReferenceAxes(mesh.sectionAt(p));
             // r = a + y b + z c: axis a, b = R b2, c = R b3 (theory §5.1), integrated over the
             // section with its moments about the axis (theory §10.3).
             const SectionCoefficients k = sample(x);

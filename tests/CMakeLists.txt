@@ -25,6 +25,7 @@ flexbeam_model_test(test_api_fuzz)
 flexbeam_model_test(test_blade_sections)
 flexbeam_model_test(test_higher_order_field)
 flexbeam_model_test(test_station_table_defects)
+flexbeam_model_test(test_station_table_properties)
 
 # The build must refuse -DNDEBUG (flexbeam/BuildCheck.h): compiling this object must fail.
 add_library(ndebug_must_not_compile OBJECT EXCLUDE_FROM_ALL ndebug_must_not_compile.cpp)

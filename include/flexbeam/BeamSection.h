@@ -215,8 +215,10 @@ struct BeamDefinition {
     static BeamDefinition uniform(double length, const BeamSection& section,
                                   const BeamDamping& damping = BeamDamping());
     /** A blade from stations: x strictly increasing from 0 (the root) to the tip, at least two,
-    properties varying linearly between consecutive stations. Throws std::invalid_argument
-    naming the station and the property. */
+    properties varying linearly between consecutive stations, centroid offsets within +-the
+    length (the last x). Throws std::invalid_argument naming the station and the property.
+    A station closer than a tenth of an element's length to the previous one (or to the tip)
+    gets no node of the reduction's mesh: the element across it integrates both sides. */
     static BeamDefinition fromStations(const std::vector<BeamStation>& stations,
                                        const BeamDamping& damping = BeamDamping());
     /** Stations from a plain CSV table (flexbeam/BeamStationTable.h). */

@@ -51,6 +51,12 @@ struct BeamSection {
     stiffnesses and mass must be finite and > 0, rotary inertias finite and >= 0, twist and
     offsets finite. `context` prefixes the message (e.g. "segment 2"). */
     void validate(const std::string& context = "BeamSection") const;
+    /** Throws std::invalid_argument unless both centroid offsets are within +-beamLength: a
+    mass centroid farther off the axis than the beam is long is a unit mistake (the
+    frequencies collapse as 1/offset). fromStations and the station table apply it;
+    BeamDefinition::validate, whose definition may be a piece of a beam in series, allows
+    BeamDefinition::kMaxPieces times its length. */
+    void validateCentroidOffsets(const std::string& context, double beamLength) const;
 
     /** Every property (stiffnesses, inertias, twist, offsets) of a + t (b - a). */
     static BeamSection interpolate(const BeamSection& a, const BeamSection& b, double t);
@@ -96,8 +102,10 @@ struct BeamDefinition {
     static BeamDefinition uniform(double length, const BeamSection& section,
                                   const BeamDamping& damping = BeamDamping());
     /** A blade from stations: x strictly increasing from 0 (the root) to the tip, at least two,
-    properties varying linearly between consecutive stations. Throws std::invalid_argument
-    naming the station and the property. */
+    properties varying linearly between consecutive stations, centroid offsets within +-the
+    length (the last x). Throws std::invalid_argument naming the station and the property.
+    A station closer than a tenth of an element's length to the previous one (or to the tip)
+    gets no node of the reduction's mesh: the element across it integrates both sides. */
     static BeamDefinition fromStations(const std::vector<BeamStation>& stations,
                                        const BeamDamping& damping = BeamDamping());
     /** Stations from a plain CSV table (flexbeam/BeamStationTable.h). */

@@ -62,6 +62,7 @@ flexbeam_simbody_test(test_beam_series)
 flexbeam_simbody_test(test_flexible_double_pendulum)
 flexbeam_simbody_test(test_distributed_load)
 flexbeam_simbody_test(test_linearization)
+flexbeam_simbody_test(test_solver_defects)
 
 # The installed package works for a client project outside the source tree.
 if(NOT FLEXBEAM_SANITIZE)

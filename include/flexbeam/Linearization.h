@@ -124,7 +124,10 @@ struct SteadyStateResult {
 /** Moves `state` to the nearby steady state, where every free state's derivative vanishes
 (the beams at rest relative to a hub spinning steadily, stretched and stiffened by the
 centrifugal load; or a static equilibrium): Newton's method on x' = 0 with the Jacobian A of
-SystemLinearization, Simbody's constraints projected after each step. */
+SystemLinearization, Simbody's constraints projected after each step. A step that does not
+lower the largest |dx/dt| is halved (down to 1/1024 of it); each accepted iterate lowers it,
+so when the solve fails (no step lowers it, or maxIterations reached) `state` is left at the
+best iterate and `residual` is its own. */
 SteadyStateResult solveSteadyState(const FlexibleBeamSubsystem& beams, SimTK::State& state,
                                    const SteadyStateOptions& options = SteadyStateOptions());
 

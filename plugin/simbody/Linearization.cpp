@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -128,18 +129,37 @@ SimTK::State SystemLinearization::calcModeState(const SystemMode& mode, double a
     return displaced;
 }
 
+namespace {
+
+/** The problem at `state` and its largest |dx/dt|; null where the derivative cannot be
+evaluated or is not finite there (a trial step the line search must back off from). */
+std::unique_ptr<internal::LinearizationProblem> tryProblemAt(const FlexibleBeamSubsystem& beams,
+                                                             const SimTK::State& state,
+                                                             const LinearizationOptions& options,
+                                                             double& residual) {
+    try {
+        auto problem = std::make_unique<internal::LinearizationProblem>(beams, state, options);
+        residual = problem->calcDerivative().lpNorm<Eigen::Infinity>();
+        if (std::isfinite(residual)) return problem;
+    } catch (const std::exception&) {
+    }
+    return nullptr;
+}
+
+}  // namespace
+
 SteadyStateResult solveSteadyState(const FlexibleBeamSubsystem& beams, SimTK::State& state,
                                    const SteadyStateOptions& options) {
     options.validate();
     const SimTK::MultibodySystem& system = beams.getMultibodySystem();
     SteadyStateResult result;
+    auto problem = std::make_unique<internal::LinearizationProblem>(beams, state, options.linearization);
+    state = problem->getState();
+    Eigen::VectorXd f = problem->calcDerivative();
+    result.residual = f.lpNorm<Eigen::Infinity>();
+    if (!std::isfinite(result.residual))
+        throw std::runtime_error("solveSteadyState: the state derivative is not finite");
     for (result.iterations = 0;; ++result.iterations) {
-        const internal::LinearizationProblem problem(beams, state, options.linearization);
-        state = problem.getState();
-        const Eigen::VectorXd f = problem.calcDerivative();
-        result.residual = f.lpNorm<Eigen::Infinity>();
-        if (!std::isfinite(result.residual))
-            throw std::runtime_error("solveSteadyState: the state derivative is not finite");
         if (result.residual <= options.tolerance) {
             result.converged = true;
             return result;
@@ -147,14 +167,34 @@ SteadyStateResult solveSteadyState(const FlexibleBeamSubsystem& beams, SimTK::St
         if (result.iterations == options.maxIterations) return result;
         // Newton on the tangent space; the least-squares solve also takes the step when A is
         // singular (a conserved quantity, a neutral rigid motion).
-        const Eigen::MatrixXd T = problem.calcTangentBasis();
-        const Eigen::MatrixXd A = calcTangentStateMatrix(problem, T);
+        const Eigen::MatrixXd T = problem->calcTangentBasis();
+        const Eigen::MatrixXd A = calcTangentStateMatrix(*problem, T);
         const Eigen::VectorXd step = A.completeOrthogonalDecomposition().solve(T.transpose() * f);
-        problem.setFreeValues(state, problem.getFreeValues(state) - T * step);
-        if (state.getNQErr() + state.getNUErr() > 0) {
-            system.realize(state, SimTK::Stage::Time);
-            system.project(state, 1e-12);
+        // Backtracking on the largest |dx/dt|: where Newton's linear model holds, a fraction t
+        // of the step leaves (1 - t) of the residual, so a trial that does not lower it is
+        // outside that region (or the model has no steady state there). Each accepted iterate
+        // lowers the residual, so a failed solve leaves the state at its best iterate.
+        const Eigen::VectorXd values = problem->getFreeValues(state);
+        std::unique_ptr<internal::LinearizationProblem> next;
+        double trialResidual = 0;
+        for (double t = 1; t >= 1.0 / 1024; t *= 0.5) {
+            SimTK::State trial = state;
+            problem->setFreeValues(trial, values - t * (T * step));
+            if (trial.getNQErr() + trial.getNUErr() > 0) {
+                system.realize(trial, SimTK::Stage::Time);
+                system.project(trial, 1e-12);
+            }
+            next = tryProblemAt(beams, trial, options.linearization, trialResidual);
+            if (next && (trialResidual <= (1 - 1e-4 * t) * result.residual ||
+                         trialResidual <= options.tolerance))
+                break;
+            next.reset();
         }
+        if (!next) return result;  // no step lowers the residual: stay at the best iterate
+        problem = std::move(next);
+        state = problem->getState();
+        f = problem->calcDerivative();
+        result.residual = trialResidual;
     }
 }
 

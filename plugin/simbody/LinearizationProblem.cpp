@@ -23,20 +23,45 @@ bool hasGivenMotion(const SimTK::MobilizedBody& body, const SimTK::State& state)
            body.getUDotMotionMethod(state) != SimTK::Motion::Free;
 }
 
+/** Simbody 3.7 can carry a lazy cache entry over to a copied State as current although the
+copy's q changed since it was computed: an entry is current while its depends-on stage's
+version equals the one it recorded, and a copy's stage versions are not unique to it, so a
+chain of copies with q changed in between (solveSteadyState's iterates and trial steps) meets
+the recorded version again. Force::Gravity keeps its body forces so: the residual and the
+steps were those of the starting configuration at every iterate (issue #29). Its own
+invalidation sets the recorded version to 0, which no stage ever has. */
+void forgetGravityForces(const SimTK::MultibodySystem& system, const SimTK::State& state) {
+    for (SimTK::SubsystemIndex i(0); i < system.getNumSubsystems(); ++i) {
+        const SimTK::Subsystem& sub = system.getSubsystem(i);
+        // Simbody 3.7's GeneralForceSubsystem::isInstanceOf() accepts any force subsystem
+        // (FlexibleBeamSubsystem::Guts::findGravityForces): recognized by name as well.
+        if (!SimTK::ForceSubsystem::isInstanceOf(sub) ||
+            std::string(sub.getName()) != "GeneralForceSubsystem")
+            continue;
+        const auto& forces =
+            SimTK::GeneralForceSubsystem::downcast(SimTK::ForceSubsystem::downcast(sub));
+        for (SimTK::ForceIndex f(0); f < forces.getNumForces(); ++f)
+            if (SimTK::Force::Gravity::isInstanceOf(forces.getForce(f)))
+                SimTK::Force::Gravity::downcast(forces.getForce(f)).invalidateForceCache(state);
+    }
+}
+
 }  // namespace
 
 LinearizationProblem::LinearizationProblem(const FlexibleBeamSubsystem& beams,
                                            const SimTK::State& state,
                                            const LinearizationOptions& options)
-    : beams_(beams), system_(beams.getMultibodySystem()), options_(options), base_(state) {
+    : beams_(beams), system_(beams.getMultibodySystem()), options_(options) {
     options_.validate();
-    if (base_.getSystemStage() < Stage::Topology ||
-        base_.getSystemTopologyStageVersion() != system_.getSystemTopologyCacheVersion() ||
-        base_.getNumSubsystems() != system_.getNumSubsystems() ||
-        base_.getNY() != system_.getDefaultState().getNY())
+    if (state.getSystemStage() < Stage::Topology ||
+        state.getSystemTopologyStageVersion() != system_.getSystemTopologyCacheVersion() ||
+        state.getNumSubsystems() != system_.getNumSubsystems() ||
+        state.getNY() != system_.getDefaultState().getNY())
         throw std::invalid_argument(
             "SystemLinearization: the state is not a state of the beams' MultibodySystem; "
             "pass a state made by its realizeTopology()");
+    base_ = state;
+    forgetGravityForces(system_, base_);
     system_.realize(base_, Stage::Time);
     system_.prescribe(base_);
     system_.realize(base_, Stage::Acceleration);
@@ -97,6 +122,7 @@ const SimTK::State& LinearizationProblem::displaced(const Eigen::VectorXd& dy,
                                                     SimTK::Stage stage) const {
     work_.updY() = base_.getY();
     setFreeValues(work_, getFreeValues(base_) + dy);
+    forgetGravityForces(system_, work_);  // a copy of base_ (see there)
     system_.realize(work_, stage);
     return work_;
 }

@@ -10,9 +10,12 @@
 #include <Simbody.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "SimbodyTestSupport.h"
+#include "flexbeam/FlexibleBeam.h"
 #include "flexbeam/Linearization.h"
 
 namespace flexbeam {
@@ -112,6 +115,107 @@ TEST(SteadyStateDefects, FailedSolveLeavesTheStateAtItsBestIterate) {
     EXPECT_NEAR(r.residual, pendulumResidual(p, p.state), 1e-12 * start);
     EXPECT_GT(p.pin.getOneQ(p.state, 0), 0.1 - 1e-12);  // went towards pi/2, not past pi
     EXPECT_LT(p.pin.getOneQ(p.state, 0), 3.15);
+}
+
+/** The vibration frequencies of a clamped spatial beam on a hub spinning steadily (the
+centrifugal prestress makes the derivative's terms much larger than its differences). */
+std::vector<double> spinningBeamFrequencies(double stateStep, double* disagreement = nullptr) {
+    test::BeamTestSystem s;
+    ReductionOptions o;
+    o.elements = 6, o.normalModes = 3;
+    const ReducedBeam model(1.0, test::softSection(1), o);
+    MobilizedBody::Pin hub(s.matter.Ground(), Transform(),
+                           Body::Rigid(MassProperties(1, Vec3(0), Inertia(1))), Transform());
+    Motion::Steady(hub, 8);
+    FlexibleBeam beam(s.beams, hub, Transform(), model);
+    State state = s.system.realizeTopology();
+    EXPECT_TRUE(solveSteadyState(s.beams, state).converged);
+    LinearizationOptions options;
+    options.stateStep = stateStep;
+    const SystemLinearization linear(s.beams, state, options);
+    if (disagreement) *disagreement = linear.getStepDisagreement();
+    std::vector<double> frequencies;
+    for (const SystemMode& m : linear.getVibrationModes()) frequencies.push_back(m.frequency);
+    return frequencies;
+}
+
+std::string stepError(double stateStep) {
+    LinearizationOptions options;
+    options.stateStep = stateStep;
+    try {
+        options.validate();
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "no exception";
+}
+
+TEST(LinearizationStepDefects, StepsThatGiveWrongFrequenciesAreRefused) {
+    // 1e-2 gave 6 % and 20 % low frequencies, 5e-324 4 % high ones (issue #29).
+    for (double step : {1e-2, 1e-4, 5e-324, 1e-9}) {
+        const std::string message = stepError(step);
+        EXPECT_NE(message.find("stateStep must be in [1e-08, 1e-05]"), std::string::npos)
+            << step << ": " << message;
+        EXPECT_NE(message.find("; got "), std::string::npos) << message;
+    }
+    EXPECT_EQ(stepError(1e-8), "no exception");
+    EXPECT_EQ(stepError(1e-5), "no exception");
+}
+
+TEST(LinearizationStepDefects, TheRangesEndsGiveTheDefaultsFrequencies) {
+    double disagreement = 1;
+    const std::vector<double> reference = spinningBeamFrequencies(1e-6, &disagreement);
+    EXPECT_LT(disagreement, SystemLinearization::kStepDisagreementLimit);
+    ASSERT_GE(reference.size(), 4u);
+    for (double step : {LinearizationOptions::kMinStateStep, LinearizationOptions::kMaxStateStep}) {
+        const std::vector<double> f = spinningBeamFrequencies(step, &disagreement);
+        EXPECT_LT(disagreement, SystemLinearization::kStepDisagreementLimit) << step;
+        ASSERT_EQ(f.size(), reference.size()) << step;
+        for (std::size_t i = 0; i < f.size(); ++i)
+            EXPECT_NEAR(f[i] / reference[i], 1, 1e-7) << "step " << step << " mode " << i;
+    }
+}
+
+/** A slider on a spring whose force, -k l sin(q / l), turns on the scale l = 2e-5 m: central
+differences of step 1e-6 (and 2e-6) see its curvature, (h / l)^2 / 2 = 1.25e-3. */
+class WigglySpring : public Force::Custom::Implementation {
+public:
+    explicit WigglySpring(const MobilizedBody& body) : body_(body) {}
+    void calcForce(const State& state, Vector_<SpatialVec>&, Vector_<Vec3>&,
+                   Vector& mobilityForces) const override {
+        body_.applyOneMobilityForce(state, 0, -kK * kL * std::sin(body_.getOneQ(state, 0) / kL),
+                                    mobilityForces);
+    }
+    Real calcPotentialEnergy(const State& state) const override {
+        return kK * kL * kL * (1 - std::cos(body_.getOneQ(state, 0) / kL));
+    }
+    static constexpr double kK = 100, kL = 2e-5;
+
+private:
+    MobilizedBody body_;
+};
+
+TEST(LinearizationStepDefects, DisagreeingStepsAreSaidOnStderr) {
+    test::BeamTestSystem s;
+    MobilizedBody::Slider slider(s.matter.Ground(), Transform(),
+                                 Body::Rigid(MassProperties(1, Vec3(0), Inertia(1))), Transform());
+    Force::Custom(s.forces, new WigglySpring(slider));
+    State state = s.system.realizeTopology();
+    testing::internal::CaptureStderr();
+    const SystemLinearization linear(s.beams, state);
+    const std::string said = testing::internal::GetCapturedStderr();
+    EXPECT_NEAR(linear.getStepDisagreement(), 1.25e-3, 1e-4);
+    EXPECT_NE(said.find("FlexBeam warning: SystemLinearization"), std::string::npos) << said;
+    EXPECT_NE(said.find("stateStep"), std::string::npos) << said;
+    // With a step well below the spring's scale the two agree, and nothing is said.
+    LinearizationOptions fine;
+    fine.stateStep = 1e-8;
+    testing::internal::CaptureStderr();
+    const SystemLinearization good(s.beams, state, fine);
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+    EXPECT_LT(good.getStepDisagreement(), SystemLinearization::kStepDisagreementLimit);
+    ASSERT_EQ(good.getVibrationModes().size(), 1u);
+    EXPECT_NEAR(good.getVibrationModes()[0].frequency, 10, 1e-6);  // sqrt(k / m)
 }
 
 }  // namespace

@@ -24,7 +24,9 @@ first order, so a ball-jointed pendulum built from a Free body has 6 states, not
 
 Method: central differences of the state derivative, one pair of evaluations per free state,
 with step `stateStep` (scaled by the state's magnitude when that exceeds 1); the truncation
-error is O(step^2) relative, about 1e-12 at the default. The system must be autonomous about
+error is O(step^2) relative, about 1e-12 at the default. The step is refused outside
+[1e-8, 1e-5], and SystemLinearization checks it by differencing again with twice the step,
+warning on stderr when the two disagree (LinearizationOptions::checkStep). The system must be autonomous about
 the state (forces that do not depend on time, or depend on it slowly): the linearization is
 that of the instant `state.getTime()`.
 
@@ -46,9 +48,18 @@ that of the instant `state.getTime()`.
 namespace flexbeam {
 
 struct LinearizationOptions {
+    /** The range of stateStep: the truncation error of the differences grows as step^2 (at
+    1e-2 a beam's frequencies were 6 % and 20 % low), their round-off as 1/step (5e-324 gave
+    4 % high); within it the frequencies of the tests' beams agree with the default's to 1e-7. */
+    static constexpr double kMinStateStep = 1e-8, kMaxStateStep = 1e-5;
     /** Central-difference step per unit state; the step of a state of magnitude |y| > 1 is
-    stateStep |y|. Must be in (0, 1e-2]. */
+    stateStep |y|. Must be in [kMinStateStep, kMaxStateStep]. */
     double stateStep = 1e-6;
+    /** SystemLinearization differences a second time with twice the step and warns on stderr
+    when the two state matrices disagree (SystemLinearization::getStepDisagreement): the state
+    derivative is not smooth on the scale of the step. Doubles the cost; a sweep that has
+    checked its system may turn it off. */
+    bool checkStep = true;
     /** Coordinates left out with nothing depending on them, e.g. a free hub's angle (its rate
     stays a state). */
     std::vector<SimTK::QIndex> cyclicCoordinates;
@@ -86,6 +97,12 @@ public:
     const Eigen::MatrixXd& getTangentBasis() const;
     /** Indices into the State's Y of the free states. */
     const std::vector<SimTK::SystemYIndex>& getFreeStates() const;
+    /** The largest difference between the state matrix and the one differenced with twice
+    the step, column by column relative to the column's largest entry (at least 1e-9 of A's):
+    the differences' error is about a third of it. 0 when LinearizationOptions::checkStep is
+    off. Above kStepDisagreementLimit the constructor warns on stderr. */
+    double getStepDisagreement() const { return stepDisagreement_; }
+    static constexpr double kStepDisagreementLimit = 1e-6;
     /** The state linearized about (realized to Acceleration). */
     const SimTK::State& getState() const;
     const FlexibleBeamSubsystem& getBeamSubsystem() const;
@@ -105,6 +122,7 @@ private:
     std::vector<SimTK::SystemYIndex> free_;
     Eigen::MatrixXd T_, A_;
     std::vector<SystemMode> modes_;
+    double stepDisagreement_ = 0;
     const FlexibleBeamSubsystem* beams_;
 };
 

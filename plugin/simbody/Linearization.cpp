@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -12,10 +13,12 @@
 namespace flexbeam {
 
 void LinearizationOptions::validate() const {
-    if (!(stateStep > 0 && stateStep <= 1e-2))
+    if (!(stateStep >= kMinStateStep && stateStep <= kMaxStateStep))
         throw std::invalid_argument(
-            "LinearizationOptions.stateStep must be in (0, 1e-2] (central differences of the "
-            "state derivative; 1e-6 is the default); got " + toText(stateStep));
+            "LinearizationOptions.stateStep must be in [" + toText(kMinStateStep) + ", " +
+            toText(kMaxStateStep) + "] (central differences of the state derivative: larger "
+            "steps err by their truncation, smaller by round-off; 1e-6 is the default); got " +
+            toText(stateStep));
 }
 
 void SteadyStateOptions::validate() const {
@@ -43,6 +46,20 @@ Eigen::MatrixXd calcTangentStateMatrix(const internal::LinearizationProblem& pro
             "SystemLinearization: the state derivative is not finite near the state "
             "(a state outside the model's range, or NaN in q, u or Z)");
     return A;
+}
+
+/** The largest column-wise difference of two differenced state matrices, relative to the
+column's largest entry of `A` (at least 1e-9 of A's largest, so that a column of zeros or of
+round-off does not count). */
+double calcStepDisagreement(const Eigen::MatrixXd& A, const Eigen::MatrixXd& coarse) {
+    const double floor = 1e-9 * A.lpNorm<Eigen::Infinity>();
+    double largest = 0;
+    for (Eigen::Index j = 0; j < A.cols(); ++j) {
+        const double scale = std::max(A.col(j).lpNorm<Eigen::Infinity>(), floor);
+        if (scale > 0)
+            largest = std::max(largest, (A.col(j) - coarse.col(j)).lpNorm<Eigen::Infinity>() / scale);
+    }
+    return largest;
 }
 
 SystemMode makeMode(std::complex<double> eigenvalue, const Eigen::VectorXcd& shapeOverY) {
@@ -73,6 +90,22 @@ SystemLinearization::SystemLinearization(const FlexibleBeamSubsystem& beams,
     free_ = problem.getFreeStates();
     const Eigen::MatrixXd tangent = problem.calcTangentBasis();
     A_ = calcTangentStateMatrix(problem, tangent);
+    if (options.checkStep) {
+        LinearizationOptions doubled = options;
+        doubled.stateStep = 2 * options.stateStep;  // within reach of the range's top: checked
+        doubled.checkStep = false;                  // by the problem only when it is the user's
+        const internal::LinearizationProblem coarse(beams, state, doubled, /*validate*/ false);
+        stepDisagreement_ = calcStepDisagreement(A_, calcTangentStateMatrix(coarse, tangent));
+        if (stepDisagreement_ > kStepDisagreementLimit)
+            std::cerr << "FlexBeam warning: SystemLinearization: the state matrix differenced "
+                         "with stateStep " << options.stateStep << " and with twice it differ by "
+                      << stepDisagreement_ << " (relative, the largest column), more than "
+                      << kStepDisagreementLimit << ": the state derivative is not smooth on the "
+                         "scale of the step, so frequencies and damping ratios may be wrong. "
+                         "Try a smaller LinearizationOptions::stateStep (within ["
+                      << LinearizationOptions::kMinStateStep << ", "
+                      << LinearizationOptions::kMaxStateStep << "]).\n";
+    }
     T_ = Eigen::MatrixXd::Zero(state_.getNY(), tangent.cols());
     for (std::size_t i = 0; i < free_.size(); ++i) T_.row(free_[i]) = tangent.row(i);
 

@@ -50,9 +50,9 @@ void forgetGravityForces(const SimTK::MultibodySystem& system, const SimTK::Stat
 
 LinearizationProblem::LinearizationProblem(const FlexibleBeamSubsystem& beams,
                                            const SimTK::State& state,
-                                           const LinearizationOptions& options)
+                                           const LinearizationOptions& options, bool validate)
     : beams_(beams), system_(beams.getMultibodySystem()), options_(options) {
-    options_.validate();
+    if (validate) options_.validate();
     if (state.getSystemStage() < Stage::Topology ||
         state.getSystemTopologyStageVersion() != system_.getSystemTopologyCacheVersion() ||
         state.getNumSubsystems() != system_.getNumSubsystems() ||

@@ -19,9 +19,11 @@ namespace internal {
 
 class LinearizationProblem {
 public:
-    /** Copies `state`, prescribes it and realizes it to Acceleration. */
+    /** Copies `state`, prescribes it and realizes it to Acceleration. `validate` false: the
+    options were validated by the caller, which may then double their step (the check of
+    SystemLinearization). */
     LinearizationProblem(const FlexibleBeamSubsystem& beams, const SimTK::State& state,
-                         const LinearizationOptions& options);
+                         const LinearizationOptions& options, bool validate = true);
 
     const SimTK::State& getState() const { return base_; }
     const std::vector<SimTK::SystemYIndex>& getFreeStates() const { return free_; }

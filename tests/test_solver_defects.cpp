@@ -1,9 +1,11 @@
 // Defects of the steady-state, statics and linearization solvers (issue #29):
-//  - solveSteadyState on a rigid pendulum under Force::Gravity converges quadratically to the
-//    hanging state, and a failed solve leaves the state at its best iterate, not far away;
-//  - statics says when the equilibrium it found is unstable or beyond the model's validity
-//    range;
-//  - SystemLinearization refuses difference steps that give wrong frequencies.
+//  - solveSteadyState converges quadratically on a rigid pendulum under Force::Gravity (whose
+//    cached forces went stale in the solver's copied states) and on one carrying a beam, and a
+//    failed solve leaves the state at its best iterate, not far away;
+//  - statics says (result and stderr) when the equilibrium it reached is unstable (a beam held
+//    straight past buckling) or beyond the model's validity range;
+//  - SystemLinearization refuses difference steps that give wrong frequencies, and warns when
+//    differences with the step and twice it disagree.
 
 #include <gtest/gtest.h>
 
@@ -17,6 +19,8 @@
 #include "SimbodyTestSupport.h"
 #include "flexbeam/FlexibleBeam.h"
 #include "flexbeam/Linearization.h"
+#include "flexbeam/StaticEquilibrium.h"
+#include "TestBeams.h"
 
 namespace flexbeam {
 namespace {
@@ -115,6 +119,91 @@ TEST(SteadyStateDefects, FailedSolveLeavesTheStateAtItsBestIterate) {
     EXPECT_NEAR(r.residual, pendulumResidual(p, p.state), 1e-12 * start);
     EXPECT_GT(p.pin.getOneQ(p.state, 0), 0.1 - 1e-12);  // went towards pi/2, not past pi
     EXPECT_LT(p.pin.getOneQ(p.state, 0), 3.15);
+}
+
+/** A 1 m spatial beam of test::distinctSection() clamped to Ground along x, a dead force at
+its tip; its Euler buckling load is pi^2 EI2 / (4 L^2) = 3.7 kN. */
+struct TipLoadedBeam : test::BeamTestSystem {
+    TipLoadedBeam()
+        : model(1.0, test::distinctSection(), reduction()),
+          beam(beams, matter.updGround(), Transform(), model) {
+        state = system.realizeTopology();
+        system.realizeModel(state);
+    }
+    static ReductionOptions reduction() {
+        ReductionOptions o;
+        o.elements = 6, o.normalModes = 2;
+        return o;
+    }
+    /** Solves under `force` at the tip, capturing stderr into `said`. */
+    StaticEquilibriumResult solve(const Vec3& force, std::string& said) {
+        testing::internal::CaptureStderr();
+        const StaticEquilibriumResult r =
+            solveStaticEquilibrium(beams, state, {{beam.getTipBody(), Vec3(0), force}});
+        said = testing::internal::GetCapturedStderr();
+        return r;
+    }
+    ReducedBeam model;
+    FlexibleBeam beam;
+    State state;
+};
+
+TEST(StaticsDefects, AnUnstableEquilibriumIsSaidSo) {
+    // 1e5 N along the axis, 27 times the buckling load: the straight beam is an equilibrium,
+    // and Newton from it stays there, but bending lowers the energy.
+    TipLoadedBeam t;
+    std::string said;
+    const StaticEquilibriumResult r = t.solve(Vec3(-1e5, 0, 0), said);
+    EXPECT_TRUE(r.converged) << r.residual;
+    EXPECT_FALSE(r.stable);
+    EXPECT_LT(r.lowestStiffness, 0);
+    EXPECT_TRUE(r.withinValidityRange);  // straight
+    EXPECT_NE(said.find("FlexBeam warning: solveStaticEquilibrium: the equilibrium reached is "
+                        "unstable"), std::string::npos) << said;
+}
+
+TEST(StaticsDefects, AStableEquilibriumWithinTheRangeSaysNothing) {
+    // Tension and a small lateral load: about 0.02 rad at the tip.
+    TipLoadedBeam t;
+    std::string said;
+    const StaticEquilibriumResult r = t.solve(Vec3(1e3, 0, 50), said);
+    ASSERT_TRUE(r.converged) << r.residual;
+    EXPECT_TRUE(r.stable);
+    EXPECT_GT(r.lowestStiffness, 0);
+    EXPECT_TRUE(r.withinValidityRange);
+    EXPECT_GT(r.largestTipRotation, 1e-3);
+    EXPECT_LT(r.largestTipRotation, FlexibleBeam::kMaxTipRotation);
+    t.system.realize(t.state, Stage::Position);
+    EXPECT_DOUBLE_EQ(r.largestTipRotation, t.beam.calcTipRotation(t.state));
+    EXPECT_EQ(said, "");
+}
+
+TEST(StaticsDefects, AnEquilibriumBeyondTheValidityRangeIsSaidSo) {
+    // 1.2 kN across the tip bends it by about P L^2 / (2 EI2) = 0.4 rad, past the 0.3 rad range.
+    TipLoadedBeam t;
+    std::string said;
+    const StaticEquilibriumResult r = t.solve(Vec3(0, 0, 1.2e3), said);
+    ASSERT_TRUE(r.converged) << r.residual;
+    EXPECT_TRUE(r.stable);
+    EXPECT_FALSE(r.withinValidityRange);
+    EXPECT_GT(r.largestTipRotation, FlexibleBeam::kMaxTipRotation);
+    EXPECT_NE(said.find("beyond the second-order model's validity range"), std::string::npos)
+        << said;
+}
+
+TEST(StaticsDefects, ARunawayPastBucklingIsSaidSo) {
+    // 1e4 N along the axis (2.7 times the buckling load) and 10 N across: the second-order
+    // model's energy falls without bound as the beam bends, so there is no equilibrium to find,
+    // and the solver ends where it stops, the tip rotated by orders of magnitude more than the
+    // model can represent. (Issue #29's 5e4 N case reported such an end converged, the tip at
+    // x = -82 m rotated 18.6 rad, saying nothing.)
+    TipLoadedBeam t;
+    std::string said;
+    const StaticEquilibriumResult r = t.solve(Vec3(-1e4, 0, 10), said);
+    EXPECT_FALSE(r.withinValidityRange);
+    EXPECT_GT(r.largestTipRotation, 1);
+    EXPECT_NE(said.find("beyond the second-order model's validity range"), std::string::npos)
+        << said;
 }
 
 /** The vibration frequencies of a clamped spatial beam on a hub spinning steadily (the

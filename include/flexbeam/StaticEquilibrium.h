@@ -50,13 +50,29 @@ struct StaticEquilibriumOptions {
 };
 
 struct StaticEquilibriumResult {
-    bool converged = false;
+    bool converged = false;  ///< the force criterion alone: an equilibrium, stable or not
     int iterations = 0;
     double residual = 0;  ///< largest generalized force left
     double energy = 0;
+    /** No direction of the free coordinates (every independent q, the beams' modes) lowers the
+    energy to second order at the end point: the Hessian's smallest eigenvalue is at least
+    -1e-8 times its largest magnitude (neutral directions, e.g. a free rotation, count as
+    stable). False at a saddle or maximum: a beam compressed past buckling and held straight,
+    a pendulum upside down; Newton stops there if it starts there (the force has no component
+    that would leave it), and the stable equilibrium is elsewhere: start from a disturbed
+    configuration. Said on stderr when false. */
+    bool stable = false;
+    double lowestStiffness = 0;  ///< the Hessian's smallest eigenvalue (the coordinates' units)
+    /** Every beam's tip rotation at the end point is within FlexibleBeam::kMaxTipRotation;
+    beyond it the second-order model, and so the equilibrium, is not accurate (put more beams
+    in series). Said on stderr when false. */
+    bool withinValidityRange = true;
+    double largestTipRotation = 0;  ///< the largest beam tip rotation |vartheta(L)| [rad]
 };
 
-/** Moves `state` (its q and the beams' modes) to the nearest stable equilibrium. */
+/** Moves `state` (its q and the beams' modes) to the equilibrium Newton's method reaches from
+it: the nearest stable one unless the result says otherwise (`stable`,
+`withinValidityRange`). */
 StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beams,
                                                SimTK::State& state,
                                                const std::vector<DeadForce>& forces,

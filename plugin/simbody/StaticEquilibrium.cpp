@@ -2,11 +2,14 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
+#include "BeamElement.h"
 #include "InputBounds.h"
 #include "NumberText.h"
 #include "StaticsProblem.h"
@@ -14,6 +17,62 @@
 #include "flexbeam/ReducedBeam.h"
 
 namespace flexbeam {
+
+namespace {
+
+/** stable and lowestStiffness from the Hessian at x, the solver's own (the same step). A
+gradient that is not finite there leaves them false and 0. */
+void checkStability(internal::StaticsProblem& problem, const Eigen::VectorXd& x,
+                    double hessianStep, StaticEquilibriumResult& result) {
+    if (!problem.gradient(x).allFinite()) return;
+    const Eigen::MatrixXd H = problem.hessian(x, hessianStep);
+    if (!H.allFinite()) return;
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(H, Eigen::EigenvaluesOnly);
+    if (eigen.info() != Eigen::Success) return;
+    const Eigen::VectorXd& lambda = eigen.eigenvalues();  // ascending
+    result.lowestStiffness = lambda(0);
+    // The difference Hessian errs by about 1e-10 of its largest entry (docs/simbody.md §5):
+    // neutral directions must not read as unstable.
+    result.stable = lambda(0) >= -1e-8 * lambda.cwiseAbs().maxCoeff();
+    if (!result.stable)
+        std::cerr << "FlexBeam warning: solveStaticEquilibrium: the equilibrium reached is "
+                     "unstable: the energy's Hessian has the eigenvalue "
+                  << lambda(0) << " (its largest " << lambda(lambda.size() - 1)
+                  << "), so a small disturbance leaves it (a beam compressed past buckling and "
+                     "held straight, a pendulum upside down). Newton stays at it when it starts "
+                     "there; start from a disturbed configuration (a small lateral load or "
+                     "deflection) to reach a stable one. StaticEquilibriumResult::stable is "
+                     "false.\n";
+}
+
+/** withinValidityRange and largestTipRotation from every beam at the state (Position). */
+void checkValidityRange(const FlexibleBeamSubsystem& beams, const SimTK::State& state,
+                        StaticEquilibriumResult& result) {
+    const auto& guts = internal::SubsystemAccess::getGuts(beams);
+    for (internal::FlexibleElementIndex e(0); e < guts.getNumElements(); ++e) {
+        const auto* beam = dynamic_cast<const internal::BeamElement*>(&guts.getElement(e));
+        if (!beam) continue;  // not a beam: no tip rotation to check
+        double rotation = std::numeric_limits<double>::infinity();  // a tip map not inverted
+        try {
+            rotation = beam->calcTipRotation(
+                beam->calcElastic(state, guts.getElementZ(state, e), SimTK::Stage::Position).q);
+        } catch (const std::exception&) {
+        }
+        result.largestTipRotation = std::max(result.largestTipRotation, rotation);
+        if (rotation <= ReducedBeam::kMaxTipRotation) continue;
+        result.withinValidityRange = false;
+        std::cerr << "FlexBeam warning: solveStaticEquilibrium: " << beam->describe()
+                  << ": its tip section is rotated " << rotation
+                  << " rad relative to its root frame at the equilibrium reached, beyond the "
+                     "second-order model's validity range ("
+                  << ReducedBeam::kMaxTipRotation
+                  << " rad): the equilibrium is not accurate (or not one of the real beam). Put "
+                     "more beams in series (FlexibleBeamSeries). "
+                     "StaticEquilibriumResult::withinValidityRange is false.\n";
+    }
+}
+
+}  // namespace
 
 StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beams, SimTK::State& state,
                                                const std::vector<DeadForce>& forces,
@@ -129,7 +188,9 @@ StaticEquilibriumResult solveStaticEquilibrium(const FlexibleBeamSubsystem& beam
             break;
         }
     }
+    checkStability(problem, x, hessianStep, result);
     result.energy = problem.energy(x);  // leaves the state at x, realized to Velocity
+    checkValidityRange(beams, state, result);
     return result;
 }
 

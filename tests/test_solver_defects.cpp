@@ -1,7 +1,8 @@
 // Defects of the steady-state, statics and linearization solvers (issue #29):
-//  - solveSteadyState converges quadratically on a rigid pendulum under Force::Gravity (whose
-//    cached forces went stale in the solver's copied states) and on one carrying a beam, and a
-//    failed solve leaves the state at its best iterate, not far away;
+//  - solveSteadyState converges quadratically on a rigid pendulum under Force::Gravity and on
+//    one carrying a beam (Force::Gravity's forces and a beam's elastic coordinates went stale
+//    in the solver's copies of states), it does not take a copied state with a moved tip for
+//    steady, and a failed solve leaves the state at its best iterate, not far away;
 //  - statics says (result and stderr) when the equilibrium it reached is unstable (a beam held
 //    straight past buckling) or beyond the model's validity range;
 //  - SystemLinearization refuses difference steps that give wrong frequencies, and warns when
@@ -96,6 +97,26 @@ TEST(SteadyStateDefects, PendulumCarryingABeamConvergesQuadratically) {
     EXPECT_LE(h.size(), 8u);
     EXPECT_LE(h.back(), 1e-10);
     expectQuadratic(h, 1);
+}
+
+TEST(SteadyStateDefects, ACopiedStateWithAMovedTipIsNotTakenForSteady) {
+    // Simbody 3.7 copies a State's lazy cache entries as current when the source's q changed
+    // since it was last realized: the copy the solver makes kept the beam's elastic
+    // coordinates of the undeformed beam, a zero derivative, and "converged" at once.
+    test::BeamTestSystem s;
+    ReductionOptions o;
+    o.elements = 6, o.normalModes = 2;
+    const ReducedBeam model(1.0, test::softSection(1), o);
+    FlexibleBeam beam(s.beams, s.matter.updGround(), Transform(), model);
+    State rest = s.system.realizeTopology();
+    s.system.realize(rest, Stage::Acceleration);
+    State moved = rest;  // a copy, then its tip moved 1 cm along b3 (the modes unchanged)
+    const int tipQ = beam.getTipBody().getFirstQIndex(moved);
+    moved.updQ()[tipQ + 5] = 0.01;
+    const SteadyStateResult r = solveSteadyState(s.beams, moved);
+    EXPECT_TRUE(r.converged);
+    EXPECT_GE(r.iterations, 1);
+    EXPECT_NEAR(moved.getQ()[tipQ + 5], 0, 1e-9);  // back to the undeformed beam
 }
 
 /** The largest |dx/dt| of the pendulum's two states. */

@@ -211,7 +211,7 @@ SteadyStateResult solveSteadyState(const FlexibleBeamSubsystem& beams, SimTK::St
         std::unique_ptr<internal::LinearizationProblem> next;
         double trialResidual = 0;
         for (double t = 1; t >= 1.0 / 1024; t *= 0.5) {
-            SimTK::State trial = state;
+            SimTK::State trial = problem->getState();  // realized: a copy it is safe to make
             problem->setFreeValues(trial, values - t * (T * step));
             if (trial.getNQErr() + trial.getNUErr() > 0) {
                 system.realize(trial, SimTK::Stage::Time);

@@ -23,29 +23,6 @@ bool hasGivenMotion(const SimTK::MobilizedBody& body, const SimTK::State& state)
            body.getUDotMotionMethod(state) != SimTK::Motion::Free;
 }
 
-/** Simbody 3.7 can carry a lazy cache entry over to a copied State as current although the
-copy's q changed since it was computed: an entry is current while its depends-on stage's
-version equals the one it recorded, and a copy's stage versions are not unique to it, so a
-chain of copies with q changed in between (solveSteadyState's iterates and trial steps) meets
-the recorded version again. Force::Gravity keeps its body forces so: the residual and the
-steps were those of the starting configuration at every iterate (issue #29). Its own
-invalidation sets the recorded version to 0, which no stage ever has. */
-void forgetGravityForces(const SimTK::MultibodySystem& system, const SimTK::State& state) {
-    for (SimTK::SubsystemIndex i(0); i < system.getNumSubsystems(); ++i) {
-        const SimTK::Subsystem& sub = system.getSubsystem(i);
-        // Simbody 3.7's GeneralForceSubsystem::isInstanceOf() accepts any force subsystem
-        // (FlexibleBeamSubsystem::Guts::findGravityForces): recognized by name as well.
-        if (!SimTK::ForceSubsystem::isInstanceOf(sub) ||
-            std::string(sub.getName()) != "GeneralForceSubsystem")
-            continue;
-        const auto& forces =
-            SimTK::GeneralForceSubsystem::downcast(SimTK::ForceSubsystem::downcast(sub));
-        for (SimTK::ForceIndex f(0); f < forces.getNumForces(); ++f)
-            if (SimTK::Force::Gravity::isInstanceOf(forces.getForce(f)))
-                SimTK::Force::Gravity::downcast(forces.getForce(f)).invalidateForceCache(state);
-    }
-}
-
 }  // namespace
 
 LinearizationProblem::LinearizationProblem(const FlexibleBeamSubsystem& beams,
@@ -60,8 +37,16 @@ LinearizationProblem::LinearizationProblem(const FlexibleBeamSubsystem& beams,
         throw std::invalid_argument(
             "SystemLinearization: the state is not a state of the beams' MultibodySystem; "
             "pass a state made by its realizeTopology()");
+    // Simbody 3.7 (PerSubsystemInfo::copyFrom) copies lazy cache entries with the versions
+    // they were computed at, but a stage above the source's current one keeps the copy's own
+    // version (1 in a new State): a source whose q changed since it was last realized gives a
+    // copy in which Force::Gravity's body forces and a beam's elastic coordinates of the old q
+    // look current, however the copy is realized (solveSteadyState's residual stayed that of
+    // its start, issue #29). A source realized to Acceleration gives every stage above
+    // Instance a newer version than any entry's. Realizing it (its cache is mutable) is
+    // the price of one evaluation.
+    system_.realize(state, Stage::Acceleration);
     base_ = state;
-    forgetGravityForces(system_, base_);
     system_.realize(base_, Stage::Time);
     system_.prescribe(base_);
     system_.realize(base_, Stage::Acceleration);
@@ -122,7 +107,6 @@ const SimTK::State& LinearizationProblem::displaced(const Eigen::VectorXd& dy,
                                                     SimTK::Stage stage) const {
     work_.updY() = base_.getY();
     setFreeValues(work_, getFreeValues(base_) + dy);
-    forgetGravityForces(system_, work_);  // a copy of base_ (see there)
     system_.realize(work_, stage);
     return work_;
 }

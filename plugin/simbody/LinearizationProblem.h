@@ -19,9 +19,10 @@ namespace internal {
 
 class LinearizationProblem {
 public:
-    /** Copies `state`, prescribes it and realizes it to Acceleration. `validate` false: the
-    options were validated by the caller, which may then double their step (the check of
-    SystemLinearization). */
+    /** Copies `state` (realized to Acceleration first, so that no stale cache entry is copied:
+    see the constructor), prescribes the copy and realizes it to Acceleration. `validate`
+    false: the options were validated by the caller, which may then double their step (the
+    check of SystemLinearization). */
     LinearizationProblem(const FlexibleBeamSubsystem& beams, const SimTK::State& state,
                          const LinearizationOptions& options, bool validate = true);
 

@@ -26,9 +26,9 @@ Method: central differences of the state derivative, one pair of evaluations per
 with step `stateStep` (scaled by the state's magnitude when that exceeds 1); the truncation
 error is O(step^2) relative, about 1e-12 at the default. The step is refused outside
 [1e-8, 1e-5], and SystemLinearization checks it by differencing again with twice the step,
-warning on stderr when the two disagree (LinearizationOptions::checkStep). The system must be autonomous about
-the state (forces that do not depend on time, or depend on it slowly): the linearization is
-that of the instant `state.getTime()`.
+warning on stderr when the two disagree (LinearizationOptions::checkStep). The system must be
+autonomous about the state (forces that do not depend on time, or depend on it slowly): the
+linearization is that of the instant `state.getTime()`.
 
 @code
   flexbeam::SteadyStateResult steady = flexbeam::solveSteadyState(beams, state);

@@ -57,10 +57,12 @@ struct StaticEquilibriumResult {
     /** No direction of the free coordinates (every independent q, the beams' modes) lowers the
     energy to second order at the end point: the Hessian's smallest eigenvalue is at least
     -1e-8 times its largest magnitude (neutral directions, e.g. a free rotation, count as
-    stable). False at a saddle or maximum: a beam compressed past buckling and held straight,
-    a pendulum upside down; Newton stops there if it starts there (the force has no component
-    that would leave it), and the stable equilibrium is elsewhere: start from a disturbed
-    configuration. Said on stderr when false. */
+    stable). False at a saddle or maximum: a pendulum upside down, a beam compressed past
+    buckling and held straight; Newton stops there if it starts there (the force has no
+    component that would leave it). Start from a disturbed configuration to reach a stable one
+    where there is one: past buckling the second-order model has none (its energy falls
+    without bound as the beam bends, and the solve runs out of the validity range). Said on
+    stderr when false; false without a word if the Hessian cannot be evaluated there. */
     bool stable = false;
     double lowestStiffness = 0;  ///< the Hessian's smallest eigenvalue (the coordinates' units)
     /** Every beam's tip rotation at the end point is within FlexibleBeam::kMaxTipRotation;

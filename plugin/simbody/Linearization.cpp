@@ -57,7 +57,8 @@ double calcStepDisagreement(const Eigen::MatrixXd& A, const Eigen::MatrixXd& coa
     for (Eigen::Index j = 0; j < A.cols(); ++j) {
         const double scale = std::max(A.col(j).lpNorm<Eigen::Infinity>(), floor);
         if (scale > 0)
-            largest = std::max(largest, (A.col(j) - coarse.col(j)).lpNorm<Eigen::Infinity>() / scale);
+            largest = std::max(
+                largest, (A.col(j) - coarse.col(j)).lpNorm<Eigen::Infinity>() / scale);
     }
     return largest;
 }
@@ -91,9 +92,9 @@ SystemLinearization::SystemLinearization(const FlexibleBeamSubsystem& beams,
     const Eigen::MatrixXd tangent = problem.calcTangentBasis();
     A_ = calcTangentStateMatrix(problem, tangent);
     if (options.checkStep) {
+        // Twice the step may exceed kMaxStateStep: only the user's step is validated.
         LinearizationOptions doubled = options;
-        doubled.stateStep = 2 * options.stateStep;  // within reach of the range's top: checked
-        doubled.checkStep = false;                  // by the problem only when it is the user's
+        doubled.stateStep = 2 * options.stateStep;
         const internal::LinearizationProblem coarse(beams, state, doubled, /*validate*/ false);
         stepDisagreement_ = calcStepDisagreement(A_, calcTangentStateMatrix(coarse, tangent));
         if (stepDisagreement_ > kStepDisagreementLimit)
@@ -101,10 +102,13 @@ SystemLinearization::SystemLinearization(const FlexibleBeamSubsystem& beams,
                          "with stateStep " << options.stateStep << " and with twice it differ by "
                       << stepDisagreement_ << " (relative, the largest column), more than "
                       << kStepDisagreementLimit << ": the state derivative is not smooth on the "
-                         "scale of the step, so frequencies and damping ratios may be wrong. "
-                         "Try a smaller LinearizationOptions::stateStep (within ["
+                         "scale of the step (or its round-off dominates), so frequencies and "
+                         "damping ratios may be wrong. Try another LinearizationOptions::"
+                         "stateStep within ["
                       << LinearizationOptions::kMinStateStep << ", "
-                      << LinearizationOptions::kMaxStateStep << "]).\n";
+                      << LinearizationOptions::kMaxStateStep
+                      << "]: smaller if the forces change on a short scale, larger if the "
+                         "derivative is a small difference of large terms.\n";
     }
     T_ = Eigen::MatrixXd::Zero(state_.getNY(), tangent.cols());
     for (std::size_t i = 0; i < free_.size(); ++i) T_.row(free_[i]) = tangent.row(i);
@@ -186,7 +190,8 @@ SteadyStateResult solveSteadyState(const FlexibleBeamSubsystem& beams, SimTK::St
     options.validate();
     const SimTK::MultibodySystem& system = beams.getMultibodySystem();
     SteadyStateResult result;
-    auto problem = std::make_unique<internal::LinearizationProblem>(beams, state, options.linearization);
+    auto problem =
+        std::make_unique<internal::LinearizationProblem>(beams, state, options.linearization);
     state = problem->getState();
     Eigen::VectorXd f = problem->calcDerivative();
     result.residual = f.lpNorm<Eigen::Infinity>();

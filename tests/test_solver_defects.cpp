@@ -12,6 +12,7 @@
 
 #include <Simbody.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -11,10 +13,12 @@
 namespace flexbeam {
 
 void LinearizationOptions::validate() const {
-    if (!(stateStep > 0 && stateStep <= 1e-2))
+    if (!(stateStep >= kMinStateStep && stateStep <= kMaxStateStep))
         throw std::invalid_argument(
-            "LinearizationOptions.stateStep must be in (0, 1e-2] (central differences of the "
-            "state derivative; 1e-6 is the default); got " + toText(stateStep));
+            "LinearizationOptions.stateStep must be in [" + toText(kMinStateStep) + ", " +
+            toText(kMaxStateStep) + "] (central differences of the state derivative: larger "
+            "steps err by their truncation, smaller by round-off; 1e-6 is the default); got " +
+            toText(stateStep));
 }
 
 void SteadyStateOptions::validate() const {
@@ -42,6 +46,21 @@ Eigen::MatrixXd calcTangentStateMatrix(const internal::LinearizationProblem& pro
             "SystemLinearization: the state derivative is not finite near the state "
             "(a state outside the model's range, or NaN in q, u or Z)");
     return A;
+}
+
+/** The largest column-wise difference of two differenced state matrices, relative to the
+column's largest entry of `A` (at least 1e-9 of A's largest, so that a column of zeros or of
+round-off does not count). */
+double calcStepDisagreement(const Eigen::MatrixXd& A, const Eigen::MatrixXd& coarse) {
+    const double floor = 1e-9 * A.lpNorm<Eigen::Infinity>();
+    double largest = 0;
+    for (Eigen::Index j = 0; j < A.cols(); ++j) {
+        const double scale = std::max(A.col(j).lpNorm<Eigen::Infinity>(), floor);
+        if (scale > 0)
+            largest = std::max(
+                largest, (A.col(j) - coarse.col(j)).lpNorm<Eigen::Infinity>() / scale);
+    }
+    return largest;
 }
 
 SystemMode makeMode(std::complex<double> eigenvalue, const Eigen::VectorXcd& shapeOverY) {
@@ -72,6 +91,25 @@ SystemLinearization::SystemLinearization(const FlexibleBeamSubsystem& beams,
     free_ = problem.getFreeStates();
     const Eigen::MatrixXd tangent = problem.calcTangentBasis();
     A_ = calcTangentStateMatrix(problem, tangent);
+    if (options.checkStep) {
+        // Twice the step may exceed kMaxStateStep: only the user's step is validated.
+        LinearizationOptions doubled = options;
+        doubled.stateStep = 2 * options.stateStep;
+        const internal::LinearizationProblem coarse(beams, state, doubled, /*validate*/ false);
+        stepDisagreement_ = calcStepDisagreement(A_, calcTangentStateMatrix(coarse, tangent));
+        if (stepDisagreement_ > kStepDisagreementLimit)
+            std::cerr << "FlexBeam warning: SystemLinearization: the state matrix differenced "
+                         "with stateStep " << options.stateStep << " and with twice it differ by "
+                      << stepDisagreement_ << " (relative, the largest column), more than "
+                      << kStepDisagreementLimit << ": the state derivative is not smooth on the "
+                         "scale of the step (or its round-off dominates), so frequencies and "
+                         "damping ratios may be wrong. Try another LinearizationOptions::"
+                         "stateStep within ["
+                      << LinearizationOptions::kMinStateStep << ", "
+                      << LinearizationOptions::kMaxStateStep
+                      << "]: smaller if the forces change on a short scale, larger if the "
+                         "derivative is a small difference of large terms.\n";
+    }
     T_ = Eigen::MatrixXd::Zero(state_.getNY(), tangent.cols());
     for (std::size_t i = 0; i < free_.size(); ++i) T_.row(free_[i]) = tangent.row(i);
 
@@ -128,18 +166,38 @@ SimTK::State SystemLinearization::calcModeState(const SystemMode& mode, double a
     return displaced;
 }
 
+namespace {
+
+/** The problem at `state` and its largest |dx/dt|; null where the derivative cannot be
+evaluated or is not finite there (a trial step the line search must back off from). */
+std::unique_ptr<internal::LinearizationProblem> tryProblemAt(const FlexibleBeamSubsystem& beams,
+                                                             const SimTK::State& state,
+                                                             const LinearizationOptions& options,
+                                                             double& residual) {
+    try {
+        auto problem = std::make_unique<internal::LinearizationProblem>(beams, state, options);
+        residual = problem->calcDerivative().lpNorm<Eigen::Infinity>();
+        if (std::isfinite(residual)) return problem;
+    } catch (const std::exception&) {
+    }
+    return nullptr;
+}
+
+}  // namespace
+
 SteadyStateResult solveSteadyState(const FlexibleBeamSubsystem& beams, SimTK::State& state,
                                    const SteadyStateOptions& options) {
     options.validate();
     const SimTK::MultibodySystem& system = beams.getMultibodySystem();
     SteadyStateResult result;
+    auto problem =
+        std::make_unique<internal::LinearizationProblem>(beams, state, options.linearization);
+    state = problem->getState();
+    Eigen::VectorXd f = problem->calcDerivative();
+    result.residual = f.lpNorm<Eigen::Infinity>();
+    if (!std::isfinite(result.residual))
+        throw std::runtime_error("solveSteadyState: the state derivative is not finite");
     for (result.iterations = 0;; ++result.iterations) {
-        const internal::LinearizationProblem problem(beams, state, options.linearization);
-        state = problem.getState();
-        const Eigen::VectorXd f = problem.calcDerivative();
-        result.residual = f.lpNorm<Eigen::Infinity>();
-        if (!std::isfinite(result.residual))
-            throw std::runtime_error("solveSteadyState: the state derivative is not finite");
         if (result.residual <= options.tolerance) {
             result.converged = true;
             return result;
@@ -147,14 +205,34 @@ SteadyStateResult solveSteadyState(const FlexibleBeamSubsystem& beams, SimTK::St
         if (result.iterations == options.maxIterations) return result;
         // Newton on the tangent space; the least-squares solve also takes the step when A is
         // singular (a conserved quantity, a neutral rigid motion).
-        const Eigen::MatrixXd T = problem.calcTangentBasis();
-        const Eigen::MatrixXd A = calcTangentStateMatrix(problem, T);
+        const Eigen::MatrixXd T = problem->calcTangentBasis();
+        const Eigen::MatrixXd A = calcTangentStateMatrix(*problem, T);
         const Eigen::VectorXd step = A.completeOrthogonalDecomposition().solve(T.transpose() * f);
-        problem.setFreeValues(state, problem.getFreeValues(state) - T * step);
-        if (state.getNQErr() + state.getNUErr() > 0) {
-            system.realize(state, SimTK::Stage::Time);
-            system.project(state, 1e-12);
+        // Backtracking on the largest |dx/dt|: where Newton's linear model holds, a fraction t
+        // of the step leaves (1 - t) of the residual, so a trial that does not lower it is
+        // outside that region (or the model has no steady state there). Each accepted iterate
+        // lowers the residual, so a failed solve leaves the state at its best iterate.
+        const Eigen::VectorXd values = problem->getFreeValues(state);
+        std::unique_ptr<internal::LinearizationProblem> next;
+        double trialResidual = 0;
+        for (double t = 1; t >= 1.0 / 1024; t *= 0.5) {
+            SimTK::State trial = problem->getState();  // realized: a copy it is safe to make
+            problem->setFreeValues(trial, values - t * (T * step));
+            if (trial.getNQErr() + trial.getNUErr() > 0) {
+                system.realize(trial, SimTK::Stage::Time);
+                system.project(trial, 1e-12);
+            }
+            next = tryProblemAt(beams, trial, options.linearization, trialResidual);
+            if (next && (trialResidual <= (1 - 1e-4 * t) * result.residual ||
+                         trialResidual <= options.tolerance))
+                break;
+            next.reset();
         }
+        if (!next) return result;  // no step lowers the residual: stay at the best iterate
+        problem = std::move(next);
+        state = problem->getState();
+        f = problem->calcDerivative();
+        result.residual = trialResidual;
     }
 }
 

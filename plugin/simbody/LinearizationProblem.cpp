@@ -27,16 +27,26 @@ bool hasGivenMotion(const SimTK::MobilizedBody& body, const SimTK::State& state)
 
 LinearizationProblem::LinearizationProblem(const FlexibleBeamSubsystem& beams,
                                            const SimTK::State& state,
-                                           const LinearizationOptions& options)
-    : beams_(beams), system_(beams.getMultibodySystem()), options_(options), base_(state) {
-    options_.validate();
-    if (base_.getSystemStage() < Stage::Topology ||
-        base_.getSystemTopologyStageVersion() != system_.getSystemTopologyCacheVersion() ||
-        base_.getNumSubsystems() != system_.getNumSubsystems() ||
-        base_.getNY() != system_.getDefaultState().getNY())
+                                           const LinearizationOptions& options, bool validate)
+    : beams_(beams), system_(beams.getMultibodySystem()), options_(options) {
+    if (validate) options_.validate();
+    if (state.getSystemStage() < Stage::Topology ||
+        state.getSystemTopologyStageVersion() != system_.getSystemTopologyCacheVersion() ||
+        state.getNumSubsystems() != system_.getNumSubsystems() ||
+        state.getNY() != system_.getDefaultState().getNY())
         throw std::invalid_argument(
             "SystemLinearization: the state is not a state of the beams' MultibodySystem; "
             "pass a state made by its realizeTopology()");
+    // Simbody 3.7 (PerSubsystemInfo::copyFrom) copies lazy cache entries with the versions
+    // they were computed at, but a stage above the source's current one keeps the copy's own
+    // version (1 in a new State): a source whose q changed since it was last realized gives a
+    // copy in which Force::Gravity's body forces and a beam's elastic coordinates of the old q
+    // look current, however the copy is realized (solveSteadyState's residual stayed that of
+    // its start, issue #29). A source realized to Acceleration gives every stage above
+    // Instance a newer version than any entry's. Realizing it (its cache is mutable) is
+    // the price of one evaluation.
+    system_.realize(state, Stage::Acceleration);
+    base_ = state;
     system_.realize(base_, Stage::Time);
     system_.prescribe(base_);
     system_.realize(base_, Stage::Acceleration);

@@ -174,6 +174,31 @@ for program in "$spinup" "$bin/flexible_arm/flexible_arm"; do
   echo "$err" | grep -q "DISPLAY" || fail "$(basename "$program") --visualize without a display: $err"
 done
 
+# A visualized run piped into another program ends with the program, its window closed: the
+# simbody-visualizer child used to keep the pipe open (and its window up) after the program
+# exited, so `... | tail` waited until the window was closed by hand. Needs Xvfb.
+if command -v Xvfb > /dev/null; then
+  Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3> xvfb.display > xvfb.log 2>&1 &
+  xvfb=$!
+  for _ in $(seq 100); do [ -s xvfb.display ] && break; sleep 0.1; done
+  display=:$(head -1 xvfb.display)
+  start=$(date +%s)
+  # The timeout ends the whole pipeline, a visualizer left behind included.
+  last=$(DISPLAY=$display timeout 60 bash -c "'$bin/flexible_arm/flexible_arm' --visualize \
+           --duration 1 --out viz.csv 2>&1 | tail -1")
+  [ $(( $(date +%s) - start )) -lt 50 ] || fail "flexible_arm --visualize | tail: the pipe stayed open"
+  echo "$last" | grep -q "wrote viz.csv" || fail "flexible_arm --visualize | tail: '$last'"
+  if command -v xwininfo > /dev/null; then
+    sleep 0.5
+    DISPLAY=$display xwininfo -root -tree | grep -q '"Simbody' &&
+      fail "flexible_arm --visualize: the visualizer window outlived the program"
+  fi
+  kill "$xvfb"
+  wait "$xvfb" 2> /dev/null
+else
+  echo "examples_cli: no Xvfb, the end of a visualized run is not checked"
+fi
+
 # A run stopped by a signal leaves no .partial file behind.
 "$spinup" --duration 100000 --out sig.csv > /dev/null 2>&1 &
 pid=$!

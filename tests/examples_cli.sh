@@ -154,11 +154,15 @@ for args in "--runs 0" "--runs x" "--budget -1" "--max-segments 4" "--spatial-ma
 done
 
 # Exit status 1 when a run diverges (the linear model above its first bending frequency), with
-# the reason on stderr.
-err=$("$spinup" --linear --duration 12 --out lin.csv 2>&1 > /dev/null)
+# the reason on stderr; a failed run writes nothing: the earlier file stays (it used to be
+# replaced by the diverged run's rows, and "wrote" printed).
+echo "earlier result" > lin.csv
+err=$("$spinup" --linear --duration 12 --out lin.csv 2>&1 > lin.txt)
 status=$?
 [ "$status" -eq 1 ] || fail "spinup --linear (diverges): exit $status, expected 1"
 echo "$err" | grep -q "diverged" || fail "spinup --linear: stderr does not say it diverged: $err"
+[ "$(cat lin.csv)" = "earlier result" ] || fail "spinup --linear (diverges) replaced lin.csv"
+grep -q "^wrote" lin.txt && fail "spinup --linear (diverges) says it wrote its output"
 
 # The validity monitor does not cry wolf: the flexible arm stays far inside the range on every
 # accepted state (its integrator's first, rejected trial step does not).

@@ -54,14 +54,16 @@ int main(int argc, char** argv) {
                                     ? ""
                                     : "  (beyond the validity range: use more beams)");
                 }
-        csv.commit();
-        std::cout << "largest generalized force left at equilibrium: " << worstResidual << "\n"
-                  << "wrote " << out << "\n";
+        std::cout << "largest generalized force left at equilibrium: " << worstResidual << "\n";
+        // A table with unconverged cases in it is not a result: the earlier file stays (the
+        // uncommitted .partial is removed when csv goes out of scope).
         if (failures > 0) {
             std::cerr << "princeton: " << failures
                       << " case(s) within the validity range did not converge\n";
             return int(kExitRunFailed);
         }
+        csv.commit();
+        std::cout << "wrote " << out << "\n";
         return int(kExitSuccess);
     });
 }

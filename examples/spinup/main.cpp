@@ -88,9 +88,13 @@ int main(int argc, char** argv) {
             csv.stream() << s.time << ',' << s.tipTransverse << ',' << s.tipAxial << ','
                          << s.theta << ',' << s.rootMoment << '\n';
         });
-        csv.commit();
-        std::cout << "wrote " << out << " (" << result.samples.size() << " samples, "
-                  << result.steps << " integrator steps)\n";
+        // A diverged run's rows are not a result: the file is not replaced (the uncommitted
+        // .partial is removed when csv goes out of scope).
+        if (!result.diverged) {
+            csv.commit();
+            std::cout << "wrote " << out << " (" << result.samples.size() << " samples, "
+                      << result.steps << " integrator steps)\n";
+        }
         // What holds an explicit integrator's step (docs/simbody.md §8).
         std::printf("fastest_beam_vibration_rad_s=%.1f\n", result.fastestBeamFrequency);
         std::printf("max_tip_deflection_m=%.6f at_t_s=%.3f\n", result.maxDeflection,

@@ -134,6 +134,21 @@ status=$?
 echo "$err" | grep -q "bad.csv line 3" && echo "$err" | grep -q "bendingStiffness2" ||
   fail "rotor with a bad table: message does not name the line and column: $err"
 [ ! -e r2.csv ] && [ ! -e rc2.csv ] || fail "rotor with a bad table wrote its outputs" 
+# Two outputs naming one file (the same path, through "./", a linked directory or a linked file):
+# exit 2 before any work, naming both flags, and nothing written (they used to interleave in
+# one garbled file).
+mkdir -p real && ln -sfn real linked && echo "earlier" > real/kept.csv && ln -sf kept.csv real/alias.csv
+for pair in "same.csv same.csv" "./same.csv same.csv" "linked/x.csv real/x.csv" \
+            "real/alias.csv real/kept.csv"; do
+  read -r first second <<< "$pair"
+  err=$("$rotor" --out "$first" --campbell-out "$second" 2>&1 > /dev/null)
+  status=$?
+  [ "$status" -eq 2 ] || fail "rotor --out $first --campbell-out $second: exit $status, expected 2"
+  echo "$err" | grep -q -- "--out" && echo "$err" | grep -q -- "--campbell-out" ||
+    fail "rotor --out $first --campbell-out $second: message does not name both flags: $err"
+done
+[ ! -e same.csv ] && [ ! -e real/x.csv ] && [ "$(cat real/kept.csv)" = "earlier" ] ||
+  fail "rotor with one file for both outputs wrote it"
 # --out itself: empty, a directory, a missing directory.
 for program in "$spinup" "$princeton" "$campbell" "$bin/flexible_arm/flexible_arm" "$rotor"; do
   for out in "" . /nonexistent-dir/x.csv; do

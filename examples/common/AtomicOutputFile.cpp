@@ -3,10 +3,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <climits>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "CommandLine.h"
 
@@ -50,6 +54,21 @@ bool isDirectory(const std::string& path) {
     return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
 }
 
+/** `path` resolved: the existing file with every symbolic link followed, else the existing
+directory it names with the last component appended; unchanged if its directory is missing
+(opening it fails then). */
+std::string canonicalPath(const std::string& path) {
+    char resolved[PATH_MAX];
+    if (::realpath(path.c_str(), resolved)) return resolved;
+    const std::size_t slash = path.rfind('/');
+    const std::string directory = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+    if (!::realpath(directory.c_str(), resolved)) return path;
+    return std::string(resolved) + "/" + path.substr(slash == std::string::npos ? 0 : slash + 1);
+}
+
+// The outputs open in this process: (canonical path, flag).
+std::vector<std::pair<std::string, std::string>> openOutputs;
+
 }  // namespace
 
 AtomicOutputFile::AtomicOutputFile(const std::string& path, const std::string& flag)
@@ -57,10 +76,20 @@ AtomicOutputFile::AtomicOutputFile(const std::string& path, const std::string& f
     if (path.empty()) throw UsageError(flag + " needs a file path; got ''");
     if (isDirectory(path))
         throw UsageError(flag + " names a directory ('" + path + "'); give a file path");
+    // Two outputs on one file would write one .partial file through two streams (garbled),
+    // then rename it twice. Checked before anything is opened, so that nothing of the other
+    // output is touched.
+    canonical_ = canonicalPath(path);
+    for (const auto& other : openOutputs)
+        if (other.first == canonical_)
+            throw UsageError(flag + " and " + other.second + " name the same file ('" +
+                             canonical_ + "'); give each output its own file");
+    openOutputs.emplace_back(canonical_, flag);
     signalSlot_ = claimSlot(partial_);
     out_.open(partial_);
     if (!out_) {
         discard();
+        forget();  // the destructor does not run when the constructor throws
         throw UsageError("cannot write the output file '" + path + "' (give " + flag +
                          " a path in a writable directory)");
     }
@@ -68,6 +97,15 @@ AtomicOutputFile::AtomicOutputFile(const std::string& path, const std::string& f
 
 AtomicOutputFile::~AtomicOutputFile() {
     if (!committed_) discard();
+    forget();
+}
+
+void AtomicOutputFile::forget() {
+    for (auto it = openOutputs.begin(); it != openOutputs.end(); ++it)
+        if (it->first == canonical_) {
+            openOutputs.erase(it);
+            return;
+        }
 }
 
 void AtomicOutputFile::discard() {

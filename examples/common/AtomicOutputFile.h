@@ -15,7 +15,9 @@ created by the constructor, so an unwritable path (missing directory, a director
 permission) fails before any work, with a UsageError naming `flag`. It is removed when the object
 is destroyed uncommitted (an exception ended the run) and when the program is stopped by SIGINT,
 SIGTERM, SIGHUP or SIGQUIT (the handler removes it, then lets the signal end the program as it
-would have). Only SIGKILL can leave it behind. */
+would have). Only SIGKILL can leave it behind. Two live objects may not write one file: the
+second throws a UsageError naming both flags when its path resolves (symbolic links and "."
+followed, where the file or its directory exists) to the first's. */
 class AtomicOutputFile {
 public:
     AtomicOutputFile(const std::string& path, const std::string& flag);
@@ -31,8 +33,9 @@ public:
 
 private:
     void discard();
+    void forget();  // removes this output from the table of open ones
 
-    std::string path_, partial_;
+    std::string path_, partial_, canonical_;
     std::ofstream out_;
     int signalSlot_ = -1;  // entry in the signal handler's table of files to remove
     bool committed_ = false;

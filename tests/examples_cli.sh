@@ -149,6 +149,21 @@ for pair in "same.csv same.csv" "./same.csv same.csv" "linked/x.csv real/x.csv" 
 done
 [ ! -e same.csv ] && [ ! -e real/x.csv ] && [ "$(cat real/kept.csv)" = "earlier" ] ||
   fail "rotor with one file for both outputs wrote it"
+# More modes than the elements carry: exit 2 naming the flags (it used to be a run failure
+# naming ReductionOptions.modesPerFamily); the fewest elements that carry them are accepted.
+for args in "$campbell --elements 2 --modes 20" "$campbell --elements 3 --torsion-modes 3" \
+            "$rotor --elements 4 --modes 7" "$rotor --elements 4 --torsion-modes 4"; do
+  rm -f out.csv
+  # shellcheck disable=SC2086
+  err=$($args --out out.csv 2>&1 > /dev/null)
+  status=$?
+  [ "$status" -eq 2 ] || fail "$(basename "${args%% *}") ${args#* }: exit $status, expected 2"
+  echo "$err" | grep -q -- "--elements" && echo "$err" | grep -q -- "--modes" ||
+    fail "$(basename "${args%% *}") ${args#* }: message does not name the flags: $err"
+  [ ! -e out.csv ] || fail "$(basename "${args%% *}") ${args#* } wrote its output"
+done
+"$campbell" --elements 3 --modes 4 --torsion-modes 2 --out out.csv > /dev/null ||
+  fail "campbell --elements 3 --modes 4 --torsion-modes 2 (enough elements) exited $?"
 # --out itself: empty, a directory, a missing directory.
 for program in "$spinup" "$princeton" "$campbell" "$bin/flexible_arm/flexible_arm" "$rotor"; do
   for out in "" . /nonexistent-dir/x.csv; do

@@ -13,6 +13,7 @@
 #include "AtomicOutputFile.h"
 #include "Campbell.h"
 #include "CommandLine.h"
+#include "MeshModes.h"
 
 namespace {
 
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
     return runExample(command, argc, argv, [&] {
         options.axial = axial == "dynamic" ? flexbeam::AxialModel::Dynamic
                                            : flexbeam::AxialModel::Inextensible;
+        requireElementsForModes(options.elements, options.bendingModes, options.torsionModes);
         AtomicOutputFile csv(out, "--out");  // fails here, before any work, if unwritable
         std::vector<double> spins;
         for (int step = 0; step <= 24; ++step) spins.push_back(0.5 * step);

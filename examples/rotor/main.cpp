@@ -12,6 +12,7 @@
 
 #include "AtomicOutputFile.h"
 #include "CommandLine.h"
+#include "MeshModes.h"
 #include "Rotor.h"
 
 namespace {
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
 
     return runExample(command, argc, argv, [&] {
         options.gravity = !noGravity;
+        requireElementsForModes(options.elements, options.bendingModes, options.torsionModes);
         AtomicOutputFile csv(out, "--out");  // fail before any work if unwritable
         AtomicOutputFile campbellCsv(campbellOut, "--campbell-out");
         csv.stream() << "t,hub_angle_rad,hub_rate_rad_s,tip_flap_m,tip_lag_m,tip_twist_rad,"

@@ -119,7 +119,7 @@ eval sweep "$rotor" --modes 0 21 $counts $numbers
 eval sweep "$rotor" --precone 30 -30 $numbers
 eval sweep "$rotor" --omega 1e3 $numbers
 eval sweep "$rotor" --T 0 -1 $numbers
-sweep "$rotor" --table /nonexistent/blade.csv ""
+sweep "$rotor" --table /nonexistent/blade.csv "" . /
 # rotor: the CSV headers, the summary and the Campbell table; a bad table row names its line.
 "$rotor" --duration 0.2 --modes 1 --torsion-modes 0 --elements 4 --out r.csv --campbell-out rc.csv > r.txt ||
   fail "rotor exited $?"

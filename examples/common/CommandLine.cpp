@@ -1,5 +1,7 @@
 #include "CommandLine.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -146,6 +148,12 @@ void CommandLine::addInputPath(const std::string& flag, std::string& target,
                                const std::string& help) {
     add({flag, "PATH", help + " (default " + target + ")",
          [&target, flag](const std::string& text) {
+             // An ifstream opens a directory without complaint; reading it fails later, as a
+             // run failure.
+             struct stat info;
+             if (::stat(text.c_str(), &info) == 0 && S_ISDIR(info.st_mode))
+                 throw UsageError(flag + " needs a readable file; '" + text +
+                                  "' is a directory");
              if (!std::ifstream(text))
                  throw UsageError(flag + " needs a readable file; cannot read '" + text + "'");
              target = text;

@@ -233,15 +233,31 @@ else
   echo "examples_cli: no Xvfb, the end of a visualized run is not checked"
 fi
 
-# A run stopped by a signal leaves no .partial file behind.
-"$spinup" --duration 100000 --out sig.csv > /dev/null 2>&1 &
+# A run stopped by a signal leaves no .partial file behind, and the signal still ends it
+# (SIGUSR1 and SIGUSR2 used to leave the file).
+for signal in TERM USR1 USR2 ALRM; do
+  rm -f sig.csv.partial
+  "$spinup" --duration 100000 --out sig.csv > /dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 50); do [ -e sig.csv.partial ] && break; sleep 0.1; done
+  [ -e sig.csv.partial ] || fail "spinup did not start writing sig.csv.partial"
+  kill -"$signal" "$pid"
+  wait "$pid" 2> /dev/null
+  status=$?
+  [ "$status" -eq $(( 128 + $(kill -l "$signal") )) ] ||
+    fail "SIG$signal did not end spinup as it would have: exit $status"
+  [ ! -e sig.csv.partial ] || fail "SIG$signal left sig.csv.partial behind"
+  [ ! -e sig.csv ] || fail "SIG$signal left an incomplete sig.csv"
+done
+# A signal the caller ignores stays ignored (SIGHUP under nohup used to end the run).
+( trap '' HUP; exec "$spinup" --duration 100000 --out hup.csv > /dev/null 2>&1 ) &
 pid=$!
-for _ in $(seq 50); do [ -e sig.csv.partial ] && break; sleep 0.1; done
-[ -e sig.csv.partial ] || fail "spinup did not start writing sig.csv.partial"
-kill -TERM "$pid"
+for _ in $(seq 50); do [ -e hup.csv.partial ] && break; sleep 0.1; done
+kill -HUP "$pid"
+sleep 0.5
+kill -0 "$pid" 2> /dev/null || fail "an ignored SIGHUP ended spinup"
+kill -TERM "$pid" 2> /dev/null
 wait "$pid" 2> /dev/null
-[ ! -e sig.csv.partial ] || fail "SIGTERM left sig.csv.partial behind"
-[ ! -e sig.csv ] || fail "SIGTERM left an incomplete sig.csv"
 
 ls ./*.partial > /dev/null 2>&1 && fail "a .partial file was left behind"
 [ "$failures" -eq 0 ] && echo "examples_cli: all checks passed"

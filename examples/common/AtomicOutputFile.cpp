@@ -24,7 +24,11 @@ constexpr int kSlots = 8;
 constexpr std::size_t kPathBytes = 4096;
 char partialPaths[kSlots][kPathBytes];
 volatile std::sig_atomic_t slotInUse[kSlots];
-const int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+// Every signal whose default action ends the program, except those that cannot be caught
+// (SIGKILL, SIGSTOP) and the crashes (SIGSEGV, SIGBUS, SIGFPE, SIGILL); SIGABRT is a failed
+// assertion. SIGUSR1 was once missing, and `kill -USR1` left the .partial file behind.
+const int kCleanupSignals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT,   SIGUSR1, SIGUSR2, SIGALRM,
+                               SIGPIPE, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGABRT};
 
 extern "C" void removePartialFilesAndReraise(int signal) {
     for (int i = 0; i < kSlots; ++i)
@@ -36,7 +40,17 @@ extern "C" void removePartialFilesAndReraise(int signal) {
 int claimSlot(const std::string& partial) {
     static bool handlersInstalled = false;
     if (!handlersInstalled) {
-        for (int s : kCleanupSignals) std::signal(s, removePartialFilesAndReraise);
+        // Only where the signal still has its default action: an ignored one stays ignored
+        // (SIGHUP under nohup), a handler already installed (a profiler's SIGPROF) stays.
+        for (int s : kCleanupSignals) {
+            struct sigaction current;
+            if (::sigaction(s, nullptr, &current) != 0 || current.sa_handler != SIG_DFL)
+                continue;
+            struct sigaction cleanup = {};
+            cleanup.sa_handler = removePartialFilesAndReraise;
+            sigemptyset(&cleanup.sa_mask);
+            ::sigaction(s, &cleanup, nullptr);
+        }
         handlersInstalled = true;
     }
     if (partial.size() >= kPathBytes) return -1;  // too long to register: still written safely

@@ -13,9 +13,11 @@ namespace examples {
 /** Text written to "<path>.partial" and renamed to `path` by commit(). The .partial file is
 created by the constructor, so an unwritable path (missing directory, a directory, no
 permission) fails before any work, with a UsageError naming `flag`. It is removed when the object
-is destroyed uncommitted (an exception ended the run) and when the program is stopped by SIGINT,
-SIGTERM, SIGHUP or SIGQUIT (the handler removes it, then lets the signal end the program as it
-would have). Only SIGKILL can leave it behind. Two live objects may not write one file: the
+is destroyed uncommitted (an exception ended the run) and when the program is stopped by a signal
+whose default action ends it (SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2, SIGALRM,
+SIGPIPE, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGABRT: the handler removes it, then lets the
+signal end the program as it would have). A signal ignored or handled when the first file is
+opened is left so. SIGKILL and a crash (SIGSEGV and the like) can leave it behind. Two live objects may not write one file: the
 second throws a UsageError naming both flags when its path resolves (symbolic links and "."
 followed, where the file or its directory exists) to the first's. */
 class AtomicOutputFile {

@@ -210,8 +210,9 @@ done
 
 # A visualized run piped into another program ends with the program, its window closed: the
 # simbody-visualizer child used to keep the pipe open (and its window up) after the program
-# exited, so `... | tail` waited until the window was closed by hand. Needs Xvfb.
-if command -v Xvfb > /dev/null; then
+# exited, so `... | tail` waited until the window was closed by hand. Needs Xvfb; not in a
+# sanitizer build (as visualizer_frame: LeakSanitizer's report at exit would be the last line).
+if command -v Xvfb > /dev/null && ! ldd "$bin/flexible_arm/flexible_arm" 2> /dev/null | grep -q libasan; then
   Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3> xvfb.display > xvfb.log 2>&1 &
   xvfb=$!
   for _ in $(seq 100); do [ -s xvfb.display ] && break; sleep 0.1; done
@@ -230,7 +231,7 @@ if command -v Xvfb > /dev/null; then
   kill "$xvfb"
   wait "$xvfb" 2> /dev/null
 else
-  echo "examples_cli: no Xvfb, the end of a visualized run is not checked"
+  echo "examples_cli: no Xvfb or a sanitizer build: the end of a visualized run is not checked"
 fi
 
 # A run stopped by a signal leaves no .partial file behind, and the signal still ends it

@@ -228,6 +228,27 @@ if command -v Xvfb > /dev/null && ! ldd "$bin/flexible_arm/flexible_arm" 2> /dev
     DISPLAY=$display xwininfo -root -tree | grep -q '"Simbody' &&
       fail "flexible_arm --visualize: the visualizer window outlived the program"
   fi
+  # The same when the program is ended by a signal: the window and the pipe end with it.
+  mkfifo viz.fifo
+  cat viz.fifo > viz.log &
+  reader=$!
+  DISPLAY=$display "$bin/flexible_arm/flexible_arm" --visualize --duration 1000 --out viz.csv \
+    > viz.fifo 2>&1 &
+  arm=$!
+  for _ in $(seq 120); do
+    DISPLAY=$display xwininfo -root -tree 2> /dev/null | grep -q '"Simbody' && break
+    sleep 0.25
+  done
+  kill -TERM "$arm"
+  wait "$arm" 2> /dev/null
+  for _ in $(seq 40); do kill -0 "$reader" 2> /dev/null || break; sleep 0.25; done
+  kill -0 "$reader" 2> /dev/null &&
+    fail "flexible_arm --visualize ended by SIGTERM: the visualizer kept its output pipe open"
+  if command -v xwininfo > /dev/null; then
+    DISPLAY=$display xwininfo -root -tree | grep -q '"Simbody' &&
+      fail "flexible_arm --visualize ended by SIGTERM: the visualizer window outlived it"
+  fi
+  kill "$reader" 2> /dev/null
   kill "$xvfb"
   wait "$xvfb" 2> /dev/null
 else

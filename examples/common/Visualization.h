@@ -17,10 +17,11 @@ would not do: event reporters run only under a TimeStepper, not in a loop of Int
 calls.) Simbody looks for the executable "simbody-visualizer_d" when it was built without
 NDEBUG, as Debian's package is, but the package installs "simbody-visualizer": unless the
 environment variable SIMBODY_VISUALIZER_NAME already names one, it is set to the installed name.
-A library user does the same (README, "Visualization"). The visualizer process does not
-inherit the program's standard output (a pipe reader sees the program's end, not the
-window's), and it is ended when the program exits (Simbody 3.7's Visualizer::shutdown() cannot
-end it), so its window closes with the program. Throws std::runtime_error when there is
+A library user does the same (README, "Visualization"). On Linux the visualizer process
+does not inherit the program's standard output (a pipe reader sees the program's end, not the
+window's), and it is sent SIGTERM when the thread that called this function ends (Simbody
+3.7's Visualizer::shutdown() cannot end it): its window closes with the program, however the
+program ends. Call it from the main thread. Throws std::runtime_error when there is
 no display to draw on (DISPLAY unset on Linux: Simbody would wait forever for a visualizer that
 cannot open its window), SimTK's exception with the directories searched when no visualizer
 can be started. */

@@ -239,7 +239,7 @@ if command -v Xvfb > /dev/null && ! ldd "$bin/flexible_arm/flexible_arm" 2> /dev
     DISPLAY=$display xwininfo -root -tree 2> /dev/null | grep -q '"Simbody' && break
     sleep 0.25
   done
-  kill -TERM "$arm"
+  kill -TERM "$arm" 2> /dev/null || fail "flexible_arm --visualize ended before SIGTERM: $(cat viz.log)"
   wait "$arm" 2> /dev/null
   for _ in $(seq 40); do kill -0 "$reader" 2> /dev/null || break; sleep 0.25; done
   kill -0 "$reader" 2> /dev/null &&

@@ -133,7 +133,7 @@ eval sweep "$rotor" --modes 0 21 $counts $numbers
 eval sweep "$rotor" --precone 30 -30 $numbers
 eval sweep "$rotor" --omega 1e3 $numbers
 eval sweep "$rotor" --T 0 -1 $numbers
-sweep "$rotor" --table /nonexistent/blade.csv ""
+sweep "$rotor" --table /nonexistent/blade.csv "" . /
 # rotor: the CSV headers, the summary and the Campbell table; a bad table row names its line.
 "$rotor" --duration 0.2 --modes 1 --torsion-modes 0 --elements 4 --out r.csv --campbell-out rc.csv > r.txt ||
   fail "rotor exited $?"
@@ -148,6 +148,36 @@ status=$?
 echo "$err" | grep -q "bad.csv line 3" && echo "$err" | grep -q "bendingStiffness2" ||
   fail "rotor with a bad table: message does not name the line and column: $err"
 [ ! -e r2.csv ] && [ ! -e rc2.csv ] || fail "rotor with a bad table wrote its outputs" 
+# Two outputs naming one file (the same path, through "./", a linked directory or a linked file):
+# exit 2 before any work, naming both flags, and nothing written (they used to interleave in
+# one garbled file).
+mkdir -p real && ln -sfn real linked && echo "earlier" > real/kept.csv && ln -sf kept.csv real/alias.csv
+for pair in "same.csv same.csv" "./same.csv same.csv" "linked/x.csv real/x.csv" \
+            "real/alias.csv real/kept.csv"; do
+  read -r first second <<< "$pair"
+  err=$("$rotor" --out "$first" --campbell-out "$second" 2>&1 > /dev/null)
+  status=$?
+  [ "$status" -eq 2 ] || fail "rotor --out $first --campbell-out $second: exit $status, expected 2"
+  echo "$err" | grep -q -- "--out" && echo "$err" | grep -q -- "--campbell-out" ||
+    fail "rotor --out $first --campbell-out $second: message does not name both flags: $err"
+done
+[ ! -e same.csv ] && [ ! -e real/x.csv ] && [ "$(cat real/kept.csv)" = "earlier" ] ||
+  fail "rotor with one file for both outputs wrote it"
+# More modes than the elements carry: exit 2 naming the flags (it used to be a run failure
+# naming ReductionOptions.modesPerFamily); the fewest elements that carry them are accepted.
+for args in "$campbell --elements 2 --modes 20" "$campbell --elements 3 --torsion-modes 3" \
+            "$rotor --elements 4 --modes 7" "$rotor --elements 4 --torsion-modes 4"; do
+  rm -f out.csv
+  # shellcheck disable=SC2086
+  err=$($args --out out.csv 2>&1 > /dev/null)
+  status=$?
+  [ "$status" -eq 2 ] || fail "$(basename "${args%% *}") ${args#* }: exit $status, expected 2"
+  echo "$err" | grep -q -- "--elements" && echo "$err" | grep -q -- "--modes" ||
+    fail "$(basename "${args%% *}") ${args#* }: message does not name the flags: $err"
+  [ ! -e out.csv ] || fail "$(basename "${args%% *}") ${args#* } wrote its output"
+done
+"$campbell" --elements 3 --modes 4 --torsion-modes 2 --out out.csv > /dev/null ||
+  fail "campbell --elements 3 --modes 4 --torsion-modes 2 (enough elements) exited $?"
 # --out itself: empty, a directory, a missing directory.
 for program in "$spinup" "$princeton" "$campbell" "$bin/flexible_arm/flexible_arm" "$rotor"; do
   for out in "" . /nonexistent-dir/x.csv; do
@@ -168,11 +198,15 @@ for args in "--runs 0" "--runs x" "--budget -1" "--max-segments 4" "--spatial-ma
 done
 
 # Exit status 1 when a run diverges (the linear model above its first bending frequency), with
-# the reason on stderr.
-err=$("$spinup" --linear --duration 12 --out lin.csv 2>&1 > /dev/null)
+# the reason on stderr; a failed run writes nothing: the earlier file stays (it used to be
+# replaced by the diverged run's rows, and "wrote" printed).
+echo "earlier result" > lin.csv
+err=$("$spinup" --linear --duration 12 --out lin.csv 2>&1 > lin.txt)
 status=$?
 [ "$status" -eq 1 ] || fail "spinup --linear (diverges): exit $status, expected 1"
 echo "$err" | grep -q "diverged" || fail "spinup --linear: stderr does not say it diverged: $err"
+[ "$(cat lin.csv)" = "earlier result" ] || fail "spinup --linear (diverges) replaced lin.csv"
+grep -q "^wrote" lin.txt && fail "spinup --linear (diverges) says it wrote its output"
 
 # The validity monitor does not cry wolf: the flexible arm stays far inside the range on every
 # accepted state (its integrator's first, rejected trial step does not).
@@ -188,15 +222,78 @@ for program in "$spinup" "$bin/flexible_arm/flexible_arm"; do
   echo "$err" | grep -q "DISPLAY" || fail "$(basename "$program") --visualize without a display: $err"
 done
 
-# A run stopped by a signal leaves no .partial file behind.
-"$spinup" --duration 100000 --out sig.csv > /dev/null 2>&1 &
+# A visualized run piped into another program ends with the program, its window closed: the
+# simbody-visualizer child used to keep the pipe open (and its window up) after the program
+# exited, so `... | tail` waited until the window was closed by hand. Needs Xvfb; not in a
+# sanitizer build (as visualizer_frame: LeakSanitizer's report at exit would be the last line).
+if command -v Xvfb > /dev/null && ! ldd "$bin/flexible_arm/flexible_arm" 2> /dev/null | grep -q libasan; then
+  Xvfb -displayfd 3 -screen 0 640x480x24 -nolisten tcp 3> xvfb.display > xvfb.log 2>&1 &
+  xvfb=$!
+  for _ in $(seq 100); do [ -s xvfb.display ] && break; sleep 0.1; done
+  display=:$(head -1 xvfb.display)
+  start=$(date +%s)
+  # The timeout ends the whole pipeline, a visualizer left behind included.
+  last=$(DISPLAY=$display timeout 60 bash -c "'$bin/flexible_arm/flexible_arm' --visualize \
+           --duration 1 --out viz.csv 2>&1 | tail -1")
+  [ $(( $(date +%s) - start )) -lt 50 ] || fail "flexible_arm --visualize | tail: the pipe stayed open"
+  echo "$last" | grep -q "wrote viz.csv" || fail "flexible_arm --visualize | tail: '$last'"
+  if command -v xwininfo > /dev/null; then
+    sleep 0.5
+    DISPLAY=$display xwininfo -root -tree | grep -q '"Simbody' &&
+      fail "flexible_arm --visualize: the visualizer window outlived the program"
+  fi
+  # The same when the program is ended by a signal: the window and the pipe end with it.
+  mkfifo viz.fifo
+  cat viz.fifo > viz.log &
+  reader=$!
+  DISPLAY=$display "$bin/flexible_arm/flexible_arm" --visualize --duration 1000 --out viz.csv \
+    > viz.fifo 2>&1 &
+  arm=$!
+  for _ in $(seq 120); do
+    DISPLAY=$display xwininfo -root -tree 2> /dev/null | grep -q '"Simbody' && break
+    sleep 0.25
+  done
+  kill -TERM "$arm" 2> /dev/null || fail "flexible_arm --visualize ended before SIGTERM: $(cat viz.log)"
+  wait "$arm" 2> /dev/null
+  for _ in $(seq 40); do kill -0 "$reader" 2> /dev/null || break; sleep 0.25; done
+  kill -0 "$reader" 2> /dev/null &&
+    fail "flexible_arm --visualize ended by SIGTERM: the visualizer kept its output pipe open"
+  if command -v xwininfo > /dev/null; then
+    DISPLAY=$display xwininfo -root -tree | grep -q '"Simbody' &&
+      fail "flexible_arm --visualize ended by SIGTERM: the visualizer window outlived it"
+  fi
+  kill "$reader" 2> /dev/null
+  kill "$xvfb"
+  wait "$xvfb" 2> /dev/null
+else
+  echo "examples_cli: no Xvfb or a sanitizer build: the end of a visualized run is not checked"
+fi
+
+# A run stopped by a signal leaves no .partial file behind, and the signal still ends it
+# (SIGUSR1 and SIGUSR2 used to leave the file).
+for signal in TERM USR1 USR2 ALRM; do
+  rm -f sig.csv.partial
+  "$spinup" --duration 100000 --out sig.csv > /dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 50); do [ -e sig.csv.partial ] && break; sleep 0.1; done
+  [ -e sig.csv.partial ] || fail "spinup did not start writing sig.csv.partial"
+  kill -"$signal" "$pid"
+  wait "$pid" 2> /dev/null
+  status=$?
+  [ "$status" -eq $(( 128 + $(kill -l "$signal") )) ] ||
+    fail "SIG$signal did not end spinup as it would have: exit $status"
+  [ ! -e sig.csv.partial ] || fail "SIG$signal left sig.csv.partial behind"
+  [ ! -e sig.csv ] || fail "SIG$signal left an incomplete sig.csv"
+done
+# A signal the caller ignores stays ignored (SIGHUP under nohup used to end the run).
+( trap '' HUP; exec "$spinup" --duration 100000 --out hup.csv > /dev/null 2>&1 ) &
 pid=$!
-for _ in $(seq 50); do [ -e sig.csv.partial ] && break; sleep 0.1; done
-[ -e sig.csv.partial ] || fail "spinup did not start writing sig.csv.partial"
-kill -TERM "$pid"
+for _ in $(seq 50); do [ -e hup.csv.partial ] && break; sleep 0.1; done
+kill -HUP "$pid"
+sleep 0.5
+kill -0 "$pid" 2> /dev/null || fail "an ignored SIGHUP ended spinup"
+kill -TERM "$pid" 2> /dev/null
 wait "$pid" 2> /dev/null
-[ ! -e sig.csv.partial ] || fail "SIGTERM left sig.csv.partial behind"
-[ ! -e sig.csv ] || fail "SIGTERM left an incomplete sig.csv"
 
 ls ./*.partial > /dev/null 2>&1 && fail "a .partial file was left behind"
 [ "$failures" -eq 0 ] && echo "examples_cli: all checks passed"

@@ -3,10 +3,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <climits>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "CommandLine.h"
 
@@ -20,7 +24,11 @@ constexpr int kSlots = 8;
 constexpr std::size_t kPathBytes = 4096;
 char partialPaths[kSlots][kPathBytes];
 volatile std::sig_atomic_t slotInUse[kSlots];
-const int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+// Every signal whose default action ends the program, except those that cannot be caught
+// (SIGKILL, SIGSTOP) and the crashes (SIGSEGV, SIGBUS, SIGFPE, SIGILL); SIGABRT is a failed
+// assertion. SIGUSR1 was once missing, and `kill -USR1` left the .partial file behind.
+const int kCleanupSignals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT,   SIGUSR1, SIGUSR2, SIGALRM,
+                               SIGPIPE, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGABRT};
 
 extern "C" void removePartialFilesAndReraise(int signal) {
     for (int i = 0; i < kSlots; ++i)
@@ -32,7 +40,17 @@ extern "C" void removePartialFilesAndReraise(int signal) {
 int claimSlot(const std::string& partial) {
     static bool handlersInstalled = false;
     if (!handlersInstalled) {
-        for (int s : kCleanupSignals) std::signal(s, removePartialFilesAndReraise);
+        // Only where the signal still has its default action: an ignored one stays ignored
+        // (SIGHUP under nohup), a handler already installed (a profiler's SIGPROF) stays.
+        for (int s : kCleanupSignals) {
+            struct sigaction current;
+            if (::sigaction(s, nullptr, &current) != 0 || current.sa_handler != SIG_DFL)
+                continue;
+            struct sigaction cleanup = {};
+            cleanup.sa_handler = removePartialFilesAndReraise;
+            sigemptyset(&cleanup.sa_mask);
+            ::sigaction(s, &cleanup, nullptr);
+        }
         handlersInstalled = true;
     }
     if (partial.size() >= kPathBytes) return -1;  // too long to register: still written safely
@@ -50,6 +68,21 @@ bool isDirectory(const std::string& path) {
     return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
 }
 
+/** `path` resolved: the existing file with every symbolic link followed, else the existing
+directory it names with the last component appended; unchanged if its directory is missing
+(opening it fails then). */
+std::string canonicalPath(const std::string& path) {
+    char resolved[PATH_MAX];
+    if (::realpath(path.c_str(), resolved)) return resolved;
+    const std::size_t slash = path.rfind('/');
+    const std::string directory = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+    if (!::realpath(directory.c_str(), resolved)) return path;
+    return std::string(resolved) + "/" + path.substr(slash == std::string::npos ? 0 : slash + 1);
+}
+
+// The outputs open in this process: (canonical path, flag).
+std::vector<std::pair<std::string, std::string>> openOutputs;
+
 }  // namespace
 
 AtomicOutputFile::AtomicOutputFile(const std::string& path, const std::string& flag)
@@ -57,10 +90,20 @@ AtomicOutputFile::AtomicOutputFile(const std::string& path, const std::string& f
     if (path.empty()) throw UsageError(flag + " needs a file path; got ''");
     if (isDirectory(path))
         throw UsageError(flag + " names a directory ('" + path + "'); give a file path");
+    // Two outputs on one file would write one .partial file through two streams (garbled),
+    // then rename it twice. Checked before anything is opened, so that nothing of the other
+    // output is touched.
+    canonical_ = canonicalPath(path);
+    for (const auto& other : openOutputs)
+        if (other.first == canonical_)
+            throw UsageError(flag + " and " + other.second + " name the same file ('" +
+                             canonical_ + "'); give each output its own file");
+    openOutputs.emplace_back(canonical_, flag);
     signalSlot_ = claimSlot(partial_);
     out_.open(partial_);
     if (!out_) {
         discard();
+        forget();  // the destructor does not run when the constructor throws
         throw UsageError("cannot write the output file '" + path + "' (give " + flag +
                          " a path in a writable directory)");
     }
@@ -68,6 +111,15 @@ AtomicOutputFile::AtomicOutputFile(const std::string& path, const std::string& f
 
 AtomicOutputFile::~AtomicOutputFile() {
     if (!committed_) discard();
+    forget();
+}
+
+void AtomicOutputFile::forget() {
+    for (auto it = openOutputs.begin(); it != openOutputs.end(); ++it)
+        if (it->first == canonical_) {
+            openOutputs.erase(it);
+            return;
+        }
 }
 
 void AtomicOutputFile::discard() {

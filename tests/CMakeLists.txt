@@ -95,3 +95,6 @@ add_executable(test_rotor test_rotor.cpp)
 target_link_libraries(test_rotor PRIVATE flexbeam_rotor GTest::gtest_main)
 flexbeam_set_warnings(test_rotor)
 gtest_discover_tests(test_rotor DISCOVERY_TIMEOUT 60)
+
+# Regression tests of the public-API defects of issue #29.
+flexbeam_simbody_test(test_api_defects)

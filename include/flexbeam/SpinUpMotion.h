@@ -25,14 +25,15 @@ struct SpinUpLaw {
     double spinUpTime = 1;  ///< T [s], finite and > 0
     /** Throws std::invalid_argument naming the member. */
     void validate() const;
-    /** theta(t), its rate and its acceleration. */
+    /** theta(t), its rate and its acceleration. Throws std::invalid_argument for an invalid law
+    (validate()) or a time t that is NaN or +infinity. */
     void evaluate(double t, double& angle, double& rate, double& acceleration) const;
 };
 
 /** Prescribes the coordinate of a MobilizedBody::Pin (or Slider) to follow `law` (validated
 here), at the position level: the hub's angle, rate and acceleration are given, and Simbody
 computes the torque that drives it (MobilizedBody::getMotionMultipliers, with the opposite
-sign). Throws std::invalid_argument for any other mobilizer. */
+sign). Throws std::invalid_argument for an empty handle or any other mobilizer. */
 SimTK::Motion prescribeSpinUp(SimTK::MobilizedBody& mobilizer, const SpinUpLaw& law);
 
 }  // namespace flexbeam

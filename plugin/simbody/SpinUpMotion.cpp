@@ -1,6 +1,7 @@
 #include "flexbeam/SpinUpMotion.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -48,6 +49,13 @@ void SpinUpLaw::validate() const {
 }
 
 void SpinUpLaw::evaluate(double t, double& angle, double& rate, double& acceleration) const {
+    // Checked here too, not only in prescribeSpinUp: the law is a public aggregate that a client
+    // may fill and evaluate directly, and a NaN time would fall through to the t >= T branch
+    // (angle NaN, rate Omega) and an invalid law would return NaN or inf without a word.
+    validate();
+    if (!(t < std::numeric_limits<double>::infinity()))
+        throw std::invalid_argument(
+            "SpinUpLaw::evaluate: the time t must be a number below +infinity; got " + toText(t));
     const double pi = 3.14159265358979323846, T = spinUpTime, omega = finalRate;
     if (t <= 0) {
         angle = rate = acceleration = 0;
@@ -67,6 +75,13 @@ void SpinUpLaw::evaluate(double t, double& angle, double& rate, double& accelera
 
 SimTK::Motion prescribeSpinUp(SimTK::MobilizedBody& mobilizer, const SpinUpLaw& law) {
     law.validate();
+    // isInstanceOf dereferences the handle: an empty one (a default-constructed Pin) would stop
+    // the program on Simbody's assertion instead of throwing.
+    if (mobilizer.isEmptyHandle())
+        throw std::invalid_argument(
+            "prescribeSpinUp: the mobilizer is an empty handle (a default-constructed "
+            "MobilizedBody); pass a Pin or Slider that has been added to a "
+            "SimbodyMatterSubsystem");
     if (!SimTK::MobilizedBody::Pin::isInstanceOf(mobilizer) &&
         !SimTK::MobilizedBody::Slider::isInstanceOf(mobilizer))
         throw std::invalid_argument(

@@ -47,8 +47,11 @@ public:
     /** Its component along the root's axis b1: the series' tip twist [rad]. */
     SimTK::Real calcTipTwist(const SimTK::State& state) const;
 
-    /** The family of each mode of `linearization` over the whole series: every beam's
-    FlexibleBeam::calcModeFamilyEnergies summed, then the largest (dominantFamily). */
+    /** The family of each mode of `linearization` over the whole series: every beam's family
+    energies (as FlexibleBeam::calcModeFamilyEnergies) of its sections' motion relative to the
+    root frame, resolved in the root frame's axes (an outer beam's include the rigid motion the
+    inner beams carry it through), summed, then the largest (dominantFamily). A mode has the
+    same label whatever the number of beams. */
     std::vector<ModeFamily> classifyModes(const SystemLinearization& linearization,
                                           const std::vector<SystemMode>& modes) const;
 

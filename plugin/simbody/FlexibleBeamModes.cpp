@@ -5,7 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "EigenSimTK.h"
 #include "GaussQuadrature.h"
+#include "ModeFamilyEnergies.h"
 #include "NumberText.h"
 #include "ReferenceSection.h"
 #include "flexbeam/FlexibleBeam.h"
@@ -21,10 +23,16 @@ nonlinear, so it is differenced; the section pose is then linearized exactly
 struct ModeCoordinates {
     Eigen::VectorXd q0;
     Eigen::VectorXcd dq;
+    /** Only with a reference frame R other than the beam's own B: the rigid motion of B
+    relative to R per unit modal amplitude (what the beams between carry), its small rotation
+    then its origin's displacement, in R; and R_RB at the linearization state. */
+    Eigen::Vector3cd frameRotation = Eigen::Vector3cd::Zero(), frameDisplacement = frameRotation;
+    Eigen::Matrix3d R_RB = Eigen::Matrix3d::Identity();
 };
 
+/** `root` null: B itself is the reference (the beam alone); else root's beam frame R. */
 ModeCoordinates differenceMode(const FlexibleBeam& beam, const SystemLinearization& linearization,
-                               const SystemMode& mode) {
+                               const SystemMode& mode, const FlexibleBeam* root = nullptr) {
     const SimTK::System& ownSystem = beam.getFrameBody().getMatterSubsystem().getSystem();
     if (&ownSystem != &linearization.getBeamSubsystem().getMultibodySystem())
         throw std::invalid_argument(
@@ -33,17 +41,48 @@ ModeCoordinates differenceMode(const FlexibleBeam& beam, const SystemLinearizati
     // The shape has unit norm over the state: 1e-6 is a small displacement of any coordinate,
     // and the central differences' error, O(h^2) relative, is far below what a share needs.
     const double h = 1e-6;
-    const auto coordinatesAt = [&](double amplitude, double phase) {
+    const SimTK::Transform X_RB0 =
+        root ? ~root->calcBeamFrameInGround(linearization.getState()) *
+                   beam.calcBeamFrameInGround(linearization.getState())
+             : SimTK::Transform();
+    struct Sample {
+        Eigen::VectorXd q;
+        Eigen::Vector3d frameRotation, frameDisplacement;  // of B in R, from the linearization's
+    };
+    const auto sampleAt = [&](double amplitude, double phase) {
         SimTK::State s = linearization.calcModeState(mode, amplitude, phase);
         system.realize(s, SimTK::Stage::Position);
-        return beam.calcElasticCoordinates(s);
+        Sample sample{beam.calcElasticCoordinates(s), Eigen::Vector3d::Zero(),
+                      Eigen::Vector3d::Zero()};
+        if (root) {
+            const SimTK::Transform X_RB =
+                ~root->calcBeamFrameInGround(s) * beam.calcBeamFrameInGround(s);
+            // The spatial (R-fixed) rotation increment R_RB R_RB0^T, as a rotation vector.
+            sample.frameRotation = internal::toEigen(internal::toRotationVector(
+                SimTK::Rotation(X_RB.R() * ~X_RB0.R())));
+            sample.frameDisplacement = internal::toEigen(SimTK::Vec3(X_RB.p() - X_RB0.p()));
+        }
+        return sample;
     };
     const double quarter = -2 * std::atan(1.0);  // Re(e^(-i pi/2) shape) = Im(shape)
+    const Sample rePlus = sampleAt(h, 0), reMinus = sampleAt(-h, 0);
+    const Sample imPlus = sampleAt(h, quarter), imMinus = sampleAt(-h, quarter);
+    const std::complex<double> i(0, 1);
+    const auto difference = [&](const auto& member) {
+        using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1>;
+        const Vector re = (Vector(rePlus.*member) - Vector(reMinus.*member)) / (2 * h);
+        const Vector im = (Vector(imPlus.*member) - Vector(imMinus.*member)) / (2 * h);
+        return Eigen::VectorXcd(re.cast<std::complex<double>>() +
+                                i * im.cast<std::complex<double>>());
+    };
     ModeCoordinates c;
     c.q0 = beam.calcElasticCoordinates(linearization.getState());
-    const Eigen::VectorXd re = (coordinatesAt(h, 0) - coordinatesAt(-h, 0)) / (2 * h);
-    const Eigen::VectorXd im = (coordinatesAt(h, quarter) - coordinatesAt(-h, quarter)) / (2 * h);
-    c.dq = re.cast<std::complex<double>>() + std::complex<double>(0, 1) * im.cast<std::complex<double>>();
+    c.dq = difference(&Sample::q);
+    if (root) {
+        c.frameRotation = difference(&Sample::frameRotation);
+        c.frameDisplacement = difference(&Sample::frameDisplacement);
+        c.R_RB = internal::toEigen(X_RB0.R());
+    }
     return c;
 }
 
@@ -62,11 +101,15 @@ Eigen::Matrix<std::complex<double>, 6, 1> FlexibleBeam::calcModeDeflection(
     return deflectionAt(getModel(), x, differenceMode(*this, linearization, mode));
 }
 
-std::vector<std::array<double, 4>> FlexibleBeam::calcModeFamilyEnergies(
-    const SystemLinearization& linearization, const std::vector<SystemMode>& modes) const {
+namespace internal {
+
+std::vector<std::array<double, 4>> calcModeFamilyEnergiesInFrame(
+    const FlexibleBeam& beam, const FlexibleBeam* root, const SystemLinearization& linearization,
+    const std::vector<SystemMode>& modes) {
+    if (root == &beam) root = nullptr;  // the beam's own frame: no frame motion to add
     std::vector<ModeCoordinates> coordinates;
     for (const SystemMode& mode : modes)
-        coordinates.push_back(differenceMode(*this, linearization, mode));
+        coordinates.push_back(differenceMode(beam, linearization, mode, root));
     std::vector<std::array<double, 4>> energies(modes.size(), std::array<double, 4>{});
     if (modes.empty()) return energies;
     // 16 pieces per segment, 5 Gauss points each: the deflection is a cubic per finite element,
@@ -74,19 +117,40 @@ std::vector<std::array<double, 4>> FlexibleBeam::calcModeFamilyEnergies(
     // the axis, in b2, b3 (the cross terms of an offset or twisted section are left out: they
     // belong to no one family). The pose Jacobian at each point is formed once for all modes.
     const int pieces = 16;
+    // Relative to a root frame R, the section's small motion there is the beam's deflection
+    // turned into R plus the rigid motion of B:
+    //   dtheta_R = dtheta_F + R_RB dtheta_B,  du_R = du_F + dtheta_F x (R_RB r_B) + R_RB du_B,
+    // r_B the section's place in B; the family split then reads R's axes.
+    const ReducedBeam& model = beam.getModel();
     const Eigen::VectorXd& q0 = coordinates.front().q0;
     double start = 0;
-    for (const BeamSegment& segment : getModel().getDefinition().segments) {
+    for (const BeamSegment& segment : model.getDefinition().segments) {
         const double h = segment.length / pieces;
         for (int p = 0; p < pieces; ++p)
             for (const model::GaussPoint& g : model::gaussLegendre5()) {
                 const double s = (p + g.xi) * h, w = 0.5 * g.weight * h;
-                const double x = std::min(start + s, getModel().getLength());
+                const double x = std::min(start + s, model.getLength());
                 const model::ReferenceSection r = model::toReferenceAxes(segment.sectionAt(s));
                 const Eigen::Matrix<std::complex<double>, 6, Eigen::Dynamic> J =
-                    getModel().calcSectionPoseJacobian(x, q0).cast<std::complex<double>>();
+                    model.calcSectionPoseJacobian(x, q0).cast<std::complex<double>>();
+                // -r~ with r = R_RB r_B: dtheta_F x r = -r~ dtheta_F (Eigen's cross() of complex
+                // vectors conjugates its result, so the real matrix is used instead).
+                const Eigen::Matrix3cd minusSkewR =
+                    root ? Eigen::Matrix3cd(
+                               (-internal::skew(coordinates.front().R_RB *
+                                                model.calcSectionPose(x, q0).position))
+                                   .cast<std::complex<double>>())
+                         : Eigen::Matrix3cd::Zero();
                 for (std::size_t m = 0; m < modes.size(); ++m) {
-                    const Eigen::Matrix<std::complex<double>, 6, 1> D = J * coordinates[m].dq;
+                    const ModeCoordinates& c = coordinates[m];
+                    Eigen::Matrix<std::complex<double>, 6, 1> D = J * c.dq;
+                    if (root) {
+                        const Eigen::Matrix3cd R = c.R_RB.cast<std::complex<double>>();
+                        const Eigen::Vector3cd rotation = c.frameRotation + R * D.head<3>();
+                        D.tail<3>() = c.frameDisplacement + minusSkewR * c.frameRotation +
+                                      R * D.tail<3>();
+                        D.head<3>() = rotation;
+                    }
                     const auto sq = [&](int i) { return std::norm(D(i)); };
                     std::array<double, 4>& energy = energies[m];
                     energy[int(ModeFamily::Axial)] += w * r.massPerLength * sq(3);
@@ -101,6 +165,13 @@ std::vector<std::array<double, 4>> FlexibleBeam::calcModeFamilyEnergies(
         start += segment.length;
     }
     return energies;
+}
+
+}  // namespace internal
+
+std::vector<std::array<double, 4>> FlexibleBeam::calcModeFamilyEnergies(
+    const SystemLinearization& linearization, const std::vector<SystemMode>& modes) const {
+    return internal::calcModeFamilyEnergiesInFrame(*this, nullptr, linearization, modes);
 }
 
 std::array<double, 4> FlexibleBeam::calcModeFamilyEnergies(

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "EigenSimTK.h"
+#include "ModeFamilyEnergies.h"
 
 namespace flexbeam {
 namespace {
@@ -82,8 +83,12 @@ SimTK::Real FlexibleBeamSeries::calcTipTwist(const SimTK::State& state) const {
 std::vector<ModeFamily> FlexibleBeamSeries::classifyModes(
     const SystemLinearization& linearization, const std::vector<SystemMode>& modes) const {
     std::vector<std::array<double, 4>> total(modes.size(), std::array<double, 4>{});
+    // Each beam's sections measured from the series' root frame: an outer beam's own deflection
+    // leaves out the motion the inner beams' tips carry it through, and a mode's label would
+    // change with the number of beams.
     for (const FlexibleBeam& beam : beams_) {
-        const std::vector<std::array<double, 4>> e = beam.calcModeFamilyEnergies(linearization, modes);
+        const std::vector<std::array<double, 4>> e = internal::calcModeFamilyEnergiesInFrame(
+            beam, &beams_.front(), linearization, modes);
         for (std::size_t m = 0; m < modes.size(); ++m)
             for (int f = 0; f < 4; ++f) total[m][f] += e[m][f];
     }

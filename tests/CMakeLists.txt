@@ -98,3 +98,12 @@ gtest_discover_tests(test_rotor DISCOVERY_TIMEOUT 60)
 
 # Regression tests of the public-API defects of issue #29.
 flexbeam_simbody_test(test_api_defects)
+
+# A client with `using namespace SimTK;` at file scope can call the functions returning
+# fixed-size Eigen types (issue #29, item 16): compiling this object must succeed.
+add_library(client_using_namespace_simtk OBJECT EXCLUDE_FROM_ALL client_using_namespace_simtk.cpp)
+target_link_libraries(client_using_namespace_simtk PRIVATE flexbeam)
+flexbeam_set_warnings(client_using_namespace_simtk)
+add_test(NAME client_using_namespace_SimTK_compiles
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}
+                 --target client_using_namespace_simtk)

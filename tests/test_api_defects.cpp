@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "SimbodyTestSupport.h"
 #include "flexbeam/FlexibleBeamSeries.h"
 #include "flexbeam/Linearization.h"
 #include "flexbeam/SpinUpMotion.h"
@@ -150,6 +151,104 @@ TEST(SeriesModeFamilyDefects, ALabelDoesNotDependOnTheNumberOfBeams) {
                 << many.frequencies[nearest] << " rad/s); ModeFamily: 1 lag, 2 flap, 3 torsion";
         }
         EXPECT_GE(compared, 5) << beams << " beams";
+    }
+}
+
+/** A spatial cantilever (2 modes) with a tip body on a hub, whose state can be put far out of
+range: the tip mobilizer (a Bushing: X-Y-Z angles, translation) at a pose, 1.3 rad and 1 m off
+on a 1 m beam, that cannot be mapped back to boundary coordinates, as the trial state of issue
+#29's 4-beam blade could not (2.3 rad, hundreds of beam lengths). */
+struct OutOfRangeBeam : test::BeamTestSystem {
+    OutOfRangeBeam() : model(1.0, test::softSection(1.0), spatial()) {
+        EXPECT_EQ(model.getNumNormalModes(), 2);
+        SimTK::MobilizedBody::Pin hub(matter.Ground(), SimTK::Transform(),
+                                      SimTK::Body::Rigid(SimTK::MassProperties(
+                                          1, SimTK::Vec3(0), SimTK::Inertia(1))),
+                                      SimTK::Transform());
+        beam.reset(new FlexibleBeam(beams, hub, SimTK::Transform(), model));
+        state = system.realizeTopology();
+        system.realizeModel(state);
+    }
+    static ReductionOptions spatial() {
+        ReductionOptions o;
+        o.variant = BeamVariant::Spatial;
+        return o;
+    }
+    /** Realizes Dynamics at time t, in range (at rest) or far out; whether it could. */
+    bool evaluate(double t, bool outOfRange) {
+        const int k = model.getNumNormalModes();
+        Eigen::VectorXd q = Eigen::VectorXd::Zero(6 + k);
+        SimTK::Vector p(6, 0.0);
+        if (outOfRange) {  // a pose and modes the tip map cannot be solved for (found by search)
+            q(6) = -1.52252, q(7) = 1.16536;
+            const double pose[] = {1.02738, 0.256041, 0.807984, 0.331547, -0.993248, 0.189949};
+            for (int i = 0; i < 6; ++i) p[i] = pose[i];
+        }
+        state.setTime(t);
+        beam->setElasticState(state, q, Eigen::VectorXd::Zero(6 + k));
+        beam->updTipBody().setQFromVector(state, p);
+        try {
+            system.realize(state, SimTK::Stage::Dynamics);
+            return true;
+        } catch (const std::exception&) {
+            return false;
+        }
+    }
+    ReducedBeam model;
+    std::unique_ptr<FlexibleBeam> beam;
+    SimTK::State state;
+};
+
+int countOf(const std::string& text, const std::string& needle) {
+    int n = 0;
+    for (std::size_t at = text.find(needle); at != std::string::npos;
+         at = text.find(needle, at + 1))
+        ++n;
+    return n;
+}
+
+// Item 9: the first failed evaluation was said on stderr, though it was only an integrator's
+// trial state: the integrator shrank its step and went on with every accepted state in range.
+TEST(EvaluationFailureDefects, ATrialStateTheIntegratorRecoversFromIsNotReported) {
+    OutOfRangeBeam b;
+    testing::internal::CaptureStderr();
+    EXPECT_TRUE(b.evaluate(0.010, false));  // the accepted state
+    EXPECT_FALSE(b.evaluate(0.020, true));  // a trial step too long
+    EXPECT_TRUE(b.evaluate(0.011, false));  // the retry, ten times shorter
+    EXPECT_FALSE(b.evaluate(0.015, true));  // again too long
+    EXPECT_TRUE(b.evaluate(0.0105, false));
+    EXPECT_TRUE(b.evaluate(0.025, false));  // past the failing times: it has recovered
+    EXPECT_FALSE(b.evaluate(0.040, true));  // a later trial step, recovered from too
+    EXPECT_TRUE(b.evaluate(0.041, false));
+    EXPECT_TRUE(b.evaluate(0.050, false));
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
+// ... and when the integration cannot go on, the message names the beam, the value and the
+// limit, once.
+TEST(EvaluationFailureDefects, AFailureThatStopsTheIntegrationIsReportedOnceWithValueAndLimit) {
+    OutOfRangeBeam b;
+    testing::internal::CaptureStderr();
+    EXPECT_TRUE(b.evaluate(0.010, false));
+    // The integrator's retries, each at a shorter step from t = 0.01, all failing.
+    for (double t : {0.02, 0.011, 0.0101, 0.01001, 0.010001, 0.0100001}) {
+        EXPECT_FALSE(b.evaluate(t, true)) << t;
+        EXPECT_TRUE(b.evaluate(0.010, false));  // the step's first stage
+    }
+    const std::string said = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(countOf(said, "could not be evaluated"), 1) << said;
+    EXPECT_NE(said.find("element 0 (FlexibleBeam on frame body"), std::string::npos) << said;
+    EXPECT_NE(said.find("the tip is rotated "), std::string::npos) << said;
+    EXPECT_NE(said.find("(the model's validity range: 0.3 rad)"), std::string::npos) << said;
+    EXPECT_NE(said.find("more beams in series"), std::string::npos) << said;
+    // The exception itself still carries the whole text.
+    try {
+        b.evaluate(0.0100001, true);
+        b.state.setTime(0.0100001);
+        b.system.realize(b.state, SimTK::Stage::Dynamics);
+        ADD_FAILURE() << "no exception";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("validity range"), std::string::npos) << e.what();
     }
 }
 

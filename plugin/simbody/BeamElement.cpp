@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "EigenSimTK.h"
 
@@ -49,6 +51,40 @@ typename Derived::PlainObject transposeETimes(const Mat6& T, const Eigen::Matrix
     typename Derived::PlainObject out = X;
     out.template topRows<6>() = T.transpose().lazyProduct(X.template topRows<6>());
     return out;
+}
+
+/** Why the tip mobilizer's pose p cannot be mapped back to boundary coordinates, from p and
+the modes alone (no Newton solve): the tip's rotation and displacement relative to the beam
+frame against the model's range. Planar p = (angle, x, y); spatial p = (body-fixed X-Y-Z
+angles, translation), as TipPoseMap::inMobilizerCoordinates. */
+template <class Pose>
+std::string describeUnmappedTipPose(const ReducedBeam& model, const Pose& p,
+                                    const Eigen::VectorXd& modes) {
+    const bool planar = model.getOptions().variant == BeamVariant::Planar;
+    double rotation, displacement;
+    if (planar) {
+        rotation = std::abs(p(0)), displacement = std::hypot(p(1), p(2));
+    } else {
+        // Body-fixed X-Y-Z: R = Rx(e1) Ry(e2) Rz(e3).
+        const Eigen::Matrix3d R =
+            (Eigen::AngleAxisd(p(0), Eigen::Vector3d::UnitX()) *
+             Eigen::AngleAxisd(p(1), Eigen::Vector3d::UnitY()) *
+             Eigen::AngleAxisd(p(2), Eigen::Vector3d::UnitZ())).toRotationMatrix();
+        rotation = Eigen::AngleAxisd(R).angle();
+        displacement = std::sqrt(p(3) * p(3) + p(4) * p(4) + p(5) * p(5));
+    }
+    std::ostringstream text;
+    text << "its tip pose cannot be mapped back to boundary coordinates: the tip is rotated "
+         << rotation << " rad relative to the beam frame (the model's validity range: "
+         << ReducedBeam::kMaxTipRotation << " rad) and displaced " << displacement
+         << " m (the beam is " << model.getLength() << " m long), with modal coordinates up to "
+         << (modes.size() ? modes.cwiseAbs().maxCoeff() : 0.0) << "; ";
+    if (rotation > ReducedBeam::kMaxTipRotation)
+        text << "a state that far out (an integrator's trial step, or a motion too large for one "
+                "beam) needs more beams in series (FlexibleBeamSeries) if it is real";
+    else
+        text << "the deformation is far outside what the second-order model represents";
+    return text.str();
 }
 
 }  // namespace
@@ -218,7 +254,11 @@ void BeamElement::computeElastic(const SimTK::State& state, const Eigen::VectorX
         if (nb == 0) return;  // the modes are all the coordinates
         Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> p(nb);
         for (int i = 0; i < nb; ++i) p(i) = tipQ(i);
-        e.q.head(nb) = model_.solveBoundaryFromMobilizerTipPose(p, z.head(k));
+        try {
+            e.q.head(nb) = model_.solveBoundaryFromMobilizerTipPose(p, z.head(k));
+        } catch (const std::runtime_error&) {  // the Newton solve: say what is out of range
+            throw std::runtime_error(describeUnmappedTipPose(model_, p, z.head(k)));
+        }
         return;
     }
     e.q = calcElastic(state, z, SimTK::Stage::Position).q;  // the Newton solve, done once

@@ -392,14 +392,17 @@ internal::InterfaceLinearization FlexibleBeamSubsystem::Guts::linearizeElement(
     try {
         internal::InterfaceLinearization lin = element.linearize(s, context, getElementZ(s, e));
         checkSizes(lin, element);
+        element.evaluationFailures.succeeded(s.getTime());
         return lin;
     } catch (const std::exception& failure) {
         std::ostringstream message;
         message << "FlexBeam: element " << int(e) << " (" << element.describe()
                 << ") could not be evaluated at t = " << s.getTime() << " s: " << failure.what();
         // Simbody's integrators discard the text of an exception thrown while they evaluate a
-        // step and report only "Unable to advance time": say it where the user sees it, once.
-        if (!element.failureWasReported.exchange(true))
+        // step and report only "Unable to advance time": say it where the user sees it, once,
+        // but only when the failures outlast the retries of a rejected trial step (an
+        // integrator's trial states may be far out of range while every accepted one is in it).
+        if (element.evaluationFailures.failed(s.getTime()))
             std::cerr << message.str() << " (said once per element)\n";
         throw std::runtime_error(message.str());
     }

@@ -21,6 +21,7 @@ inside a body) test the coupling against native Simbody models. */
 #include <utility>
 #include <vector>
 
+#include "FailureWatch.h"
 #include "flexbeam/BuildCheck.h"
 
 namespace flexbeam {
@@ -156,9 +157,9 @@ public:
     virtual void appendDecorations(const SimTK::State&, const Eigen::VectorXd& /*z*/,
                                    SimTK::Array_<SimTK::DecorativeGeometry>&) const {}
 
-    /** Set by the subsystem once it has said on stderr that this element failed to evaluate
-    (States may be realized in several threads). */
-    mutable std::atomic<bool> failureWasReported{false};
+    /** The subsystem's record of this element's evaluation failures: what it says on stderr,
+    and when (FailureWatch). */
+    mutable FailureWatch evaluationFailures;
 
 private:
     mutable SimTK::SubsystemIndex zSubsystem_;

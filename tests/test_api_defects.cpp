@@ -5,6 +5,7 @@
 
 #include <Simbody.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -250,6 +251,83 @@ TEST(EvaluationFailureDefects, AFailureThatStopsTheIntegrationIsReportedOnceWith
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("validity range"), std::string::npos) << e.what();
     }
+}
+
+/** The blade above, one beam, steady at 6 rad/s, linearized. */
+struct LinearizedBlade : test::BeamTestSystem {
+    LinearizedBlade() {
+        ReductionOptions reduction;
+        reduction.elements = 8;
+        reduction.variant = BeamVariant::Spatial;
+        reduction.axial = AxialModel::Inextensible;
+        reduction.modeSelection = ModeSelection::PerFamily;
+        reduction.modesPerFamily = {0, 2, 2, 1};
+        SimTK::MobilizedBody::Pin hub(matter.Ground(), SimTK::Transform(),
+                                      SimTK::Body::Rigid(SimTK::MassProperties(
+                                          20, SimTK::Vec3(0), SimTK::Inertia(2))),
+                                      SimTK::Transform());
+        SimTK::Motion::Steady(hub, 6.0);
+        series.reset(new FlexibleBeamSeries(
+            beams, hub, SimTK::Transform(SimTK::Vec3(0.4, 0, 0)),
+            BeamDefinition::fromStations(
+                {{0.0, pretwistedTaperedAt(0)}, {1.0, pretwistedTaperedAt(1)}}),
+            1, reduction));
+        state = system.realizeTopology();
+        EXPECT_TRUE(solveSteadyState(beams, state).converged);
+        linear.reset(new SystemLinearization(beams, state));
+    }
+    std::unique_ptr<FlexibleBeamSeries> series;
+    SimTK::State state;
+    std::unique_ptr<SystemLinearization> linear;
+};
+
+// Item 11: calcModeState took any finite amplitude; released from 1e9 (the tip turned by
+// 4e5 rad) the blade ran for more than a minute in one stepTo(0.5), the integrator creeping on
+// in steps of nanoseconds. Amplitudes that turn a tip section by more than ten validity
+// ranges are refused, naming the amplitude and the bound.
+TEST(ModeStateDefects, CalcModeStateRefusesAnAmplitudeFarBeyondTheValidityRange) {
+    LinearizedBlade b;
+    const SystemMode mode = b.linear->getVibrationModes()[0];
+    for (double amplitude : {1e9, -1e9, 1e300, 1e4}) {
+        try {
+            b.linear->calcModeState(mode, amplitude);
+            ADD_FAILURE() << "amplitude " << amplitude << " accepted";
+        } catch (const std::invalid_argument& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("amplitude"), std::string::npos) << what;
+            EXPECT_NE(what.find("the largest amplitude this mode takes is "), std::string::npos)
+                << what;
+        }
+    }
+}
+
+// The bound is what the mode can take: inside it the state is built, and the tip turns by
+// what the bound says (ten validity ranges at the bound).
+TEST(ModeStateDefects, AnAmplitudeWithinTheBoundIsAccepted) {
+    LinearizedBlade b;
+    const SystemMode mode = b.linear->getVibrationModes()[0];
+    double bound = 0;
+    try {
+        b.linear->calcModeState(mode, 1e9);
+    } catch (const std::invalid_argument& e) {
+        const std::string what = e.what();
+        const std::string key = "the largest amplitude this mode takes is ";
+        ASSERT_NE(what.find(key), std::string::npos) << what;
+        bound = std::stod(what.substr(what.find(key) + key.size()));
+    }
+    ASSERT_GT(bound, 0);
+    // The mode's motion passes through every phase, and the bound holds over all of them: the
+    // largest tip rotation over a cycle reaches 0.3 of ten validity ranges (3 rad). (This mode
+    // turns the tip mostly through Im(shape): at phase 0 it hardly turns.)
+    double largest = 0;
+    for (double phase : {0.0, 1.5707963267948966}) {
+        SimTK::State s = b.linear->calcModeState(mode, 0.3 * bound, phase);
+        b.system.realize(s, SimTK::Stage::Position);
+        largest = std::max(largest, b.series->getBeam(0).calcTipRotation(s));
+    }
+    EXPECT_NEAR(largest, 0.3 * 10 * FlexibleBeam::kMaxTipRotation, 0.1);
+    const SimTK::State small = b.linear->calcModeState(mode, 1e-3);  // the ordinary use
+    EXPECT_EQ(small.getNY(), b.state.getNY());
 }
 
 }  // namespace

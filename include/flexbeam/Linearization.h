@@ -97,7 +97,9 @@ public:
     std::vector<SystemMode> getVibrationModes() const;
 
     /** The linearization state displaced along a mode: Y + amplitude Re(e^(i phase) shape),
-    the beams' constraints projected (Model stage). At phase 0 this is the mode at t = 0. */
+    the beams' constraints projected (Model stage). At phase 0 this is the mode at t = 0.
+    Throws std::invalid_argument, naming the largest amplitude the mode takes, for an amplitude
+    that turns a beam's tip section by more than ten validity ranges (3 rad). */
     SimTK::State calcModeState(const SystemMode& mode, double amplitude, double phase = 0) const;
 
 private:

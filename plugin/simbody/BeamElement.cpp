@@ -381,6 +381,14 @@ double BeamElement::calcTipRotation(const Eigen::VectorXd& q) const {
                                                               : pose.tail<3>().norm();
 }
 
+Eigen::Vector3d BeamElement::calcTipRotationVector(const SimTK::State& state,
+                                                   const Eigen::VectorXd& z) const {
+    const Eigen::VectorXd pose =
+        model_.calcTipPose(calcElastic(state, z, SimTK::Stage::Position).q);
+    return model_.getOptions().variant == BeamVariant::Planar ? Eigen::Vector3d(0, 0, pose(2))
+                                                              : Eigen::Vector3d(pose.tail<3>());
+}
+
 std::string BeamElement::describe() const {
     return "FlexibleBeam on frame body MobilizedBodyIndex " +
            std::to_string(int(frame_.getMobilizedBodyIndex())) +

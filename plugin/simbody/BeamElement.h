@@ -98,6 +98,9 @@ public:
                         SimTK::Vector& pdot, Eigen::VectorXd& z) const;
     /** |vartheta(L)| (the in-plane angle for the planar beam). */
     double calcTipRotation(const Eigen::VectorXd& q) const;
+    /** vartheta(L) ((0, 0, angle) for the planar beam). */
+    Eigen::Vector3d calcTipRotationVector(const SimTK::State& state,
+                                          const Eigen::VectorXd& z) const override;
     /** Warns once on stderr, naming the beam, its largest tip rotation and the time, when the
     beam has left its validity range: at once for an accepted (Report-stage) state; for states
     realized only to Acceleration, once the excursion has outlasted any single integrator step

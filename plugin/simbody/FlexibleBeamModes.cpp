@@ -2,14 +2,19 @@
 // the span and the families it belongs to (docs/simbody.md §6.3).
 
 #include <cmath>
+#include <exception>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "EigenSimTK.h"
 #include "GaussQuadrature.h"
+#include "ModeAmplitude.h"
 #include "ModeFamilyEnergies.h"
 #include "NumberText.h"
 #include "ReferenceSection.h"
+#include "SubsystemAccess.h"
 #include "flexbeam/FlexibleBeam.h"
 
 namespace flexbeam {
@@ -165,6 +170,69 @@ std::vector<std::array<double, 4>> calcModeFamilyEnergiesInFrame(
         start += segment.length;
     }
     return energies;
+}
+
+namespace {
+
+/** Every element's tip rotation vector in `state` (realized here to Position). */
+std::vector<Eigen::Vector3d> tipRotations(const FlexibleBeamSubsystem& beams,
+                                          const SimTK::State& state) {
+    beams.getMultibodySystem().realize(state, SimTK::Stage::Position);
+    const auto& guts = SubsystemAccess::getGuts(beams);
+    std::vector<Eigen::Vector3d> rotations;
+    for (FlexibleElementIndex e(0); e < guts.getNumElements(); ++e)
+        rotations.push_back(
+            guts.getElement(e).calcTipRotationVector(state, guts.getElementZ(state, e)));
+    return rotations;
+}
+
+}  // namespace
+
+void checkModeAmplitude(const FlexibleBeamSubsystem& beams, const SimTK::State& base,
+                        const SystemMode& mode, double amplitude,
+                        const SimTK::State& displaced) {
+    std::exception_ptr failure;
+    double reached = 0;  // the largest tip rotation at the requested amplitude
+    try {
+        for (const Eigen::Vector3d& v : tipRotations(beams, displaced))
+            reached = std::max(reached, v.norm());
+        if (reached <= kMaxModeTipRotation) return;
+    } catch (const std::exception&) {
+        failure = std::current_exception();  // far out, or not a state of the model at all
+    }
+    // The rate of each tip rotation per unit amplitude, over every phase: |d Re| and |d Im|
+    // combined, along Re(e^(i phase) shape). The shape has unit norm over the state, so h is a
+    // small displacement of any coordinate.
+    const double h = 1e-6, quarter = -2 * std::atan(1.0);
+    const auto along = [&](double a, double ph) {
+        SimTK::State s = base;
+        const std::complex<double> turn = std::polar(1.0, ph);
+        SimTK::Vector& y = s.updY();
+        for (int i = 0; i < y.size(); ++i) y[i] += a * (turn * mode.shape(i)).real();
+        return tipRotations(beams, s);
+    };
+    const std::vector<Eigen::Vector3d> rePlus = along(h, 0), reMinus = along(-h, 0);
+    const std::vector<Eigen::Vector3d> imPlus = along(h, quarter), imMinus = along(-h, quarter);
+    double rate = 0;
+    int fastest = 0;
+    for (std::size_t e = 0; e < rePlus.size(); ++e) {
+        const double r = std::hypot((rePlus[e] - reMinus[e]).norm(),
+                                    (imPlus[e] - imMinus[e]).norm()) / (2 * h);
+        if (r > rate) rate = r, fastest = int(e);
+    }
+    const double bound = rate > 0 ? kMaxModeTipRotation / rate
+                                  : std::numeric_limits<double>::infinity();
+    if (failure && !(std::abs(amplitude) > bound)) std::rethrow_exception(failure);
+    std::ostringstream text;
+    text << "SystemLinearization::calcModeState: amplitude " << amplitude << " turns element "
+         << fastest << "'s tip section by ";
+    if (failure) text << "about " << std::abs(amplitude) * rate << " rad (to first order)";
+    else text << reached << " rad";
+    text << " relative to its root frame, far beyond the model's validity range ("
+         << ReducedBeam::kMaxTipRotation << " rad; refused beyond " << kMaxModeTipRotation
+         << " rad); the largest amplitude this mode takes is " << bound
+         << " (give a smaller one, or put more beams in series for a larger motion)";
+    throw std::invalid_argument(text.str());
 }
 
 }  // namespace internal

@@ -154,6 +154,13 @@ public:
     virtual void checkValidity(const SimTK::State&, const Eigen::VectorXd& /*z*/,
                                bool /*accepted*/) const {}
 
+    /** The rotation vector of the element's tip section relative to its root frame, what its
+    validity range bounds (Position stage); zero for an element without such a range. */
+    virtual Eigen::Vector3d calcTipRotationVector(const SimTK::State& /*state*/,
+                                                  const Eigen::VectorXd& /*z*/) const {
+        return Eigen::Vector3d::Zero();
+    }
+
     virtual void appendDecorations(const SimTK::State&, const Eigen::VectorXd& /*z*/,
                                    SimTK::Array_<SimTK::DecorativeGeometry>&) const {}
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "LinearizationProblem.h"
+#include "ModeAmplitude.h"
 #include "NumberText.h"
 
 namespace flexbeam {
@@ -124,6 +125,7 @@ SimTK::State SystemLinearization::calcModeState(const SystemMode& mode, double a
     const std::complex<double> rotation = std::polar(1.0, phase);
     SimTK::Vector& y = displaced.updY();
     for (int i = 0; i < y.size(); ++i) y[i] += amplitude * (rotation * mode.shape(i)).real();
+    internal::checkModeAmplitude(*beams_, state_, mode, amplitude, displaced);
     beams_->projectConstraints(displaced);
     return displaced;
 }

@@ -107,3 +107,10 @@ flexbeam_set_warnings(client_using_namespace_simtk)
 add_test(NAME client_using_namespace_SimTK_compiles
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}
                  --target client_using_namespace_simtk)
+
+# The examples refuse models that take minutes to build, with the reason (issue #29).
+add_executable(test_example_limits test_example_limits.cpp)
+target_link_libraries(test_example_limits PRIVATE flexbeam_campbell flexbeam_rotor
+                                                  GTest::gtest_main)
+flexbeam_set_warnings(test_example_limits)
+gtest_discover_tests(test_example_limits DISCOVERY_TIMEOUT 60)

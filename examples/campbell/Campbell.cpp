@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ModelSize.h"
 #include "flexbeam/FlexibleBeamSeries.h"
 #include "flexbeam/Linearization.h"
 #include "flexbeam/ParallelSweep.h"
@@ -30,6 +31,11 @@ void CampbellOptions::validate() const {
     if (torsionModes < 0) throw std::invalid_argument("torsionModes must be at least 0");
     if (elements < 2) throw std::invalid_argument("elements must be at least 2");
     if (threads < 0) throw std::invalid_argument("threads must be at least 0 (0: every core)");
+    const int axialModes = axial == AxialModel::Dynamic ? 1 : 0;
+    checkModelSize(elements, 6 + axialModes + 2 * bendingModes + torsionModes,
+                   "6 at the tip, " + std::to_string(axialModes) + " axial, 2 x " +
+                       std::to_string(bendingModes) + " bending and " +
+                       std::to_string(torsionModes) + " torsion modes");
 }
 
 CampbellPoint calcCampbellPoint(double spin, const CampbellOptions& o) {

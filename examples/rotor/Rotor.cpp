@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ModelSize.h"
 #include "ReportLoop.h"
 #include "flexbeam/FlexBeam.h"
 
@@ -87,6 +88,9 @@ void RotorOptions::validate() const {
     if (bendingModes < 1) throw std::invalid_argument("bendingModes must be at least 1");
     if (torsionModes < 0) throw std::invalid_argument("torsionModes must be at least 0");
     if (elements < 2) throw std::invalid_argument("elements must be at least 2");
+    checkModelSize(elements, 6 + 2 * bendingModes + torsionModes,
+                   "6 at the tip, 2 x " + std::to_string(bendingModes) + " bending and " +
+                       std::to_string(torsionModes) + " torsion modes");
     if (!(hubRadius >= 0 && std::isfinite(hubRadius)))
         throw std::invalid_argument("hubRadius must be finite and >= 0");
     if (!(std::abs(preconeDegrees) < 30))

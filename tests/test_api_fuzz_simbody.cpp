@@ -14,6 +14,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -296,6 +297,48 @@ TEST(ApiFuzzSimbody, StaticEquilibriumArguments) {
         return std::isfinite(solveStaticEquilibrium(
             c.beams, s, {{other.beam.getTipBody(), Vec3(0), Vec3(0, 1, 0)}}).energy);
     });
+}
+
+// Values, not only "an exception or a finite result": a clamped uniform beam under a tip force
+// has Euler-Bernoulli's answer, which the Craig-Bampton basis reproduces exactly (its static
+// constraint modes are the cubic of a tip load). Random lengths, stiffnesses and loads small
+// enough to be linear (tip deflection 1e-5 ... 1e-4 of the length, so the second-order terms
+// stay below 1e-8 relative): the static tip deflection P L^3 / 3 EI, its rotation P L^2 / 2 EI,
+// and the section moment P (L - x) from calcSectionLoads.
+TEST(ApiFuzzSimbody, ClampedBeamUnderATipForceHasTheEulerBernoulliAnswer) {
+    std::mt19937 random(29);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (int trial = 0; trial < 12; ++trial) {
+        const double length = 0.5 + 1.5 * unit(random), scale = 0.5 + 20 * unit(random);
+        const BeamSection section = test::softSection(scale);
+        const double EI = section.bendingStiffness3;  // deflection along b2
+        const double ratio = 1e-5 * std::pow(10.0, unit(random)) * (unit(random) < 0.5 ? -1 : 1);
+        const double force = ratio * 3 * EI / (length * length);  // tip deflection ratio * L
+        test::BeamTestSystem t;
+        ReductionOptions o = planar();
+        o.elements = 2 + trial % 5;
+        const ReducedBeam model(length, section, o);
+        FlexibleBeam beam(t.beams, t.matter.updGround(), Transform(), model);
+        State s = t.system.realizeTopology();
+        StaticEquilibriumOptions options;
+        options.forceTolerance = 1e-12 * std::abs(force);
+        const std::string what = "L " + toText(length) + ", EI " + toText(EI) + ", P " +
+                                 toText(force) + ", " + std::to_string(o.elements) + " elements";
+        ASSERT_TRUE(solveStaticEquilibrium(t.beams, s,
+                                           {{beam.getTipBody(), Vec3(0), Vec3(0, force, 0)}}, {},
+                                           options).converged) << what;
+        t.system.realize(s, Stage::Position);
+        const Transform tip = beam.calcTipTransformInBeamFrame(s);
+        const double deflection = force * std::pow(length, 3) / (3 * EI);
+        EXPECT_NEAR(tip.p()[1] / deflection, 1, 1e-6) << what;
+        EXPECT_NEAR(beam.calcTipRotationVector(s)[2] / (force * length * length / (2 * EI)), 1,
+                    1e-6) << what;
+        for (double at : {0.0, 0.3, 0.5}) {
+            const SpatialVec loads = beam.calcSectionLoads(s, at * length);
+            EXPECT_NEAR(std::abs(loads[0][2]) / std::abs(force * (1 - at) * length), 1, 1e-6)
+                << what << ", x " << at * length;
+        }
+    }
 }
 
 }  // namespace

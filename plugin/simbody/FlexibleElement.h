@@ -21,6 +21,7 @@ inside a body) test the coupling against native Simbody models. */
 #include <utility>
 #include <vector>
 
+#include "FailureWatch.h"
 #include "flexbeam/BuildCheck.h"
 
 namespace flexbeam {
@@ -153,12 +154,19 @@ public:
     virtual void checkValidity(const SimTK::State&, const Eigen::VectorXd& /*z*/,
                                bool /*accepted*/) const {}
 
+    /** The rotation vector of the element's tip section relative to its root frame, what its
+    validity range bounds (Position stage); zero for an element without such a range. */
+    virtual Eigen::Vector3d calcTipRotationVector(const SimTK::State& /*state*/,
+                                                  const Eigen::VectorXd& /*z*/) const {
+        return Eigen::Vector3d::Zero();
+    }
+
     virtual void appendDecorations(const SimTK::State&, const Eigen::VectorXd& /*z*/,
                                    SimTK::Array_<SimTK::DecorativeGeometry>&) const {}
 
-    /** Set by the subsystem once it has said on stderr that this element failed to evaluate
-    (States may be realized in several threads). */
-    mutable std::atomic<bool> failureWasReported{false};
+    /** The subsystem's record of this element's evaluation failures: what it says on stderr,
+    and when (FailureWatch). */
+    mutable FailureWatch evaluationFailures;
 
 private:
     mutable SimTK::SubsystemIndex zSubsystem_;

@@ -103,11 +103,12 @@ LabelledModes labelBladeModes(int beams) {
     SimbodyMatterSubsystem matter(system);
     GeneralForceSubsystem forces(system);
     FlexibleBeamSubsystem subsystem(system);
-    ReductionOptions reduction;
+    ReductionOptions reduction = ReductionOptions::paper();
     reduction.elements = 8;
     reduction.variant = BeamVariant::Spatial;
     reduction.axial = AxialModel::Inextensible;
     reduction.modeSelection = ModeSelection::PerFamily;
+    reduction.normalModes = ReductionOptions::kAutomatic;  // PerFamily reads its counts
     reduction.modesPerFamily = {0, 4, 4, 2};
     MobilizedBody::Pin hub(matter.Ground(), Transform(),
                            Body::Rigid(MassProperties(20, Vec3(0), Inertia(2))), Transform());
@@ -171,7 +172,7 @@ struct OutOfRangeBeam : test::BeamTestSystem {
         system.realizeModel(state);
     }
     static ReductionOptions spatial() {
-        ReductionOptions o;
+        ReductionOptions o = ReductionOptions::paper();
         o.variant = BeamVariant::Spatial;
         return o;
     }
@@ -256,11 +257,12 @@ TEST(EvaluationFailureDefects, AFailureThatStopsTheIntegrationIsReportedOnceWith
 /** The blade above, one beam, steady at 6 rad/s, linearized. */
 struct LinearizedBlade : test::BeamTestSystem {
     LinearizedBlade() {
-        ReductionOptions reduction;
+        ReductionOptions reduction = ReductionOptions::paper();
         reduction.elements = 8;
         reduction.variant = BeamVariant::Spatial;
         reduction.axial = AxialModel::Inextensible;
         reduction.modeSelection = ModeSelection::PerFamily;
+        reduction.normalModes = ReductionOptions::kAutomatic;  // PerFamily reads its counts
         reduction.modesPerFamily = {0, 2, 2, 1};
         SimTK::MobilizedBody::Pin hub(matter.Ground(), SimTK::Transform(),
                                       SimTK::Body::Rigid(SimTK::MassProperties(

@@ -90,7 +90,7 @@ TEST(SteadyStateDefects, RigidPendulumUnderGravityConvergesQuadratically) {
 }
 
 TEST(SteadyStateDefects, PendulumCarryingABeamConvergesQuadratically) {
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 6, o.normalModes = 2;
     test::FlexiblePendulum p(test::softSection(1), o);
     p.beam->getFrameBody().setOneU(p.state, 0, 0.0);  // from rest at 0.4 rad
@@ -105,7 +105,7 @@ TEST(SteadyStateDefects, ACopiedStateWithAMovedTipIsNotTakenForSteady) {
     // since it was last realized: the copy the solver makes kept the beam's elastic
     // coordinates of the undeformed beam, a zero derivative, and "converged" at once.
     test::BeamTestSystem s;
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 6, o.normalModes = 2;
     const ReducedBeam model(1.0, test::softSection(1), o);
     FlexibleBeam beam(s.beams, s.matter.updGround(), Transform(), model);
@@ -153,7 +153,7 @@ struct TipLoadedBeam : test::BeamTestSystem {
         system.realizeModel(state);
     }
     static ReductionOptions reduction() {
-        ReductionOptions o;
+        ReductionOptions o = ReductionOptions::paper();
         o.elements = 6, o.normalModes = 2;
         return o;
     }
@@ -232,7 +232,7 @@ TEST(StaticsDefects, ARunawayPastBucklingIsSaidSo) {
 centrifugal prestress makes the derivative's terms much larger than its differences). */
 std::vector<double> spinningBeamFrequencies(double stateStep, double* disagreement = nullptr) {
     test::BeamTestSystem s;
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     o.elements = 6, o.normalModes = 3;
     const ReducedBeam model(1.0, test::softSection(1), o);
     MobilizedBody::Pin hub(s.matter.Ground(), Transform(),

@@ -68,7 +68,7 @@ void expectSameAsUniform(const BeamDefinition& beam, const BeamSection& section,
 
 TEST(StationTableDefects, StationsASliverApartGiveThePlainBeam) {
     const BeamSection s = test::distinctSection();
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     for (double gap : {1e-6, 1e-9, 1e-12}) {
         // At the tip, at the root, and in the middle of the beam.
         for (const std::vector<double>& xs :
@@ -100,12 +100,12 @@ TEST(StationTableDefects, ShortSegmentsOfAnyLengthKeepTheLowestFrequencyConverge
     // elements on it: (8/7)^4 = 1.7). Elements down to 1.6e-3 of the others gave 1.5e-4 (16
     // elements), kSliverFraction = 1e-3 fails here.
     const BeamSection s = test::distinctSection();
-    ReductionOptions converged;
+    ReductionOptions converged = ReductionOptions::paper();
     converged.elements = 64;
     for (double gap : {3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 1e-5, 1e-6}) {
         const double reference = ReducedBeam(1 + gap, s, converged).calcClampedFrequencies(1)(0);
         for (int elements : {8, 16}) {
-            ReductionOptions o;
+            ReductionOptions o = ReductionOptions::paper();
             o.elements = elements;
             const double plain = ReducedBeam(1 + gap, s, o).calcClampedFrequencies(1)(0);
             const double f1 =
@@ -146,7 +146,7 @@ TEST(StationTableDefects, ASliverOfAnotherSectionIsIntegratedExactly) {
     const double gap = 1e-6;
     beam.segments = {{1.0, a}, {gap, b}};
     const double mass = 1.0 * a.massPerLength + gap * b.massPerLength;
-    ReductionOptions o;
+    ReductionOptions o = ReductionOptions::paper();
     const ReducedBeam reduced(beam, o);
     EXPECT_NEAR(reduced.getMass(), mass, 1e-14 * mass);
     // Its lowest frequencies are the plain 1 m beam's lowered by the sliver's mass at the tip,
@@ -181,14 +181,14 @@ TEST(StationTableDefects, CentroidOffsetsAreBoundedByTheBeamLength) {
         SCOPED_TRACE(offset);
         BeamSection bad = s;
         bad.centroidOffset2 = offset;
-        expectNames(errorOf([&] { ReducedBeam(1.0, bad, ReductionOptions()); }),
+        expectNames(errorOf([&] { ReducedBeam(1.0, bad, ReductionOptions::paper()); }),
                     {"segment 0", "centroidOffset2", "within +-1e+03 m", "beam's length 1 m"});
     }
     // A blade's offsets stay valid on its pieces in series (a tenth of its length here).
     s.centroidOffset2 = 0.5;
     const std::vector<BeamDefinition> pieces =
         BeamDefinition::fromStations({{0.0, s}, {1.0, s}}).splitIntoEqualPieces(10);
-    EXPECT_NO_THROW(ReducedBeam(pieces[3], ReductionOptions()));
+    EXPECT_NO_THROW(ReducedBeam(pieces[3], ReductionOptions::paper()));
     // The table names the line, the station and the column.
     const std::string rows = "0,1,1,1,1,1,0\n2,1,1,1,1,1,0.5\n4,1,1,1,1,1,4.5\n";
     expectNames(tableErrorOf(kHeader + ",centroidOffset2\n" + rows),

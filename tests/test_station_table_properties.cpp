@@ -105,7 +105,7 @@ TEST(StationTableProperties, StationsInsideALinearSegmentChangeNothing) {
     for (unsigned seed : {1u, 2u, 3u, 4u, 5u, 6u}) {
         std::mt19937 gen(seed);
         const bool planar = seed > 4;  // a planar beam cannot be twisted
-        ReductionOptions o;
+        ReductionOptions o = ReductionOptions::paper();
         o.elements = kCells;
         o.variant = planar ? BeamVariant::Planar : BeamVariant::Spatial;
         const std::vector<BeamStation> coarse = randomCoarseTable(gen, !planar);

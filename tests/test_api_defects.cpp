@@ -332,5 +332,23 @@ TEST(ModeStateDefects, AnAmplitudeWithinTheBoundIsAccepted) {
     EXPECT_EQ(small.getNY(), b.state.getNY());
 }
 
+// Item 15: a mode of another linearization (another state size) was refused by
+// SystemLinearization::calcModeState, which the caller of classifyMode never called; the
+// refusal names the call made and the fix.
+TEST(ModeStateDefects, AForeignModeIsRefusedByTheCallMade) {
+    LinearizedBlade b;
+    SystemMode foreign = b.linear->getVibrationModes()[0];
+    foreign.shape.conservativeResize(foreign.shape.size() + 2);
+    try {
+        b.series->classifyModes(*b.linear, {foreign});
+        ADD_FAILURE() << "a foreign mode was classified";
+    } catch (const std::invalid_argument& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("FlexibleBeam: the mode is not one of this linearization's"),
+                  std::string::npos) << what;
+        EXPECT_EQ(what.find("calcModeState"), std::string::npos) << what;
+    }
+}
+
 }  // namespace
 }  // namespace flexbeam

@@ -251,5 +251,26 @@ TEST(ReductionOptions, SpatialDefaultPendulumConservesEnergy) {
     test::expectPendulumConservesEnergy(p);
 }
 
+/** Torsion modes asked of sections without polar rotary inertia: the cause (no mass in the
+twist) is named, not the mesh size; a planar beam's torsion and b3 modes are refused by the
+options themselves. */
+TEST(ReductionOptions, TorsionModesWithoutPolarInertiaNameTheCause) {
+    ReductionOptions o = ReductionOptions::paper();
+    o.modeSelection = ModeSelection::PerFamily, o.normalModes = ReductionOptions::kAutomatic;
+    o.modesPerFamily = {0, 1, 1, 1};
+    EXPECT_EQ(test::reductionError(o), "no exception");  // distinctSection has rotary inertia
+    try {
+        ReducedBeam(1.0, test::distinctSection(false), o);
+        ADD_FAILURE() << "no exception";
+    } catch (const std::invalid_argument& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("polar rotary inertia"), std::string::npos) << what;
+        EXPECT_EQ(what.find("Use more elements"), std::string::npos) << what;
+    }
+    o.variant = BeamVariant::Planar, o.modesPerFamily = {0, 1, 0, 1};
+    EXPECT_NE(test::reductionError(o).find("planar beam"), std::string::npos)
+        << test::reductionError(o);
+}
+
 }  // namespace
 }  // namespace flexbeam

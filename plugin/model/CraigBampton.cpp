@@ -61,6 +61,12 @@ std::vector<int> selectModes(const std::vector<ModeFamily>& families,
                 std::to_string(options.modesPerFamily[f] - wanted[f]) +
                 (options.axial == AxialModel::Inextensible && f == 0
                      ? " (an inextensible axis has no axial modes)"
+                 : ModeFamily(f) == ModeFamily::Torsion && frequencies.size() > 0 &&
+                           wanted[f] == options.modesPerFamily[f]
+                     ? ". Its sections have no polar rotary inertia (rotaryInertia2 + "
+                       "rotaryInertia3 = 0), so their twist carries no mass and there is no "
+                       "torsion mode: give the sections their rotary inertias, or ask for no "
+                       "Torsion modes."
                      : ". Use more elements or fewer modes of that family."));
     return chosen;
 }

@@ -43,6 +43,12 @@ ModeCoordinates differenceMode(const FlexibleBeam& beam, const SystemLinearizati
         throw std::invalid_argument(
             "FlexibleBeam: the linearization is of another system than this beam's");
     const SimTK::MultibodySystem& system = linearization.getBeamSubsystem().getMultibodySystem();
+    if (mode.shape.size() != linearization.getState().getNY())
+        throw std::invalid_argument(
+            "FlexibleBeam: the mode is not one of this linearization's (its shape has " +
+            std::to_string(mode.shape.size()) + " entries, the linearized state " +
+            std::to_string(linearization.getState().getNY()) +
+            "): classify or deflect a mode of the SystemLinearization it came from");
     // The shape has unit norm over the state: 1e-6 is a small displacement of any coordinate,
     // and the central differences' error, O(h^2) relative, is far below what a share needs.
     const double h = 1e-6;

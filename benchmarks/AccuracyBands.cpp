@@ -30,6 +30,20 @@ double worstError(const Row& row, double reference) {
     return worst;
 }
 
+double worstRequiredError(const Row& row) {
+    double worst = row.requiredError;
+    for (const NearbyRun& run : row.nearby) {
+        if (std::isnan(run.requiredError) || std::isnan(worst)) worst = std::nan("");
+        else worst = std::max(worst, run.requiredError);
+    }
+    return worst;
+}
+
+bool meetsRequirement(const Row& row) {
+    if (std::isinf(row.requiredTolerance) && row.requiredTolerance > 0) return true;
+    return worstRequiredError(row) <= row.requiredTolerance;  // false for a NaN
+}
+
 namespace {
 
 /** The row's runs as (seconds, accuracy factor), its own first. */
@@ -101,6 +115,7 @@ bool convergedWithin(const Row& r, const std::vector<Row>& rows, double referenc
     // !(error <= tolerance) also refuses a NaN error.
     if (r.diverged || !(worstError(r, reference) <= tolerance)) return false;
     if (r.beams == 0 && r.segments == 0) return false;  // not a discretization of the beam
+    if (!meetsRequirement(r)) return false;
     for (const Row* refined : refinementsOf(r, rows, reference))
         if (!refined || refined->diverged || !(worstError(*refined, reference) <= tolerance))
             return false;
@@ -145,7 +160,7 @@ std::string describeRefinements(const Row& r, const std::vector<Row>& rows, doub
 const Row* cheapestWithin(const std::vector<Row>& rows, double reference, double tolerance) {
     const Row* best = nullptr;
     for (const Row& r : rows)
-        if (!r.diverged && worstError(r, reference) <= tolerance &&
+        if (!r.diverged && worstError(r, reference) <= tolerance && meetsRequirement(r) &&
             (!best || typicalSeconds(r) < typicalSeconds(*best)))
             best = &r;
     return best;

@@ -15,6 +15,7 @@ cost of the setting. With nearby runs, a row's cost is the median of its runs' t
 band only if it stays in it at every accuracy tried, at the cost it typically has there. */
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct NearbyRun {
     double seconds = 0, maxDeflection = 0;
     bool diverged = false;
     double givenError = 0;  ///< as Row::givenError, when the row's errorGiven
+    double requiredError = 0;  ///< as Row::requiredError
 };
 
 /** One measured spin-up. */
@@ -56,6 +58,12 @@ struct Row {
     /** The same model at nearby accuracies (file comment); empty: the row's own run alone
     decides. */
     std::vector<NearbyRun> nearby = {};
+    /** A second error that every band requires besides its own, at one fixed tolerance: the
+    row passes a band only if the worst of its own run's and its nearby runs' requiredError is
+    within requiredTolerance (meetsRequirement; the spatial blade's slow tip-twist RMS error,
+    within 3 %). Its refinements are not held to it. Infinity: nothing required. */
+    double requiredError = 0;
+    double requiredTolerance = std::numeric_limits<double>::infinity();
     /** Runs the case again at its accuracy times the factor (for timing only): the speed
     ratios re-time a band's two rows alternately (Timing.h, timeAlternately), each at the
     accuracy of its typical run (typicalAccuracyFactor). */
@@ -68,6 +76,12 @@ double relativeError(const Row& row, double reference);
 /** The largest relative error of the row's own run and its nearby runs: infinity if one
 diverged, NaN if one is NaN (NaN wins over infinity; neither passes a band). */
 double worstError(const Row& row, double reference);
+
+/** The largest requiredError of the row's own run and its nearby runs (NaN if one is NaN). */
+double worstRequiredError(const Row& row);
+
+/** Whether worstRequiredError is within requiredTolerance (always, with an infinite one). */
+bool meetsRequirement(const Row& row);
 
 /** The median of the times of the row's own run and its nearby runs: its own with none. */
 double typicalSeconds(const Row& row);
@@ -95,7 +109,7 @@ std::vector<const Row*> refinementsOf(const Row& r, const std::vector<Row>& rows
                                       double reference);
 
 /** Whether `r` and each of its refinements are within `tolerance` of the reference, each by
-its worstError: a row that is accurate only by a cancellation of errors (one beam without
+its worstError, and `r` meetsRequirement: a row that is accurate only by a cancellation of errors (one beam without
 normal modes is, see docs/simbody.md §8.1) does not pass, since a refinement leaves the band;
 nor does one that is in the band at its own accuracy only. */
 bool convergedWithin(const Row& r, const std::vector<Row>& rows, double reference,
@@ -109,7 +123,8 @@ const Row* cheapestConvergedWithin(const std::vector<Row>& candidates, const std
 /** The refinements of `r` and their errors, for the printout. */
 std::string describeRefinements(const Row& r, const std::vector<Row>& rows, double reference);
 
-/** The row with the least typicalSeconds whose worstError is within `tolerance`, or nullptr. */
+/** The row with the least typicalSeconds whose worstError is within `tolerance` and that
+meetsRequirement, or nullptr. */
 const Row* cheapestWithin(const std::vector<Row>& rows, double reference, double tolerance);
 
 }  // namespace benchmarks

@@ -1,7 +1,7 @@
 # Benchmarks: run on demand (README, "Benchmarks"); a smoke run is part of the tests.
 
 add_library(flexbeam_rigid_chain STATIC RigidChainSpinUp.cpp SpatialBladeSpinUp.cpp
-                                        RootMomentConvergence.cpp AccuracyBands.cpp
+                                        RootMomentConvergence.cpp AccuracyBands.cpp TimeHistory.cpp
                                         ModalElastica.cpp FieldOrderStudy.cpp)
 target_include_directories(flexbeam_rigid_chain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexbeam_rigid_chain PUBLIC flexbeam_spinup)

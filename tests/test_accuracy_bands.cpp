@@ -7,10 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "AccuracyBands.h"
+#include "TimeHistory.h"
 #include "Timing.h"
 
 namespace flexbeam {
@@ -241,6 +244,137 @@ TEST(Timing, RatiosPairTheTimesOfOneRound) {
     EXPECT_DOUBLE_EQ(ratios[0], 1);
     EXPECT_DOUBLE_EQ(ratios[1], 2);
     EXPECT_DOUBLE_EQ(ratios[2], 1);  // per round 1, 3, 0.5
+}
+
+TEST(AccuracyBands, ARequiredErrorOutsideItsToleranceLosesEveryBand) {
+    // The spatial blade's rule: the deflection in the band AND the slow twist within 3 %, the
+    // worst of the row's runs; the refinements are held to the deflection band only.
+    std::vector<Row> rows = {beam(1, 1, 0.001, 0.1), beam(1, 2, 0.001, 0.2),
+                             beam(2, 1, 0.001, 0.3), beam(2, 2, 0.001, 0.4),
+                             beam(1, 3, 0.001, 0.5), beam(4, 1, 0.001, 0.6)};
+    for (Row& r : rows) r.requiredTolerance = 0.03;
+    rows[0].requiredError = 0.25, rows[1].requiredError = 0.01, rows[2].requiredError = 0.5;
+    EXPECT_FALSE(benchmarks::meetsRequirement(rows[0]));
+    EXPECT_TRUE(benchmarks::meetsRequirement(rows[1]));
+    // 1 x 1 is the cheapest by its deflection but misses the twist; 1 x 2 (refined by 1 x 3
+    // and 2 x 2, both in the band) wins.
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), &rows[1]);
+    EXPECT_EQ(benchmarks::cheapestWithin(rows, kReference, 0.005), &rows[1]);
+    // A refinement that misses the twist does not stop a row that meets it.
+    rows[3].requiredError = 0.9;
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), &rows[1]);
+    // A nearby run that misses it does, and so does a NaN.
+    Row lucky = withNearby(rows[1], 0.001, 0.2, 0.001, 0.2);
+    lucky.nearby[1].requiredError = 0.031;
+    EXPECT_NEAR(benchmarks::worstRequiredError(lucky), 0.031, 1e-15);
+    EXPECT_FALSE(benchmarks::meetsRequirement(lucky));
+    lucky.nearby[1].requiredError = std::nan("");
+    EXPECT_TRUE(std::isnan(benchmarks::worstRequiredError(lucky)));
+    EXPECT_FALSE(benchmarks::meetsRequirement(lucky));
+    rows[1] = lucky;
+    rows[3].requiredError = 0.02;
+    // 1 x 2 is out now, and so is 2 x 1 (0.5); the next, 2 x 2, has no refinement measured,
+    // but by its own errors it is the cheapest.
+    EXPECT_EQ(benchmarks::cheapestWithin(rows, kReference, 0.005), &rows[3]);
+    EXPECT_EQ(benchmarks::cheapestConvergedWithin(rows, rows, kReference, 0.005), nullptr);
+    // Without a tolerance (the planar rows) nothing is required.
+    Row planar = beam(1, 1, 0.001, 0.1);
+    planar.requiredError = 1e9;
+    EXPECT_TRUE(benchmarks::meetsRequirement(planar));
+}
+
+TEST(TimeHistory, RichardsonRemovesASecondOrderErrorPointwiseAndTheRatioIsFour) {
+    // y_N(t) = g(t) + e(t) / N^2, g a sine plus a slow ramp: the chains' error model.
+    const auto g = [](double t) { return 0.02 * std::sin(939 * t) + 0.01 * t; };
+    const auto e = [](double t) { return 0.3 * std::cos(26 * t) + 0.1; };
+    std::vector<double> y8, y16, y32, exact;
+    for (int i = 0; i <= 600; ++i) {
+        const double t = 0.005 * i;
+        y8.push_back(g(t) + e(t) / 64), y16.push_back(g(t) + e(t) / 256);
+        y32.push_back(g(t) + e(t) / 1024), exact.push_back(g(t));
+    }
+    const std::vector<double> extrapolated = benchmarks::richardsonSecondOrder(y8, y16, 8, 16);
+    ASSERT_EQ(extrapolated.size(), exact.size());
+    for (std::size_t i = 0; i < exact.size(); ++i) EXPECT_NEAR(extrapolated[i], exact[i], 1e-15);
+    EXPECT_NEAR(benchmarks::richardsonSecondOrder(1 + 1.0 / 16, 1 + 1.0 / 64, 4, 8), 1, 1e-15);
+    EXPECT_NEAR(benchmarks::convergenceRatio(y8[100], y16[100], y32[100]), 4, 1e-9);
+    // A first-order error: ratio 2, and the second-order extrapolation leaves some of it.
+    EXPECT_NEAR(benchmarks::convergenceRatio(1 + 1.0 / 8, 1 + 1.0 / 16, 1 + 1.0 / 32), 2, 1e-12);
+    EXPECT_GT(std::abs(benchmarks::richardsonSecondOrder(1 + 1.0 / 8, 1 + 1.0 / 16, 8, 16) - 1),
+              1e-3);
+    EXPECT_THROW(benchmarks::richardsonSecondOrder(y8, std::vector<double>(3), 8, 16),
+                 std::invalid_argument);
+}
+
+TEST(TimeHistory, ResamplingIsExactForACubicAndCloseForAResolvedSine) {
+    // Irregular step ends, as an error-controlled integrator takes them.
+    std::vector<double> t = {0};
+    for (int i = 1; t.back() < 1; ++i) t.push_back(t.back() + 0.001 * (1 + 0.7 * std::sin(i)));
+    const auto cubic = [](double x) { return 2 - x + 3 * x * x - 0.5 * x * x * x; };
+    std::vector<double> yc, ys;
+    for (double x : t) yc.push_back(cubic(x)), ys.push_back(std::sin(300 * x));
+    std::vector<double> times;
+    for (int i = 0; i <= 200; ++i) times.push_back(0.005 * i);
+    const std::vector<double> c = benchmarks::resampleCubic(t, yc, times);
+    const std::vector<double> s = benchmarks::resampleCubic(t, ys, times);
+    ASSERT_EQ(c.size(), times.size());
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        EXPECT_NEAR(c[i], cubic(times[i]), 1e-12) << times[i];
+        // The samples are at most 1.7 ms apart, omega h <= 0.51: the cubic's error is at most
+        // (omega h)^4 / 24 = 2.8e-3 even in an end interval (a straight line's, up to 0.03).
+        EXPECT_NEAR(s[i], std::sin(300 * times[i]), 3e-3) << times[i];
+    }
+    EXPECT_THROW(benchmarks::resampleCubic({0, 1, 1}, {0, 1, 2}, times), std::invalid_argument);
+    EXPECT_THROW(benchmarks::resampleCubic({0, 1}, {0}, times), std::invalid_argument);
+    // Fewer than four samples: the polynomial through them.
+    EXPECT_NEAR(benchmarks::resampleCubic({0, 1}, {1, 3}, {0.25})[0], 1.5, 1e-15);
+}
+
+TEST(TimeHistory, TheMovingAverageRemovesAVibrationOfItsWindowAndKeepsASlowRamp) {
+    // The benchmark's window: 0.11 s at 5 ms reports, 23 samples.
+    EXPECT_EQ(benchmarks::centredWindowSamples(0.11, 0.005), 23);
+    EXPECT_EQ(benchmarks::centredWindowSamples(0.001, 0.005), 1);
+    EXPECT_THROW(benchmarks::centredWindowSamples(0, 0.005), std::invalid_argument);
+    const int window = 23, n = 23 * 26;  // a whole number of the vibration's periods
+    const double pi = std::acos(-1.0);
+    std::vector<double> ramp, signal;
+    for (int k = 0; k < n; ++k) {
+        ramp.push_back(0.001 * k);  // the slow part, up to 0.597
+        signal.push_back(ramp.back() + 0.1 * std::sin(2 * pi * k / window + 0.3));
+    }
+    const std::vector<double> smooth = benchmarks::centredMovingAverage(signal, window);
+    ASSERT_EQ(smooth.size(), std::size_t(n - window + 1));  // only where the window fits
+    for (std::size_t i = 0; i < smooth.size(); ++i)
+        EXPECT_NEAR(smooth[i], ramp[i + window / 2], 1e-12) << i;  // centred on i + 11
+    EXPECT_TRUE(benchmarks::centredMovingAverage(std::vector<double>(22, 1.0), window).empty());
+    EXPECT_THROW(benchmarks::centredMovingAverage(signal, 22), std::invalid_argument);
+    EXPECT_THROW(benchmarks::centredMovingAverage(signal, 0), std::invalid_argument);
+
+    // The scores of the ramp plus the vibration against the ramp: the full RMS is the sine's,
+    // 0.1 / sqrt(2) of the largest |reference| 0.001 (n - 1); the slow part is exact.
+    const benchmarks::HistoryScore score = benchmarks::scoreHistory(signal, ramp, window);
+    EXPECT_NEAR(score.full, 0.1 / std::sqrt(2.0) / (0.001 * (n - 1)), 1e-12);
+    EXPECT_NEAR(score.slow, 0, 1e-12);
+    // Ten per cent too much of the slow part: the slow score is 10 % of the RMS of the
+    // smoothed ramp over its largest value, the ramp at the centres 11 .. n - 12.
+    std::vector<double> scaled;
+    for (int k = 0; k < n; ++k) scaled.push_back(1.1 * ramp[k] + 0.1 * std::sin(2 * pi * k / window));
+    double sum = 0;
+    for (int k = window / 2; k < n - window / 2; ++k) sum += double(k) * k;
+    const double expectedSlow = 0.1 * std::sqrt(sum / (n - window + 1)) / (n - 1 - window / 2);
+    EXPECT_NEAR(benchmarks::scoreHistory(scaled, ramp, window).slow, expectedSlow, 1e-12);
+    EXPECT_NEAR(expectedSlow, 0.1 / std::sqrt(3.0), 0.003);  // a ramp's RMS over its largest
+    EXPECT_THROW(benchmarks::scoreHistory(signal, ramp, n + 1), std::invalid_argument);
+    EXPECT_THROW(benchmarks::scoreHistory(signal, std::vector<double>(3), window),
+                 std::invalid_argument);
+}
+
+TEST(TimeHistory, RelativeRmsHandlesAZeroReferenceAndNaN) {
+    EXPECT_NEAR(benchmarks::relativeRms({1, 2, 3}, {1, -4, 3}), std::sqrt(12.0) / 4, 1e-15);
+    EXPECT_EQ(benchmarks::relativeRms({0, 0}, {0, 0}), 0);
+    EXPECT_TRUE(std::isinf(benchmarks::relativeRms({0, 1e-9}, {0, 0})));
+    EXPECT_TRUE(std::isnan(benchmarks::relativeRms({0, std::nan("")}, {1, 1})));
+    EXPECT_THROW(benchmarks::relativeRms({}, {}), std::invalid_argument);
 }
 
 }  // namespace

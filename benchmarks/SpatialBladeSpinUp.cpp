@@ -5,10 +5,12 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "ReportLoop.h"
 #include "SpinUp.h"
 #include "StepPeak.h"
+#include "TimeHistory.h"
 #include "flexbeam/FlexibleBeamSeries.h"
 
 namespace flexbeam {
@@ -78,13 +80,16 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
     if (o.segments > 0) {
         tip = addChain(forces, hub, X_HB, o.segments, o.stiffnessDamping, tipStation);
     } else {
+        // With libraryDefaults, the library's defaults: nothing but the variant set.
         ReductionOptions reduction;
-        reduction.normalModes = o.modes;
-        reduction.modeSelection = o.modeSelection;
-        reduction.modesPerFamily = o.modesPerFamily;
         reduction.variant = BeamVariant::Spatial;
-        reduction.axial = AxialModel::Inextensible;
-        reduction.basis = o.basis;
+        if (!o.libraryDefaults) {
+            reduction.normalModes = o.modes;
+            reduction.modeSelection = o.modeSelection;
+            reduction.modesPerFamily = o.modesPerFamily;
+            reduction.axial = AxialModel::Inextensible;
+            reduction.basis = o.basis;
+        }
         BeamDamping damping;
         damping.stiffnessProportional = o.stiffnessDamping;
         series.reset(new FlexibleBeamSeries(beams, hub, X_HB,
@@ -109,27 +114,44 @@ SpatialBladeResult runSpatialBladeSpinUp(const SpatialBladeOptions& o) {
         return series ? examples::findTipVelocityInBody(*series, s, hub)
                       : tip.findStationVelocityInAnotherBody(s, tipStation, hub);
     };
+    // The tip twist (file comment): the tip section's rotation relative to the pitched root
+    // frame, as a rotation vector in that frame, along its b1.
+    const auto tipTwist = [&](const State& s) {
+        if (series) return series->calcTipTwist(s);
+        const Rotation R_BT = ~X_HB.R() * tip.findBodyRotationInAnotherBody(s, hub);
+        const Vec4 angleAxis = R_BT.convertRotationToAngleAxis();
+        return angleAxis[0] * angleAxis[1];
+    };
     const auto track = [&](double time, double flap, double lag) {
         if (std::abs(flap) > std::abs(result.maxFlap)) result.maxFlap = flap, result.timeOfMaxFlap = time;
         if (std::abs(lag) > std::abs(result.maxLag)) result.maxLag = lag;
     };
     if (o.run.observeSteps) {
         // As SpinUpRun::observeSteps: no reports; flap and lag at every step end, with their
-        // rates in the hub frame, and their peaks between steps (StepPeak.h).
+        // rates in the hub frame, and their peaks between steps (StepPeak.h); the twist at every
+        // step end, interpolated at the report times after the run.
         examples::StepPeakTracker flap, lag;
+        std::vector<double> stepTimes, stepTwists;
         examples::integrateObservingSteps(system, *integrator, state, o.run.duration,
                                           [&](const State& s) {
             const Vec3 p = tipInHub(s), v = tipRateInHub(s);
             flap.add({s.getTime(), p[2], v[2]}), lag.add({s.getTime(), p[1], v[1]});
+            if (stepTimes.empty() || s.getTime() > stepTimes.back())
+                stepTimes.push_back(s.getTime()), stepTwists.push_back(tipTwist(s));
             return true;
         });
         track(flap.largest().t, flap.largest().y, lag.largest().y);
+        const long long reports = std::llround(o.run.duration / o.run.reportInterval);
+        std::vector<double> times;
+        for (long long i = 0; i <= reports; ++i) times.push_back(double(i) * o.run.reportInterval);
+        result.tipTwist = resampleCubic(stepTimes, stepTwists, times);
     } else {
         integrator->initialize(state);
         examples::integrateWithReports(system, *integrator, o.run.duration, o.run.reportInterval,
                                        [&](const State& s) {
             const Vec3 p_H = tipInHub(s);
             track(s.getTime(), p_H[2], p_H[1]);
+            result.tipTwist.push_back(tipTwist(s));
             return true;
         });
     }

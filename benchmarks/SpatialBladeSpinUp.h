@@ -24,11 +24,19 @@ hub spins up; the largest excursions are those of the first swing (t ~ 0.12 s). 
 the run, of the undamped multi-mode vibration about the stiffened equilibrium, were tried as the
 measure and rejected: they do not converge monotonically with the chain's segments (8, 16, 32
 segments gave ratios of successive differences of 1.8 and -13 instead of 4), so no reference
-could be extrapolated from them. */
+could be extrapolated from them.
+
+The tip twist is recorded too: the tip section's rotation relative to the root section's
+(pitched) frame as a rotation vector in that frame, its component along the root's axis b1
+(FlexibleBeamSeries::calcTipTwist; for the chain, the last segment's frame, which is its end
+section's, relative to the pitched root frame on the hub). It is a history at the report times,
+not a peak: observed at the integrator's steps (run.observeSteps), it is interpolated at them by
+the cubic through the four nearest step ends (resampleCubic, TimeHistory.h). */
 
 #include <array>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "SpinUp.h"
 
@@ -47,6 +55,10 @@ struct SpatialBladeOptions {
     /** FlexBeam: the reduction basis (FreeTipModes or CantileverModes on the last beam only,
     FlexibleBeamSeries). */
     ReductionBasis basis = ReductionBasis::CraigBampton;
+    /** FlexBeam: reduce with a default-constructed ReductionOptions, only its variant set
+    (Spatial): whatever the library's defaults are. modes, modeSelection, modesPerFamily and
+    basis are then not read. */
+    bool libraryDefaults = false;
     /** beta [s]: D = beta K for the beam, c = beta k on every chain spring; 0: undamped. */
     double stiffnessDamping = 0;
     /** 3 s simulated, reported every 5 ms (run.divergenceLimit is not used). */
@@ -61,6 +73,9 @@ struct SpatialBladeResult {
     /** FlexBeam: the fastest vibration of any one beam clamped at its root
     (ReducedBeam::calcClampedFrequencies), which holds an explicit step [rad/s]; 0 for a chain. */
     double fastestBeamFrequency = 0;
+    /** The tip twist (file comment) at t = 0, run.reportInterval, 2 run.reportInterval, ... up
+    to run.duration [rad]. */
+    std::vector<double> tipTwist;
 };
 
 /** Runs one model; throws std::invalid_argument naming a bad option. */

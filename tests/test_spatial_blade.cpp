@@ -5,11 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "SpatialBladeSpinUp.h"
+#include "TimeHistory.h"
 
 namespace flexbeam {
 namespace {
@@ -77,6 +80,54 @@ TEST(SpatialBlade, CantileverModesPerFamilyKeepTheTorsionModeTheLowestLeaveOut) 
     EXPECT_NEAR(twisting.maxFlap / lowest.maxFlap, 1, 2e-3);
     EXPECT_NEAR(twisting.maxLag / lowest.maxLag, 1, 2e-3);
     EXPECT_NE(twisting.maxLag, lowest.maxLag);
+}
+
+TEST(SpatialBlade, TheTipTwistIsTheSameQuantityInBothModels) {
+    // The benchmark's twist score compares FlexBeam's calcTipTwist with the chain's last
+    // segment's rotation about the pitched root axis: both start at 0, and over the first swing
+    // one beam follows the 16-segment chain (a sign, frame or axis mix-up would not), its
+    // history at the 5 ms reports, whether reported or observed at the steps and interpolated.
+    SpatialBladeOptions o;
+    o.run.duration = 0.3;
+    const SpatialBladeResult reported = benchmarks::runSpatialBladeSpinUp(o);
+    o.run.observeSteps = true;
+    const SpatialBladeResult observed = benchmarks::runSpatialBladeSpinUp(o);
+    o.segments = 16;
+    const SpatialBladeResult chain = benchmarks::runSpatialBladeSpinUp(o);
+    ASSERT_EQ(reported.tipTwist.size(), 61u);
+    ASSERT_EQ(observed.tipTwist.size(), 61u);
+    ASSERT_EQ(chain.tipTwist.size(), 61u);
+    EXPECT_EQ(reported.tipTwist[0], 0);
+    EXPECT_EQ(chain.tipTwist[0], 0);
+    double largest = 0;
+    for (double x : chain.tipTwist) largest = std::max(largest, std::abs(x));
+    EXPECT_GT(largest, 1e-4);  // about 0.3 mrad in the first swing
+    // The step ends interpolated by cubics agree with the integrator's own reports (4e-6 when
+    // measured) far inside the twist's errors below.
+    EXPECT_LT(benchmarks::relativeRms(observed.tipTwist, reported.tipTwist), 1e-4);
+    // The beam against the 16-segment chain (about 10 % when measured: the chain's own error
+    // is part of it), and against the chain's twist negated, three times further at least.
+    const double error = benchmarks::relativeRms(reported.tipTwist, chain.tipTwist);
+    EXPECT_LT(error, 0.2);
+    std::vector<double> negated;
+    for (double x : chain.tipTwist) negated.push_back(-x);
+    EXPECT_GT(benchmarks::relativeRms(reported.tipTwist, negated), 3 * error);
+}
+
+TEST(SpatialBlade, TheLibraryDefaultsRowReadsNoReductionOption) {
+    // The benchmark's 'library defaults' row: a default-constructed ReductionOptions, whatever
+    // modes, selection and basis the options carry.
+    SpatialBladeOptions o;
+    o.libraryDefaults = true, o.run.duration = 0.05;
+    const SpatialBladeResult defaults = benchmarks::runSpatialBladeSpinUp(o);
+    o.modes = 5, o.basis = ReductionBasis::CantileverModes;
+    o.modeSelection = ModeSelection::PerFamily, o.modesPerFamily = {0, 1, 2, 2};
+    const SpatialBladeResult ignored = benchmarks::runSpatialBladeSpinUp(o);
+    EXPECT_EQ(ignored.states, defaults.states);
+    EXPECT_EQ(ignored.maxFlap, defaults.maxFlap);
+    EXPECT_EQ(ignored.tipTwist, defaults.tipTwist);
+    o.libraryDefaults = false;  // and the same options read give another beam
+    EXPECT_NE(benchmarks::runSpatialBladeSpinUp(o).states, defaults.states);
 }
 
 TEST(SpatialBlade, RejectsBadOptions) {

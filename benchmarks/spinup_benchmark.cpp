@@ -39,6 +39,7 @@ rho Omega^2 L^2 / E = 4e-5 of the length's effect: far below the 0.5 % accuracy 
 #include "RootMomentConvergence.h"
 #include "SpatialBladeSpinUp.h"
 #include "SpinUp.h"
+#include "TimeHistory.h"
 #include "Timing.h"
 
 namespace {
@@ -67,6 +68,19 @@ const std::vector<double> kLooseAccuracies = {1e-5, 2e-5, 3e-5, 5e-5, 1e-4};
 
 /** The spatial blade's cantilever rows that keep its first torsion mode (compareSpatialBlade). */
 const char* const kWithTorsion = "+torsion";
+/** The spatial blade's cantilever row that keeps its first two torsion modes (a family of its
+own: it does not refine the '+torsion' rows). */
+const char* const kWithTwoTorsion = "+2 torsion";
+/** The spatial blade's row reduced with the library's default ReductionOptions. */
+const char* const kLibraryDefaults = "library defaults";
+
+/** The spatial blade's tip-twist score (compareSpatialBlade): the slow part is the centred
+moving average over this long [s], longer than the first torsion period (6.7 ms at 939
+rad/s) and than the lag and second flap periods (24 and 39 ms), shorter than the first flap
+swing's (0.24 s); a row qualifies for a band only if its slow-twist RMS error is within
+kSlowTwistTolerance. */
+const double kTwistSmoothingSeconds = 0.11;
+const double kSlowTwistTolerance = 0.03;
 
 /** The nearby accuracies at which the headline and spatial sections run every row again
 (AccuracyBands.h, Row::nearby), as factors of its own: a band then takes a setting at the
@@ -156,6 +170,12 @@ std::string describeChoice(const Row& r) {
                       r.nearby.front().accuracyFactor, r.nearby.back().accuracyFactor,
                       flexbeam::benchmarks::describeNearbySteps(r).c_str(),
                       flexbeam::benchmarks::typicalAccuracyFactor(r));
+    if (std::isfinite(r.requiredTolerance)) {  // the spatial blade's slow twist
+        char required[64];
+        std::snprintf(required, sizeof required, " [slow twist %.2f %%]",
+                      100 * flexbeam::benchmarks::worstRequiredError(r));
+        return text + std::string(required);
+    }
     return text;
 }
 
@@ -899,6 +919,10 @@ struct BladeRow {
     /** FlexBeam's reduction basis and mode selection (each a family of its own). */
     flexbeam::ReductionBasis basis = flexbeam::ReductionBasis::CraigBampton;
     std::string selection;
+    /** The tip-twist errors of its own run and of each nearby run (in order), against the
+    reference twist (TimeHistory.h, scoreHistory); set once the reference is known. */
+    flexbeam::benchmarks::HistoryScore twist;
+    std::vector<flexbeam::benchmarks::HistoryScore> nearbyTwist;
     /** The larger relative error of the flap and lag peaks against the reference. */
     double error(double flap, double lag) const { return errorOf(result, flap, lag); }
     static double errorOf(const flexbeam::benchmarks::SpatialBladeResult& r, double flap,
@@ -928,14 +952,17 @@ BladeRow measureBlade(const Settings& settings, flexbeam::benchmarks::SpatialBla
                           ? std::accumulate(o.modesPerFamily.begin(), o.modesPerFamily.end(), 0)
                           : o.modes;
     if (o.segments > 0) row.segments = o.segments;
-    else row.beams = o.beams, row.modes = modes;
+    else row.beams = o.beams, row.modes = o.libraryDefaults ? 0 : modes;
     row.model = o.segments > 0 ? "rigid chain" : "FlexBeam";
     row.configuration = o.segments > 0 ? std::to_string(o.segments) + " segments"
                                        : std::to_string(o.beams) + " beam(s) x " +
                                              std::to_string(modes) + " modes";
     row.configuration += ", " + o.run.integrator;
     row.basis = o.basis, row.selection = selection;
-    if (o.segments == 0) row.configuration += basisTag(o.basis) + selection;
+    if (o.libraryDefaults)  // modes and basis are the library's: the states column counts them
+        row.configuration = std::to_string(o.beams) + " beam(s), " + kLibraryDefaults + ", " +
+                            o.run.integrator;
+    else if (o.segments == 0) row.configuration += basisTag(o.basis) + selection;
     if (o.stiffnessDamping > 0) row.configuration += ", beta=" + shortNumber(o.stiffnessDamping);
     if (o.run.accuracy != 1e-6) row.configuration += ", acc=" + shortNumber(o.run.accuracy);
     return row;
@@ -1017,6 +1044,19 @@ void compareSpatialBlade(const Settings& given) {
         beams.push_back(twisting(2, 4, 1e-6));
         for (double accuracy : kLooseAccuracies)
             if (accuracy != 1e-4) beams.push_back(twisting(1, 4, accuracy));
+        // With the second torsion mode too (about 3 x 939 rad/s): 1 lag, 2 flap, 2 torsion.
+        SpatialBladeOptions o;
+        o.run.integrator = "rkmerson", o.run.duration = duration, o.basis = modal;
+        o.modeSelection = flexbeam::ModeSelection::PerFamily;
+        o.modesPerFamily = {0, 1, 2, 2};
+        beams.push_back(measureBlade(settings, o, kWithTwoTorsion));
+    }
+    // What a user gets who sets nothing: a default-constructed ReductionOptions, only its
+    // variant set (SpatialBladeOptions::libraryDefaults), in the default integrator setting.
+    {
+        SpatialBladeOptions o;
+        o.libraryDefaults = true, o.run.integrator = "rkmerson", o.run.duration = duration;
+        beams.push_back(measureBlade(settings, o, std::string(", ") + kLibraryDefaults));
     }
     // The same looser accuracies for both models (kLooseAccuracies), in CPodes for both and in
     // Runge-Kutta-Merson for the beam, whose explicit step accuracy can set.
@@ -1029,28 +1069,87 @@ void compareSpatialBlade(const Settings& given) {
         }
     }
 
-    // Reference: Richardson extrapolation of the two finest undamped chains (O(1/N^2)).
+    // Reference: Richardson extrapolation of the two finest undamped chains (O(1/N^2)), of the
+    // peaks and, pointwise in time, of the tip twist.
+    using flexbeam::benchmarks::convergenceRatio;
+    using flexbeam::benchmarks::richardsonSecondOrder;
     const std::size_t c = undamped.size();
     const double n1 = undamped[c - 2], n2 = undamped[c - 1];
-    const auto extrapolate = [&](double d1, double d2) {
-        return (n2 * n2 * d2 - n1 * n1 * d1) / (n2 * n2 - n1 * n1);
+    const double flap = richardsonSecondOrder(chains[c - 2].result.maxFlap,
+                                              chains[c - 1].result.maxFlap, n1, n2);
+    const double lag = richardsonSecondOrder(chains[c - 2].result.maxLag,
+                                             chains[c - 1].result.maxLag, n1, n2);
+    const std::vector<double> twist = richardsonSecondOrder(chains[c - 2].result.tipTwist,
+                                                            chains[c - 1].result.tipTwist, n1, n2);
+    const double interval = SpatialBladeOptions().run.reportInterval;
+    const int window = flexbeam::benchmarks::centredWindowSamples(kTwistSmoothingSeconds, interval);
+    const std::vector<double> slowTwist =
+        flexbeam::benchmarks::centredMovingAverage(twist, window);
+    const auto scoreTwist = [&](const flexbeam::benchmarks::SpatialBladeResult& r) {
+        return flexbeam::benchmarks::scoreHistory(r.tipTwist, twist, window);
     };
-    const double flap = extrapolate(chains[c - 2].result.maxFlap, chains[c - 1].result.maxFlap);
-    const double lag = extrapolate(chains[c - 2].result.maxLag, chains[c - 1].result.maxLag);
+    for (std::vector<BladeRow>* rows : {&beams, &chains})
+        for (BladeRow& b : *rows) {
+            b.twist = scoreTwist(b.result);
+            for (const BladeRow::Nearby& n : b.nearby) b.nearbyTwist.push_back(scoreTwist(n.result));
+        }
+    // The sample of largest |value|.
+    const auto peakOf = [](const std::vector<double>& y) {
+        return std::size_t(std::max_element(y.begin(), y.end(), [](double a, double b) {
+                               return std::abs(a) < std::abs(b);
+                           }) - y.begin());
+    };
+    const std::size_t twistPeak = peakOf(twist), slowPeak = peakOf(slowTwist);
     std::printf("\nSpatial blade: 1 m, 50 x 5 mm aluminium, pitched 20 deg, hub spun up about the "
                 "vertical to %g rad/s in 2 s, gravity, %.1f s simulated; accuracy 1e-6 unless acc; "
                 "undamped unless beta.\n", 10.0, duration);
     std::printf("Reference (Richardson, rkmerson chains of %d and %d segments): flap %.6f m, "
                 "lag %.6f m\n", int(n1), int(n2), flap, lag);
+    std::printf("Reference tip twist (the tip section's rotation about the root section's axis "
+                "b1, relative to the pitched root frame, the b1 component of the rotation "
+                "vector): the same chains extrapolated pointwise in time at the %d report times "
+                "(every %g s); largest |twist| %.6f rad at t = %.3f s; its slow part (centred "
+                "moving average over %d samples, %.3f s, where the window fits) largest %.6f "
+                "rad at t = %.3f s\n",
+                int(twist.size()), interval, twist[twistPeak], double(twistPeak) * interval,
+                window, double(window - 1) * interval, slowTwist[slowPeak],
+                double(slowPeak + std::size_t(window / 2)) * interval);
     if (c >= 3) {
-        const auto ratio = [&](double a, double b, double d) { return (a - b) / (b - d); };
+        const auto& a = chains[c - 3].result, &b = chains[c - 2].result, &d = chains[c - 1].result;
         std::printf("Observed chain convergence ratio (%d, %d, %d segments): flap %.2f, lag %.2f "
                     "(4 for O(1/N^2))\n", undamped[c - 3], int(n1), int(n2),
-                    ratio(chains[c - 3].result.maxFlap, chains[c - 2].result.maxFlap,
-                          chains[c - 1].result.maxFlap),
-                    ratio(chains[c - 3].result.maxLag, chains[c - 2].result.maxLag,
-                          chains[c - 1].result.maxLag));
+                    convergenceRatio(a.maxFlap, b.maxFlap, d.maxFlap),
+                    convergenceRatio(a.maxLag, b.maxLag, d.maxLag));
+        const auto slowAt = [&](const std::vector<double>& y) {
+            return flexbeam::benchmarks::centredMovingAverage(y, window)[slowPeak];
+        };
+        const auto rmsRatio = [&](const std::vector<double>& x, const std::vector<double>& y,
+                                  const std::vector<double>& z) {
+            // ||x - y|| / ||y - z||: the same ratio over the whole run, in magnitude.
+            double xy = 0, yz = 0;
+            for (std::size_t i = 0; i < x.size(); ++i)
+                xy += (x[i] - y[i]) * (x[i] - y[i]), yz += (y[i] - z[i]) * (y[i] - z[i]);
+            return std::sqrt(xy / yz);
+        };
+        const auto slow = [&](const std::vector<double>& y) {
+            return flexbeam::benchmarks::centredMovingAverage(y, window);
+        };
+        std::printf("  tip twist: at its largest |twist| %.2f; at its largest slow twist %.2f; "
+                    "RMS over the run of the successive differences %.2f (full), %.2f (slow)\n",
+                    convergenceRatio(a.tipTwist[twistPeak], b.tipTwist[twistPeak],
+                                     d.tipTwist[twistPeak]),
+                    convergenceRatio(slowAt(a.tipTwist), slowAt(b.tipTwist), slowAt(d.tipTwist)),
+                    rmsRatio(a.tipTwist, b.tipTwist, d.tipTwist),
+                    rmsRatio(slow(a.tipTwist), slow(b.tipTwist), slow(d.tipTwist)));
     }
+    std::printf("Twist scores: the RMS over the run of (twist - reference twist) relative to the "
+                "largest |reference twist| (twist_full_%%), and the same of the two smoothed by "
+                "the moving average, relative to the largest |smoothed reference| "
+                "(twist_slow_%%).\n");
+    std::printf("Band rule: a row qualifies for a band only if its deflection error is within "
+                "the band (as below) AND its slow-twist RMS error is within %g %% (the worst of "
+                "its runs at the nearby accuracies too; its refinements are held to the "
+                "deflection band only).\n", 100 * kSlowTwistTolerance);
     // The bands' rows as the planar headline chooses them (AccuracyBands.h): converged, i.e.
     // with their refinements in the band too, each row's error the larger of flap and lag.
     const auto asRows = [&](const std::vector<BladeRow>& blades, const std::string& family) {
@@ -1063,10 +1162,13 @@ void compareSpatialBlade(const Settings& given) {
             r.family = family + (b.segments == 0 ? basisTag(b.basis) + b.selection : std::string());
             r.beams = b.beams, r.modes = b.modes, r.segments = b.segments, r.accuracy = b.accuracy;
             r.errorGiven = true, r.givenError = b.error(flap, lag);
-            for (const BladeRow::Nearby& n : b.nearby) {
+            r.requiredError = b.twist.slow, r.requiredTolerance = kSlowTwistTolerance;
+            for (std::size_t i = 0; i < b.nearby.size(); ++i) {
+                const BladeRow::Nearby& n = b.nearby[i];
                 flexbeam::benchmarks::NearbyRun run;
                 run.accuracyFactor = n.accuracyFactor, run.steps = n.result.steps;
                 run.seconds = n.seconds, run.givenError = BladeRow::errorOf(n.result, flap, lag);
+                run.requiredError = b.nearbyTwist[i].slow;
                 r.nearby.push_back(run);
             }
             rows.push_back(r);
@@ -1075,33 +1177,38 @@ void compareSpatialBlade(const Settings& given) {
     };
     const std::vector<Row> beamRows = asRows(beams, "FlexBeam"),
                            chainRows = asRows(chains, "rigid chain");
-    std::printf("\n%-12s %-62s %6s %8s %10s %4s %11s %11s %9s %13s %12s %9s %8s\n", "model",
-                "configuration", "states", "steps", "wall_s", "runs", "max_flap_m", "max_lag_m",
-                "error_%", "fastest_rad_s", "nearby_steps", "typical_s", "worst_%");
+    std::printf("\n%-12s %-62s %6s %8s %10s %4s %11s %11s %9s %13s %13s %13s %12s %9s %8s "
+                "%13s\n", "model", "configuration", "states", "steps", "wall_s", "runs",
+                "max_flap_m", "max_lag_m", "error_%", "twist_slow_%", "twist_full_%",
+                "fastest_rad_s", "nearby_steps", "typical_s", "worst_%", "worst_slow_%");
     for (const auto& pair : {std::make_pair(&beams, &beamRows), std::make_pair(&chains, &chainRows)})
         for (std::size_t i = 0; i < pair.first->size(); ++i) {
             const BladeRow& r = (*pair.first)[i];
             const Row& row = (*pair.second)[i];
-            std::printf("%-12s %-62s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f %13s %s\n",
+            std::printf("%-12s %-62s %6d %8d %10.3f %4d %11.6f %11.6f %9.3f %13.2f %13.2f %13s "
+                        "%s %13.2f\n",
                         r.model.c_str(), r.configuration.c_str(), r.result.states, r.result.steps,
                         r.seconds, r.runs, r.result.maxFlap, r.result.maxLag,
-                        100 * r.error(flap, lag),
+                        100 * r.error(flap, lag), 100 * r.twist.slow, 100 * r.twist.full,
                         r.result.fastestBeamFrequency > 0
                             ? shortNumber(std::round(r.result.fastestBeamFrequency)).c_str()
                             : "-",
-                        nearbyColumns(row, 0).c_str());
+                        nearbyColumns(row, 0).c_str(),
+                        100 * flexbeam::benchmarks::worstRequiredError(row));
         }
     std::printf("\nSpeed ratio at equal accuracy (rigid-chain time / FlexBeam time), each "
                 "model's row of least typical time (the median of its runs at %s "
-                "times its accuracy) whose worst error of those runs is in the band, and so are "
-                "its refinements' (FlexBeam: one more mode, twice the beams; chain: twice the "
-                "segments; either: accuracy 1e-6; in any integrator setting, the worst), the two "
-                "re-timed alternately:\n",
-                describeNearbyFactors().c_str());
+                "times its accuracy) whose worst error of those runs is in the band and whose "
+                "worst slow-twist error of those runs is within %g %%, and whose refinements' "
+                "errors are in the band (FlexBeam: one more mode, twice the beams; chain: twice "
+                "the segments; either: accuracy 1e-6; in any integrator setting, the worst), the "
+                "two re-timed alternately:\n",
+                describeNearbyFactors().c_str(), 100 * kSlowTwistTolerance);
     printSpeedRatios(beamRows, chainRows, 0, {0.01, 0.005, 0.002}, 1, settings);
-    // The blade's three lowest cantilever modes, which win the bands, hold no torsion (a
-    // cantilever-mode beam twists only through the torsion modes it keeps, docs/theory.md
-    // §12.3): what keeping the first one costs, by the same rules.
+    // The blade's three lowest cantilever modes, which won the bands on deflection alone, hold
+    // no torsion (a cantilever-mode beam twists only through the torsion modes it keeps,
+    // docs/theory.md §12.3): what keeping the first one costs, by the same rules (the twist
+    // rule included).
     const std::string withTorsionTag = basisTag(modal) + kWithTorsion;  // ", cantilever+torsion"
     const std::string withTorsion = "FlexBeam" + withTorsionTag;
     std::vector<Row> twistingRows;

@@ -31,7 +31,11 @@ The tip twist is recorded too: the tip section's rotation relative to the root s
 (FlexibleBeamSeries::calcTipTwist; for the chain, the last segment's frame, which is its end
 section's, relative to the pitched root frame on the hub). It is a history at the report times,
 not a peak: observed at the integrator's steps (run.observeSteps), it is interpolated at them by
-the cubic through the four nearest step ends (resampleCubic, TimeHistory.h). */
+the cubic through the four nearest step ends (resampleCubic, TimeHistory.h). The chain's twist
+converges about as 1/N, not 1/N^2 as its deflection does: the spring on a Gimbal's first angle
+a holds the joint's rotation-vector twist less b c / 2 (b, c its bending angles; the X-Y-Z
+body-fixed angles to second order), an O(h) error in the twist strain, so the benchmark
+extrapolates the twist from three chains (richardsonFirstAndSecondOrder, TimeHistory.h). */
 
 #include <array>
 #include <limits>

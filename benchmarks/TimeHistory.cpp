@@ -25,6 +25,20 @@ std::vector<double> richardsonSecondOrder(const std::vector<double>& coarse,
     return extrapolated;
 }
 
+std::vector<double> richardsonFirstAndSecondOrder(const std::vector<double>& coarse,
+                                                  const std::vector<double>& middle,
+                                                  const std::vector<double>& fine) {
+    if (coarse.size() != middle.size() || middle.size() != fine.size())
+        throw std::invalid_argument("richardsonFirstAndSecondOrder: histories of " +
+                                    std::to_string(coarse.size()) + ", " +
+                                    std::to_string(middle.size()) + " and " +
+                                    std::to_string(fine.size()) + " samples");
+    std::vector<double> extrapolated(coarse.size());
+    for (std::size_t i = 0; i < coarse.size(); ++i)
+        extrapolated[i] = (8 * fine[i] - 6 * middle[i] + coarse[i]) / 3;
+    return extrapolated;
+}
+
 double convergenceRatio(double a, double b, double c) { return (a - b) / (b - c); }
 
 std::vector<double> resampleCubic(const std::vector<double>& t, const std::vector<double>& y,

@@ -23,7 +23,17 @@ std::invalid_argument when their sizes differ. */
 std::vector<double> richardsonSecondOrder(const std::vector<double>& coarse,
                                           const std::vector<double>& fine, double n1, double n2);
 
-/** (a - b) / (b - c) for values at resolutions N, 2N, 4N: 4 when the error is O(1/N^2). */
+/** Pointwise in time, from histories at resolutions N, 2N and 4N of a discretization whose
+error has a first- and a second-order part, c1 / N + c2 / N^2 (the rigid chain's tip twist,
+whose Gimbal angles' springs carry an O(1/N) error, SpatialBladeSpinUp.h):
+(8 fine - 6 middle + coarse) / 3, exact for that error. Throws std::invalid_argument when the
+sizes differ. */
+std::vector<double> richardsonFirstAndSecondOrder(const std::vector<double>& coarse,
+                                                  const std::vector<double>& middle,
+                                                  const std::vector<double>& fine);
+
+/** (a - b) / (b - c) for values at resolutions N, 2N, 4N: 4 when the error is O(1/N^2), 2
+when it is O(1/N). */
 double convergenceRatio(double a, double b, double c);
 
 /** The samples of `y`, taken at the increasing times `t`, interpolated at each of `times` by the

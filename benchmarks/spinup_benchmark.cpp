@@ -1069,8 +1069,12 @@ void compareSpatialBlade(const Settings& given) {
         }
     }
 
-    // Reference: Richardson extrapolation of the two finest undamped chains (O(1/N^2)), of the
-    // peaks and, pointwise in time, of the tip twist.
+    // Reference: Richardson extrapolation of the two finest undamped chains (O(1/N^2)) of the
+    // peaks. The tip twist's, pointwise in time, is from the three finest: the chain's twist
+    // converges about as 1/N, not 1/N^2 (the ratios printed below are near 2; a spring on a
+    // Gimbal's first angle a holds the joint's rotation-vector twist less b c / 2, b and c its
+    // bending angles, an O(h) strain error), so the two finest alone would remove only a third
+    // of the finest chain's error; quick runs, with two chains, take the two-level one.
     using flexbeam::benchmarks::convergenceRatio;
     using flexbeam::benchmarks::richardsonSecondOrder;
     const std::size_t c = undamped.size();
@@ -1079,8 +1083,13 @@ void compareSpatialBlade(const Settings& given) {
                                               chains[c - 1].result.maxFlap, n1, n2);
     const double lag = richardsonSecondOrder(chains[c - 2].result.maxLag,
                                              chains[c - 1].result.maxLag, n1, n2);
-    const std::vector<double> twist = richardsonSecondOrder(chains[c - 2].result.tipTwist,
-                                                            chains[c - 1].result.tipTwist, n1, n2);
+    const std::vector<double> twoLevelTwist = richardsonSecondOrder(
+        chains[c - 2].result.tipTwist, chains[c - 1].result.tipTwist, n1, n2);
+    const std::vector<double> twist =
+        c >= 3 ? flexbeam::benchmarks::richardsonFirstAndSecondOrder(
+                     chains[c - 3].result.tipTwist, chains[c - 2].result.tipTwist,
+                     chains[c - 1].result.tipTwist)
+               : twoLevelTwist;
     const double interval = SpatialBladeOptions().run.reportInterval;
     const int window = flexbeam::benchmarks::centredWindowSamples(kTwistSmoothingSeconds, interval);
     const std::vector<double> slowTwist =
@@ -1107,10 +1116,15 @@ void compareSpatialBlade(const Settings& given) {
                 "lag %.6f m\n", int(n1), int(n2), flap, lag);
     std::printf("Reference tip twist (the tip section's rotation about the root section's axis "
                 "b1, relative to the pitched root frame, the b1 component of the rotation "
-                "vector): the same chains extrapolated pointwise in time at the %d report times "
+                "vector): %s, extrapolated pointwise in time at the %d report times "
                 "(every %g s); largest |twist| %.6f rad at t = %.3f s; its slow part (centred "
                 "moving average over %d samples, %.3f s, where the window fits) largest %.6f "
                 "rad at t = %.3f s\n",
+                c >= 3 ? ("the chains of " + std::to_string(undamped[c - 3]) + ", " +
+                          std::to_string(int(n1)) + " and " + std::to_string(int(n2)) +
+                          " segments, error c1/N + c2/N^2 (8 y_4N - 6 y_2N + y_N) / 3")
+                             .c_str()
+                       : "the same two chains, error O(1/N^2)",
                 int(twist.size()), interval, twist[twistPeak], double(twistPeak) * interval,
                 window, double(window - 1) * interval, slowTwist[slowPeak],
                 double(slowPeak + std::size_t(window / 2)) * interval);
@@ -1135,12 +1149,20 @@ void compareSpatialBlade(const Settings& given) {
             return flexbeam::benchmarks::centredMovingAverage(y, window);
         };
         std::printf("  tip twist: at its largest |twist| %.2f; at its largest slow twist %.2f; "
-                    "RMS over the run of the successive differences %.2f (full), %.2f (slow)\n",
+                    "RMS over the run of the successive differences %.2f (full), %.2f (slow) "
+                    "(2 for O(1/N))\n",
                     convergenceRatio(a.tipTwist[twistPeak], b.tipTwist[twistPeak],
                                      d.tipTwist[twistPeak]),
                     convergenceRatio(slowAt(a.tipTwist), slowAt(b.tipTwist), slowAt(d.tipTwist)),
                     rmsRatio(a.tipTwist, b.tipTwist, d.tipTwist),
                     rmsRatio(slow(a.tipTwist), slow(b.tipTwist), slow(d.tipTwist)));
+    }
+    if (c >= 3) {
+        const flexbeam::benchmarks::HistoryScore gap =
+            flexbeam::benchmarks::scoreHistory(twoLevelTwist, twist, window);
+        std::printf("  the two finest chains' second-order extrapolation against this reference: "
+                    "slow %.2f %%, full %.2f %% (as the scores below)\n", 100 * gap.slow,
+                    100 * gap.full);
     }
     std::printf("Twist scores: the RMS over the run of (twist - reference twist) relative to the "
                 "largest |reference twist| (twist_full_%%), and the same of the two smoothed by "

@@ -306,6 +306,33 @@ TEST(TimeHistory, RichardsonRemovesASecondOrderErrorPointwiseAndTheRatioIsFour) 
                  std::invalid_argument);
 }
 
+TEST(TimeHistory, ThreeResolutionsRemoveAFirstAndASecondOrderErrorTogether) {
+    // y_N = g + e1 / N + e2 / N^2 (the chain's twist): the two-level second-order
+    // extrapolation keeps part of e1, the three-level one none, and the ratio is near 2.
+    const auto g = [](double t) { return 0.02 * std::sin(939 * t) + 0.01 * t; };
+    const auto e1 = [](double t) { return 0.05 * std::cos(26 * t) + 0.02; };
+    const auto e2 = [](double t) { return 0.3 * std::sin(5 * t); };
+    std::vector<double> y[3], exact;
+    for (int i = 0; i <= 600; ++i) {
+        const double t = 0.005 * i;
+        for (int k = 0; k < 3; ++k) {
+            const double n = 8 << k;
+            y[k].push_back(g(t) + e1(t) / n + e2(t) / (n * n));
+        }
+        exact.push_back(g(t));
+    }
+    const std::vector<double> three = benchmarks::richardsonFirstAndSecondOrder(y[0], y[1], y[2]);
+    const std::vector<double> two = benchmarks::richardsonSecondOrder(y[1], y[2], 16, 32);
+    ASSERT_EQ(three.size(), exact.size());
+    for (std::size_t i = 0; i < exact.size(); ++i) EXPECT_NEAR(three[i], exact[i], 1e-15);
+    // (4 y32 - y16) / 3 leaves e1 / 48 of the first-order part: 1.5e-3 at t = 0, where e2 = 0
+    // and the ratio is the first order's 2.
+    EXPECT_NEAR(two[0] - exact[0], e1(0) / 48, 1e-15);
+    EXPECT_NEAR(benchmarks::convergenceRatio(y[0][0], y[1][0], y[2][0]), 2, 1e-9);
+    EXPECT_THROW(benchmarks::richardsonFirstAndSecondOrder(y[0], y[1], std::vector<double>(2)),
+                 std::invalid_argument);
+}
+
 TEST(TimeHistory, ResamplingIsExactForACubicAndCloseForAResolvedSine) {
     // Irregular step ends, as an error-controlled integrator takes them.
     std::vector<double> t = {0};

@@ -111,6 +111,14 @@ flexbeam_set_warnings(client_using_namespace_simtk)
 add_test(NAME client_using_namespace_SimTK_compiles
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}
                  --target client_using_namespace_simtk)
+# The same for a client of the Simbody-free ReducedBeam.h alone.
+add_library(client_reduced_beam_using_namespace_simtk OBJECT EXCLUDE_FROM_ALL
+            client_reduced_beam_using_namespace_simtk.cpp)
+target_link_libraries(client_reduced_beam_using_namespace_simtk PRIVATE flexbeam)
+flexbeam_set_warnings(client_reduced_beam_using_namespace_simtk)
+add_test(NAME client_reduced_beam_using_namespace_SimTK_compiles
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}
+                 --target client_reduced_beam_using_namespace_simtk)
 
 # The examples refuse models that take minutes to build, with the reason (issue #29).
 add_executable(test_example_limits test_example_limits.cpp)

@@ -6,10 +6,12 @@
 
 #include <Eigen/Dense>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "flexbeam/BeamSection.h"
+#include "flexbeam/BeamStationTable.h"
 #include "flexbeam/ReducedBeam.h"
 
 namespace flexbeam {
@@ -42,6 +44,18 @@ inline Eigen::VectorXd randomVector(int n, double scale, unsigned seed) {
     Eigen::VectorXd v(n);
     for (int i = 0; i < n; ++i) v(i) = scale * dist(gen);
     return v;
+}
+
+/** The message of the std::invalid_argument that reading `table` as a station table named
+"blade.csv" throws, or "(no error)". */
+inline std::string stationTableError(const std::string& table) {
+    std::istringstream in(table);
+    try {
+        readBeamStationTable(in, "blade.csv");
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "(no error)";
 }
 
 /** The paper's model (ReductionOptions::paper) with `elements` elements, `normalModes` modes

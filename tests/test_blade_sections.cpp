@@ -313,15 +313,7 @@ std::string tableWith(const std::string& header, const std::string& rows) {
            "massPerLength" + header + "\n" + rows;
 }
 
-std::string errorOf(const std::string& table) {
-    std::istringstream in(table);
-    try {
-        readBeamStationTable(in, "blade.csv");
-    } catch (const std::invalid_argument& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+std::string errorOf(const std::string& table) { return test::stationTableError(table); }
 
 TEST(BladeSections, StationTableIsRead) {
     std::istringstream in(kTable);

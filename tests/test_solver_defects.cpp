@@ -120,6 +120,32 @@ TEST(SteadyStateDefects, ACopiedStateWithAMovedTipIsNotTakenForSteady) {
     EXPECT_NEAR(moved.getQ()[tipQ + 5], 0, 1e-9);  // back to the undeformed beam
 }
 
+TEST(ElasticCacheDefects, ACopyOfAStateWhoseTipMovedSeesTheNewTip) {
+    // A user's copy of a copy: the realized state copied, its tip moved, copied again and
+    // realized. Simbody 3.7 carries the first copy's cache versions over, so the beam's elastic
+    // coordinates, cached by stage validity and z alone, were the undeformed beam's; the entry
+    // now records the tip mobilities it was computed from.
+    test::BeamTestSystem s;
+    ReductionOptions o = ReductionOptions::paper();
+    o.elements = 6, o.normalModes = 2;
+    const ReducedBeam model(1.0, test::softSection(1), o);
+    FlexibleBeam beam(s.beams, s.matter.updGround(), Transform(), model);
+    State rest = s.system.realizeTopology();
+    s.system.realize(rest, Stage::Acceleration);
+    State moved = rest;
+    const int tipQ = beam.getTipBody().getFirstQIndex(moved);
+    moved.updQ()[tipQ + 5] = 0.01;  // the tip 1 cm along b3
+    State copy = moved;
+    s.system.realize(copy, Stage::Acceleration);
+    State fresh = s.system.realizeTopology();
+    fresh.updQ() = moved.getQ();
+    s.system.realize(fresh, Stage::Acceleration);
+    const Eigen::VectorXd expected = beam.calcElasticCoordinates(fresh);
+    EXPECT_GT(expected.norm(), 1e-3);
+    EXPECT_LT((beam.calcElasticCoordinates(copy) - expected).norm(), 1e-12);
+    EXPECT_LT((copy.getUDot() - fresh.getUDot()).norm(), 1e-9 * (1 + fresh.getUDot().norm()));
+}
+
 /** The largest |dx/dt| of the pendulum's two states. */
 double pendulumResidual(const RigidPendulum& p, const State& state) {
     State s = state;

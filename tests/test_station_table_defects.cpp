@@ -23,15 +23,7 @@
 namespace flexbeam {
 namespace {
 
-std::string tableErrorOf(const std::string& table) {
-    std::istringstream in(table);
-    try {
-        readBeamStationTable(in, "blade.csv");
-    } catch (const std::invalid_argument& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+std::string tableErrorOf(const std::string& table) { return test::stationTableError(table); }
 
 template <class F>
 std::string errorOf(F f) {

@@ -43,15 +43,8 @@ see FlexibleBeamSeries.h; flexbeam/FlexBeam.h includes every public header.
 #include "flexbeam/Linearization.h"
 #include "flexbeam/ReducedBeam.h"
 
-// The fixed-size Eigen types the public API returns, completed here, before any client code:
-// GCC instantiates a class template's member declarations looking operators up where it is
-// first completed, so in a client with `using namespace SimTK;` at file scope Eigen's own
-// `SizeAtCompileTime != 2` would find SimTK's catch-all operator!= (SimTKcommon's common.h) and
-// fail to compile. Every other Eigen type of the API is already a member of one of its structs.
-static_assert(sizeof(Eigen::Matrix<double, 6, 1>) == 6 * sizeof(double),
-              "ReducedBeam::calcSectionLoads");
-static_assert(sizeof(Eigen::Matrix<double, 6, Eigen::Dynamic>) > 0,
-              "ReducedBeam::calcSectionPoseJacobian");
+// The fixed-size Eigen type FlexibleBeam returns, completed here before any client code, as
+// ReducedBeam.h completes its own (why: there).
 static_assert(sizeof(Eigen::Matrix<std::complex<double>, 6, 1>) > 0,
               "FlexibleBeam::calcModeDeflection");
 

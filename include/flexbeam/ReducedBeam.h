@@ -36,6 +36,16 @@ build the model. Copies share one immutable model. */
 #include "flexbeam/BeamSection.h"
 #include "flexbeam/ReductionOptions.h"
 
+// The fixed-size Eigen types the API returns, completed here, before any client code: GCC
+// instantiates a class template's member declarations looking operators up where it is first
+// completed, so in a Simbody client with `using namespace SimTK;` at file scope Eigen's own
+// `SizeAtCompileTime != 2` would find SimTK's catch-all operator!= (SimTKcommon's common.h) and
+// fail to compile. Every other Eigen type of the API is already a member of one of its structs.
+static_assert(sizeof(Eigen::Matrix<double, 6, 1>) == 6 * sizeof(double),
+              "ReducedBeam::calcSectionLoads");
+static_assert(sizeof(Eigen::Matrix<double, 6, Eigen::Dynamic>) > 0,
+              "ReducedBeam::calcSectionPoseJacobian");
+
 namespace flexbeam {
 
 /** Rigid motion of the beam frame, resolved in the beam frame B. */

@@ -145,7 +145,8 @@ struct ReductionOptions {
     /** The largest fieldOrder. */
     static constexpr int kMaxFieldOrder = 5;
 
-    /** Finite elements along the beam being reduced, in [1, kMaxElements] (>= 1 per segment).
+    /** Finite elements along the beam being reduced, in [1, kMaxElements] (>= 1 per segment
+    not shorter than a tenth of an element, BeamDefinition: shorter ones share a neighbour's).
     A FlexibleBeamSeries reduces each piece with this many. */
     int elements = 8;
     BeamVariant variant = BeamVariant::Spatial;

@@ -14,7 +14,7 @@ free coordinates (zero where the beam has no torsion: a section without polar in
 massless, and then it is not kept), mass-normalized. By Maxwell-Betti its tip value is the tip
 twist's influence function, so as a Ritz shape it gives the exact quasi-static tip twist of the
 discretized beam under any distributed torque (docs/options.md §2). */
-bool appendTipTorqueTwistShape(const FiniteElementMesh& mesh, const std::vector<int>& modal,
+void appendTipTorqueTwistShape(const FiniteElementMesh& mesh, const std::vector<int>& modal,
                                SelectedModes& modes) {
     const int N = mesh.getNumFreeDofs(), d = mesh.getNumDofsPerNode();
     const int tipTwist = N - d + 3;  // the tip node's phi (FiniteElementMesh's node layout)
@@ -27,7 +27,7 @@ bool appendTipTorqueTwistShape(const FiniteElementMesh& mesh, const std::vector<
     for (int a = 0; a < int(modal.size()); ++a) x(modal[a]) = xm(a);
     const double mass = x.dot(mesh.getMassMatrix() * x);
     if (!(mass > 1e-12 * x.squaredNorm() * mesh.getMassMatrix().diagonal().maxCoeff()))
-        return false;  // no polar inertia: the twist carries no mass
+        return;  // no polar inertia: the twist carries no mass
     x /= std::sqrt(mass);
     const double stiffness = x.dot(mesh.getStiffnessMatrix() * x);
     modes.shapes.conservativeResize(N, modes.shapes.cols() + 1);
@@ -35,7 +35,6 @@ bool appendTipTorqueTwistShape(const FiniteElementMesh& mesh, const std::vector<
     modes.frequencies.conservativeResize(modes.frequencies.size() + 1);
     modes.frequencies(modes.frequencies.size() - 1) = std::sqrt(stiffness);  // Rayleigh's
     modes.families.push_back(ModeFamily::Torsion);
-    return true;
 }
 
 }  // namespace
@@ -60,8 +59,7 @@ BoundaryFirstBasis reduceCantileverModes(const FiniteElementMesh& mesh,
     if (modes.shapes.cols() == 0)  // only a frequency cut-off can select nothing here
         throw std::invalid_argument(
             "ReductionOptions.frequencyCutoff selects no mode; ReductionBasis::CantileverModes "
-            "needs at least one (raise frequencyCutoff above the lowest mode's " +
-            std::string("frequency)"));
+            "needs at least one (raise frequencyCutoff above the lowest mode's frequency)");
     BoundaryFirstBasis basis;
     basis.numBoundary = 0;
     basis.transformation = modes.shapes;

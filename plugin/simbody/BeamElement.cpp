@@ -223,12 +223,10 @@ const BeamElement::Elastic& BeamElement::calcElastic(const SimTK::State& state,
                                         : "FlexibleBeam (elastic coordinates: realize the state "
                                           "to Position)");
     const SimTK::CacheEntryIndex index = velocity ? velocityCache_ : positionCache_;
-    // The positions need z's modes only (its head), the rates all of z.
-    const Eigen::Index used = velocity ? z.size() : model_.getNumNormalModes();
     if (state.isCacheValueRealized(cacheSubsystem_, index)) {
         const ElasticCache& cached =
             SimTK::Value<ElasticCache>::downcast(state.getCacheEntry(cacheSubsystem_, index)).get();
-        if (cached.z.size() == used && cached.z == z.head(used)) return cached.elastic;
+        if (areElasticInputs(cached.inputs, state, z, velocity)) return cached.elastic;
     }
     ElasticCache& entry =
         SimTK::Value<ElasticCache>::updDowncast(state.updCacheEntry(cacheSubsystem_, index)).upd();
@@ -236,9 +234,36 @@ const BeamElement::Elastic& BeamElement::calcElastic(const SimTK::State& state,
     // Newton solve may throw half-way).
     state.markCacheValueNotRealized(cacheSubsystem_, index);
     computeElastic(state, z, stage, entry.elastic);
-    entry.z = z.head(used);
+    recordElasticInputs(state, z, velocity, entry.inputs);
     state.markCacheValueRealized(cacheSubsystem_, index);
     return entry.elastic;
+}
+
+void BeamElement::recordElasticInputs(const SimTK::State& state, const Eigen::VectorXd& z,
+                                      bool velocity, Eigen::VectorXd& inputs) const {
+    // The positions need z's modes only (its head), the rates all of z.
+    const int used = velocity ? int(z.size()) : model_.getNumNormalModes();
+    const int nb = model_.getNumBoundaryCoordinates();
+    inputs.resize(used + (velocity ? 2 : 1) * nb);
+    inputs.head(used) = z.head(used);
+    for (int i = 0; i < nb; ++i) inputs(used + i) = state.getQ()[tipFirstQ_ + i];
+    if (velocity)
+        for (int i = 0; i < nb; ++i)
+            inputs(used + nb + i) = state.getU()[interface_.mobilities[i]];
+}
+
+bool BeamElement::areElasticInputs(const Eigen::VectorXd& inputs, const SimTK::State& state,
+                                   const Eigen::VectorXd& z, bool velocity) const {
+    const int used = velocity ? int(z.size()) : model_.getNumNormalModes();
+    const int nb = model_.getNumBoundaryCoordinates();
+    if (inputs.size() != used + (velocity ? 2 : 1) * nb || inputs.head(used) != z.head(used))
+        return false;
+    for (int i = 0; i < nb; ++i)
+        if (inputs(used + i) != state.getQ()[tipFirstQ_ + i]) return false;
+    if (velocity)
+        for (int i = 0; i < nb; ++i)
+            if (inputs(used + nb + i) != state.getU()[interface_.mobilities[i]]) return false;
+    return true;
 }
 
 void BeamElement::computeElastic(const SimTK::State& state, const Eigen::VectorXd& z,

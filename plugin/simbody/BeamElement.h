@@ -87,9 +87,11 @@ public:
         Eigen::VectorXd gamma;  // qddot = Gamma yddot + gamma
     };
     /** Solved once per state (Newton through the tip map) and kept in a lazy cache entry,
-    Position or Velocity stage, that every accessor reads; recomputed when q (or u) or this
-    element's z changed (a z change invalidates only Dynamics in Simbody, so the entry records
-    the z it was computed from). */
+    Position or Velocity stage, that every accessor reads; recomputed when what it is computed
+    from changed: this element's z (a z change invalidates only Dynamics in Simbody) and the
+    tip mobilities' q (and u), which the entry records with z. Stage validity alone is not
+    enough: Simbody 3.7 copies a State's cache with its stage versions, so a copy of a state
+    whose q changed since its last realization takes the old entries for current. */
     const Elastic& calcElastic(const SimTK::State& state, const Eigen::VectorXd& z,
                                SimTK::Stage stage) const;
     void allocateCache(SimTK::State& state, SimTK::SubsystemIndex subsystem) const override;
@@ -171,8 +173,16 @@ private:
     bool hasTip_;
     struct ElasticCache {
         Elastic elastic;
-        Eigen::VectorXd z;  // the element's z the entry was computed from
+        Eigen::VectorXd inputs;  // the z, tip q (and u) the entry was computed from
     };
+    /** What calcElastic is computed from, into `inputs` (its storage reused): z's modes
+    (Position) or all of z (Velocity), then the tip mobilities' q, then (Velocity) their u. */
+    void recordElasticInputs(const SimTK::State& state, const Eigen::VectorXd& z, bool velocity,
+                             Eigen::VectorXd& inputs) const;
+    /** Whether `inputs` (recordElasticInputs) are this state's: compared in place, since every
+    accessor of every evaluation asks. */
+    bool areElasticInputs(const Eigen::VectorXd& inputs, const SimTK::State& state,
+                          const Eigen::VectorXd& z, bool velocity) const;
     /** Into `e`, whose storage is reused: the cache entries keep theirs between states. */
     void computeElastic(const SimTK::State& state, const Eigen::VectorXd& z, SimTK::Stage stage,
                         Elastic& e) const;

@@ -24,7 +24,7 @@ with the wrong number of fields, a field that is not a number in full (an embedd
 included), x not increasing, a property out of its range (BeamSection::validate; twistDegrees
 in degrees), or a centroid offset beyond the beam's length (the last x) throws
 std::invalid_argument naming the source, the line and the column; bytes that do not print
-are shown as \xNN. */
+are shown as \\xNN. */
 
 #include <istream>
 #include <string>

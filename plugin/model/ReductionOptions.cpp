@@ -143,7 +143,8 @@ ReductionBasis ReductionOptions::resolvedBasis() const {
 int ReductionOptions::resolvedFieldOrder(int beamsInSeries) const {
     if (fieldOrder != kAutomatic) return fieldOrder;
     // The field beyond second order wins every planar band of the spin-up benchmark at order 3
-    // (docs/benchmarks.md): order 4 is more accurate but costs more per evaluation.
+    // (docs/options.md §2, docs/benchmark-spinup.txt): order 4 is more accurate but costs more
+    // per evaluation.
     const bool higherOrderApplies = variant == BeamVariant::Planar &&
                                     axial == AxialModel::Inextensible &&
                                     resolvedBasis() == ReductionBasis::CantileverModes &&

@@ -134,7 +134,8 @@ TEST(ReductionOptions, SpatialDefaultHasTheExactQuasiStaticTipTwist) {
     defaults.elements = 12;
     const ReducedBeam recommended(blade, defaults);
     ReductionOptions withMode = defaults;
-    withMode.modeSelection = ModeSelection::PerFamily, withMode.normalModes = ReductionOptions::kAutomatic;
+    withMode.modeSelection = ModeSelection::PerFamily;
+    withMode.normalModes = ReductionOptions::kAutomatic;
     withMode.modesPerFamily = {0, 1, 2, 1};
     const ReducedBeam torsionMode(blade, withMode);
 

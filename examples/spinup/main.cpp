@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
         csv.stream() << "t,tip_transverse_m,tip_axial_m,theta_rad,root_moment_Nm\n";
         csv.stream().precision(10);
         std::cout << "FlexBeam planar spin-up: " << options.beams << " beam(s); "
-                  << (options.beams > 1 ? "the last " : "") << flexbeam::describe(reduction.resolved(options.beams))
+                  << (options.beams > 1 ? "the last " : "")
+                  << flexbeam::describe(reduction.resolved(options.beams))
                   << "; E = " << options.youngsModulus
                   << " Pa, Omega = " << options.manoeuvre.omega
                   << " rad/s, T = " << options.manoeuvre.spinUpTime << " s, "

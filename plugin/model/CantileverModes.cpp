@@ -54,7 +54,8 @@ BoundaryFirstBasis reduceCantileverModes(const FiniteElementMesh& mesh,
             (inextensible ? " without its axial coordinates" : "") + " has " +
             std::to_string(nm) + "); got " + std::to_string(options.normalModes));
     SelectedModes modes = selectNormalModes(mesh, modal, options);
-    if (options.modeSelection == ModeSelection::Automatic && mesh.getVariant() == BeamVariant::Spatial)
+    if (options.modeSelection == ModeSelection::Automatic &&
+        mesh.getVariant() == BeamVariant::Spatial)
         appendTipTorqueTwistShape(mesh, modal, modes);
     if (modes.shapes.cols() == 0)  // only a frequency cut-off can select nothing here
         throw std::invalid_argument(

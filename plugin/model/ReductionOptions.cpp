@@ -65,12 +65,12 @@ void requireSelectionFields(const ReductionOptions& o, ReductionBasis basis) {
                std::string(name(o.modeSelection)) +
                "); set modeSelection = PerFamily or leave modesPerFamily zero");
     if (!belowFrequency && o.frequencyCutoff != 0)
-        refuse("frequencyCutoff is read only with modeSelection = ModeSelection::BelowFrequency (it "
-               "is " + std::string(name(o.modeSelection)) + "); got " + toText(o.frequencyCutoff) +
+        refuse("frequencyCutoff is read only with modeSelection = ModeSelection::BelowFrequency "
+               "(it is " + std::string(name(o.modeSelection)) + "); got " + toText(o.frequencyCutoff) +
                ": set modeSelection = BelowFrequency or leave frequencyCutoff 0");
     if (basis == ReductionBasis::FreeTipModes && (perFamily || belowFrequency))
-        refuse("modeSelection must be Lowest or Automatic with basis = ReductionBasis::FreeTipModes "
-               "(its modes are the tip-free bending modes, lowest first); got " +
+        refuse("modeSelection must be Lowest or Automatic with basis = "
+               "ReductionBasis::FreeTipModes (its modes are the tip-free bending modes, lowest first); got " +
                std::string(name(o.modeSelection)) + ": use basis = CraigBampton or "
                "CantileverModes for that selection");
     if (perFamily) {
@@ -205,8 +205,8 @@ std::string describe(const ReductionOptions& options) {
     switch (o.modeSelection) {
         case ModeSelection::PerFamily:
             text += ", modes per family (axial, b2, b3, torsion) " +
-                    std::to_string(o.modesPerFamily[0]) + "/" + std::to_string(o.modesPerFamily[1]) +
-                    "/" + std::to_string(o.modesPerFamily[2]) + "/" +
+                    std::to_string(o.modesPerFamily[0]) + "/" +
+                    std::to_string(o.modesPerFamily[1]) + "/" + std::to_string(o.modesPerFamily[2]) + "/" +
                     std::to_string(o.modesPerFamily[3]);
             break;
         case ModeSelection::BelowFrequency:

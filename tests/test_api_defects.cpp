@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <Simbody.h>
 
 #include <algorithm>
@@ -95,6 +97,18 @@ struct LabelledModes {
     std::vector<ModeFamily> families;
 };
 
+/** The blade's reduction: Craig-Bampton, 8 elements, inextensible, `perFamily` modes of each
+family (axial, b2, b3, torsion). */
+ReductionOptions bladeReduction(const std::array<int, 4>& perFamily) {
+    ReductionOptions reduction = ReductionOptions::paper(BeamVariant::Spatial);
+    reduction.elements = 8;
+    reduction.axial = AxialModel::Inextensible;
+    reduction.modeSelection = ModeSelection::PerFamily;
+    reduction.normalModes = ReductionOptions::kAutomatic;  // PerFamily reads its counts
+    reduction.modesPerFamily = perFamily;
+    return reduction;
+}
+
 /** The vibration modes of that blade split into `beams` in series (4 + 4 bending, 2 torsion
 modes each), clamped on a hub spinning steadily at 6 rad/s, and each mode's label. */
 LabelledModes labelBladeModes(int beams) {
@@ -103,13 +117,7 @@ LabelledModes labelBladeModes(int beams) {
     SimbodyMatterSubsystem matter(system);
     GeneralForceSubsystem forces(system);
     FlexibleBeamSubsystem subsystem(system);
-    ReductionOptions reduction = ReductionOptions::paper();
-    reduction.elements = 8;
-    reduction.variant = BeamVariant::Spatial;
-    reduction.axial = AxialModel::Inextensible;
-    reduction.modeSelection = ModeSelection::PerFamily;
-    reduction.normalModes = ReductionOptions::kAutomatic;  // PerFamily reads its counts
-    reduction.modesPerFamily = {0, 4, 4, 2};
+    const ReductionOptions reduction = bladeReduction({0, 4, 4, 2});
     MobilizedBody::Pin hub(matter.Ground(), Transform(),
                            Body::Rigid(MassProperties(20, Vec3(0), Inertia(2))), Transform());
     Motion::Steady(hub, 6.0);
@@ -257,13 +265,7 @@ TEST(EvaluationFailureDefects, AFailureThatStopsTheIntegrationIsReportedOnceWith
 /** The blade above, one beam, steady at 6 rad/s, linearized. */
 struct LinearizedBlade : test::BeamTestSystem {
     LinearizedBlade() {
-        ReductionOptions reduction = ReductionOptions::paper();
-        reduction.elements = 8;
-        reduction.variant = BeamVariant::Spatial;
-        reduction.axial = AxialModel::Inextensible;
-        reduction.modeSelection = ModeSelection::PerFamily;
-        reduction.normalModes = ReductionOptions::kAutomatic;  // PerFamily reads its counts
-        reduction.modesPerFamily = {0, 2, 2, 1};
+        const ReductionOptions reduction = bladeReduction({0, 2, 2, 1});
         SimTK::MobilizedBody::Pin hub(matter.Ground(), SimTK::Transform(),
                                       SimTK::Body::Rigid(SimTK::MassProperties(
                                           20, SimTK::Vec3(0), SimTK::Inertia(2))),

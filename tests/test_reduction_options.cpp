@@ -195,12 +195,17 @@ TEST(ReductionOptions, EveryRuleNamesItsFields) {
     expectRefused(o, {"basis"});
 }
 
+/** A 1 kg hub on a pin from Ground, for beams clamped to it. */
+SimTK::MobilizedBody::Pin addHub(test::BeamTestSystem& s) {
+    return SimTK::MobilizedBody::Pin(
+        s.matter.Ground(), SimTK::Transform(),
+        SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
+        SimTK::Transform());
+}
+
 TEST(ReductionOptions, ATipBodyIsOneFieldAway) {
     test::BeamTestSystem s;
-    SimTK::MobilizedBody::Pin hub(s.matter.Ground(), SimTK::Transform(),
-                                  SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0),
-                                                                           SimTK::Inertia(1))),
-                                  SimTK::Transform());
+    SimTK::MobilizedBody::Pin hub = addHub(s);
     const FlexibleBeam free(s.beams, hub, SimTK::Transform(),
                             ReducedBeam(1.0, test::softSection(1), ReductionOptions()));
     EXPECT_FALSE(free.hasTipBody());
@@ -220,10 +225,7 @@ TEST(ReductionOptions, ATipBodyIsOneFieldAway) {
 
 TEST(ReductionOptions, DefaultSeriesEndsInCantileverModes) {
     test::BeamTestSystem s;
-    SimTK::MobilizedBody::Pin hub(s.matter.Ground(), SimTK::Transform(),
-                                  SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0),
-                                                                           SimTK::Inertia(1))),
-                                  SimTK::Transform());
+    SimTK::MobilizedBody::Pin hub = addHub(s);
     ReductionOptions planar;
     planar.variant = BeamVariant::Planar;
     const FlexibleBeamSeries series(s.beams, hub, SimTK::Transform(),

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "SimbodyTestSupport.h"
+#include "TestBeams.h"
 #include "flexbeam/FlexibleBeam.h"
 #include "flexbeam/Linearization.h"
 #include "flexbeam/StaticEquilibrium.h"
@@ -100,17 +101,27 @@ TEST(SteadyStateDefects, PendulumCarryingABeamConvergesQuadratically) {
     expectQuadratic(h, 1);
 }
 
+/** A soft 1 m beam (the paper's reduction, 6 elements, 2 modes) clamped to Ground with a tip
+body, and its state at rest realized to Acceleration. */
+struct ClampedTippedBeam : test::BeamTestSystem {
+    ClampedTippedBeam()
+        : model(1.0, test::softSection(1), test::paperOptions(6, 2, BeamVariant::Spatial)),
+          beam(beams, matter.updGround(), Transform(), model) {
+        rest = system.realizeTopology();
+        system.realize(rest, Stage::Acceleration);
+    }
+    ReducedBeam model;
+    FlexibleBeam beam;
+    State rest;
+};
+
 TEST(SteadyStateDefects, ACopiedStateWithAMovedTipIsNotTakenForSteady) {
     // Simbody 3.7 copies a State's lazy cache entries as current when the source's q changed
     // since it was last realized: the copy the solver makes kept the beam's elastic
     // coordinates of the undeformed beam, a zero derivative, and "converged" at once.
-    test::BeamTestSystem s;
-    ReductionOptions o = ReductionOptions::paper();
-    o.elements = 6, o.normalModes = 2;
-    const ReducedBeam model(1.0, test::softSection(1), o);
-    FlexibleBeam beam(s.beams, s.matter.updGround(), Transform(), model);
-    State rest = s.system.realizeTopology();
-    s.system.realize(rest, Stage::Acceleration);
+    ClampedTippedBeam s;
+    FlexibleBeam& beam = s.beam;
+    State rest = s.rest;
     State moved = rest;  // a copy, then its tip moved 1 cm along b3 (the modes unchanged)
     const int tipQ = beam.getTipBody().getFirstQIndex(moved);
     moved.updQ()[tipQ + 5] = 0.01;
@@ -125,13 +136,9 @@ TEST(ElasticCacheDefects, ACopyOfAStateWhoseTipMovedSeesTheNewTip) {
     // realized. Simbody 3.7 carries the first copy's cache versions over, so the beam's elastic
     // coordinates, cached by stage validity and z alone, were the undeformed beam's; the entry
     // now records the tip mobilities it was computed from.
-    test::BeamTestSystem s;
-    ReductionOptions o = ReductionOptions::paper();
-    o.elements = 6, o.normalModes = 2;
-    const ReducedBeam model(1.0, test::softSection(1), o);
-    FlexibleBeam beam(s.beams, s.matter.updGround(), Transform(), model);
-    State rest = s.system.realizeTopology();
-    s.system.realize(rest, Stage::Acceleration);
+    ClampedTippedBeam s;
+    FlexibleBeam& beam = s.beam;
+    State rest = s.rest;
     State moved = rest;
     const int tipQ = beam.getTipBody().getFirstQIndex(moved);
     moved.updQ()[tipQ + 5] = 0.01;  // the tip 1 cm along b3

@@ -111,7 +111,6 @@ ReducedBeam::Impl::Impl(const BeamDefinition& beam, const ReductionOptions& opts
       mobilizerTipPose(tipPose.inMobilizerCoordinates(options.variant)),
       kinematics(makeKinematics(options.fieldOrder, mesh, field, monomials, tipPose)),
       invariants(kinematics->computeInvariants()) {
-
     axisIntegral.setZero(3, monomials.size());
     const std::vector<model::GaussPoint> loadRule = kinematics->loadRule();
     for (int e = 0; e < mesh.getNumElements(); ++e)
